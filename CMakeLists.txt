@@ -1,0 +1,83 @@
+# CGAL Dental_segmentation: automatic tooth segmentation of dental meshes (Liao et al. 2015).
+cmake_minimum_required(VERSION 3.16)
+project(CGAL_Dental_segmentation VERSION 0.1.0 LANGUAGES CXX)
+
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+
+find_program(DENTAL_SEGMENTATION_CCACHE ccache)
+if(DENTAL_SEGMENTATION_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
+  set(CMAKE_CXX_COMPILER_LAUNCHER "${DENTAL_SEGMENTATION_CCACHE}")
+endif()
+
+set(DENTAL_SEGMENTATION_TOP_LEVEL OFF)
+if(CMAKE_SOURCE_DIR STREQUAL PROJECT_SOURCE_DIR)
+  set(DENTAL_SEGMENTATION_TOP_LEVEL ON)
+endif()
+
+option(DENTAL_SEGMENTATION_BUILD_EXAMPLES   "Build the example executables" ${DENTAL_SEGMENTATION_TOP_LEVEL})
+option(DENTAL_SEGMENTATION_BUILD_TESTS      "Build the test suite" ${DENTAL_SEGMENTATION_TOP_LEVEL})
+option(DENTAL_SEGMENTATION_BUILD_BENCHMARKS "Build the benchmarks" ${DENTAL_SEGMENTATION_TOP_LEVEL})
+set(DENTAL_SEGMENTATION_EVAL_DIR "${PROJECT_SOURCE_DIR}/../shared/data/eval" CACHE PATH
+    "Folder of real labelled scans used by data-driven tests (skipped when absent)")
+
+find_package(CGAL REQUIRED)
+find_package(Eigen3 3.3 QUIET) # CGAL's FindEigen3 module
+include(CGAL_Eigen3_support)
+if(NOT TARGET CGAL::Eigen3_support)
+  message(FATAL_ERROR "Dental_segmentation needs Eigen 3.3 or later (Debian: libeigen3-dev).")
+endif()
+
+# ---------------------------------------------------------------------------------------------
+# The package: header-only INTERFACE target.
+add_library(CGAL_Dental_segmentation INTERFACE)
+add_library(CGAL::Dental_segmentation ALIAS CGAL_Dental_segmentation)
+target_include_directories(CGAL_Dental_segmentation INTERFACE
+  $<BUILD_INTERFACE:${PROJECT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(CGAL_Dental_segmentation INTERFACE CGAL::CGAL CGAL::Eigen3_support)
+target_compile_features(CGAL_Dental_segmentation INTERFACE cxx_std_17)
+set_target_properties(CGAL_Dental_segmentation PROPERTIES EXPORT_NAME Dental_segmentation)
+
+include(GNUInstallDirs)
+include(CMakePackageConfigHelpers)
+install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
+install(TARGETS CGAL_Dental_segmentation EXPORT CGAL_Dental_segmentationTargets)
+set(DENTAL_SEGMENTATION_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/CGAL_Dental_segmentation)
+install(EXPORT CGAL_Dental_segmentationTargets NAMESPACE CGAL:: DESTINATION ${DENTAL_SEGMENTATION_CMAKE_DIR})
+configure_package_config_file(cmake/CGAL_Dental_segmentationConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/CGAL_Dental_segmentationConfig.cmake
+  INSTALL_DESTINATION ${DENTAL_SEGMENTATION_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/CGAL_Dental_segmentationConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
+install(FILES ${PROJECT_BINARY_DIR}/CGAL_Dental_segmentationConfig.cmake
+              ${PROJECT_BINARY_DIR}/CGAL_Dental_segmentationConfigVersion.cmake
+        DESTINATION ${DENTAL_SEGMENTATION_CMAKE_DIR})
+
+# ---------------------------------------------------------------------------------------------
+# Inside this build tree only: the heavy, non-template parts of the package compiled once for
+# CGAL::Surface_mesh<Epick::Point_3>, so that tests, examples and benchmarks do not each pay
+# the compile time of the CGAL headers they rely on (see src/Dental_segmentation/).
+if(DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS OR DENTAL_SEGMENTATION_BUILD_BENCHMARKS)
+  set(DENTAL_SEGMENTATION_WARNINGS -Wall -Wextra)
+  add_library(dental_segmentation_compiled STATIC
+    src/Dental_segmentation/separate_compilation.cpp)
+  find_package(Threads REQUIRED)
+  target_link_libraries(dental_segmentation_compiled PUBLIC CGAL::Dental_segmentation Threads::Threads)
+  target_compile_definitions(dental_segmentation_compiled PUBLIC CGAL_DENTAL_SEGMENTATION_SEPARATE_COMPILATION)
+  target_compile_options(dental_segmentation_compiled PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
+  find_package(nlohmann_json 3.2 QUIET)
+  find_package(CLI11 QUIET)
+endif()
+
+if(DENTAL_SEGMENTATION_BUILD_EXAMPLES)
+  add_subdirectory(examples/Dental_segmentation)
+endif()
+if(DENTAL_SEGMENTATION_BUILD_BENCHMARKS)
+  add_subdirectory(benchmark/Dental_segmentation)
+endif()
+if(DENTAL_SEGMENTATION_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(test/Dental_segmentation)
+endif()

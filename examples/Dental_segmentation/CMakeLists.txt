@@ -1,0 +1,12 @@
+# Example executables. They link the compiled part of the package (dental_segmentation_compiled).
+if(NOT TARGET CLI11::CLI11)
+  message(FATAL_ERROR "The examples need CLI11 (Debian: libcli11-dev)")
+endif()
+if(NOT TARGET nlohmann_json::nlohmann_json)
+  message(FATAL_ERROR "The examples need nlohmann-json (Debian: nlohmann-json3-dev)")
+endif()
+foreach(name make_synthetic_jaw evaluate_segmentation)
+  add_executable(${name} ${name}.cpp)
+  target_link_libraries(${name} PRIVATE dental_segmentation_compiled CLI11::CLI11 nlohmann_json::nlohmann_json)
+  target_compile_options(${name} PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
+endforeach()

@@ -1,0 +1,364 @@
+// Copyright (c) 2026 The Dental_segmentation authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Dental_segmentation package.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Dental_segmentation authors
+
+#ifndef CGAL_DENTAL_SEGMENTATION_IO_LABELED_MESH_H
+#define CGAL_DENTAL_SEGMENTATION_IO_LABELED_MESH_H
+
+/// \file IO/labeled_mesh.h
+/// Reading scans (STL, OBJ, OFF, PLY) with their per-face labels into a triangle mesh that keeps
+/// a map back to the input's faces, and writing labelled binary PLY files.
+
+#include <CGAL/Dental_segmentation/Error.h>
+#include <CGAL/Dental_segmentation/named_parameters.h>
+#include <CGAL/Dental_segmentation/internal/config.h>
+
+#include <CGAL/boost/graph/Euler_operations.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Kernel_traits.h>
+#include <CGAL/property_map.h>
+
+#include <array>
+#include <cstddef>
+#include <cstdint>
+#include <map>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Dental_segmentation {
+namespace IO {
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief A triangle soup exactly as stored in a file: same points, same faces, same order.
+*/
+struct Triangle_soup
+{
+  /// the points, in file order.
+  std::vector<std::array<double, 3> > points;
+  /// the triangles as indices into `points`, in file order.
+  std::vector<std::array<std::size_t, 3> > triangles;
+  /// one label per triangle (0 = gingiva, 1..K = teeth); empty when the file has none.
+  std::vector<int> face_labels;
+  /// the file's comment lines (PLY only), without the `comment ` prefix.
+  std::vector<std::string> comments;
+};
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief What `repair_triangle_soup()` changed to make a valid mesh of a soup.
+*/
+struct Repair_report
+{
+  std::size_t input_points = 0;           ///< points in the input
+  std::size_t input_faces = 0;            ///< faces in the input
+  std::size_t merged_points = 0;          ///< points removed by welding points at equal positions
+  std::size_t unused_points = 0;          ///< points referenced by no face (not in the mesh)
+  std::size_t degenerate_faces = 0;       ///< faces with a repeated vertex after welding (not in the mesh)
+  std::size_t non_manifold_edges = 0;     ///< edges with more than two faces, cut apart
+  std::size_t non_manifold_vertices = 0;  ///< vertices whose faces do not form one fan, duplicated
+  std::size_t duplicated_points = 0;      ///< points added to resolve non-manifoldness or orientation
+  std::size_t reoriented_faces = 0;       ///< faces whose orientation was reversed
+  /// `true` when the mesh is the input as it was (no change at all).
+  bool unchanged() const
+  {
+    return merged_points == 0 && unused_points == 0 && degenerate_faces == 0 &&
+           non_manifold_edges == 0 && non_manifold_vertices == 0 && duplicated_points == 0 &&
+           reoriented_faces == 0;
+  }
+};
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief A soup made a valid, oriented 2-manifold polygon soup, with a map to the input faces.
+*/
+struct Repaired_soup
+{
+  std::vector<std::array<double, 3> > points;         ///< the points of the valid soup
+  std::vector<std::array<std::size_t, 3> > triangles; ///< the triangles of the valid soup
+  /// for each triangle of `triangles`, the index of the input face it is.
+  std::vector<std::size_t> input_face;
+  Repair_report report;                                ///< what was changed
+};
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief reads the file `filename` as a triangle soup, whatever its format.
+
+  PLY (ASCII or binary, with an optional per-face integer property `label`) is read directly;
+  STL (ASCII or binary), OBJ and OFF through `CGAL::IO::read_polygon_soup()`. Nothing is merged,
+  dropped or reordered.
+
+  \throws Input_error, with the file name and the problem, when the file cannot be opened, is
+  empty, cannot be parsed, has no face, has a face that is not a triangle, has an index out of
+  range, or has a coordinate that is not finite.
+*/
+CGAL_DENTAL_SEGMENTATION_DECL Triangle_soup read_triangle_soup(const std::string& filename);
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief makes a valid oriented 2-manifold polygon soup of `soup`.
+
+  In this order: points at equal positions are welded (when `merge_duplicate_points` is `true`),
+  faces that then repeat a vertex are left out, unused points are left out, and
+  `CGAL::Polygon_mesh_processing::orient_polygon_soup()` orients the faces and duplicates the
+  points at non-manifold edges and vertices. No face is reordered, and every kept face remembers
+  its input face in `Repaired_soup::input_face`.
+*/
+CGAL_DENTAL_SEGMENTATION_DECL Repaired_soup repair_triangle_soup(const Triangle_soup& soup,
+                                                                 bool merge_duplicate_points = true);
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief writes a binary little-endian PLY file with per-face labels and per-vertex labels and
+  colours.
+
+  The vertices and faces are those of `soup`, in the same order. `face_labels` (one per face, 0 =
+  gingiva, 1..K = teeth) is written as the face property `int label`; each vertex gets the
+  `int label` most frequent among its faces (ties go to the smallest tooth label) and the colour
+  `label_color()` of that label, so that any viewer shows the teeth. The file's comments are
+  `comments` (one line each).
+
+  \throws Input_error when the file cannot be written, Parameter_error when `face_labels` does
+  not have one label per face.
+*/
+CGAL_DENTAL_SEGMENTATION_DECL void write_labeled_PLY(const std::string& filename,
+                                                     const Triangle_soup& soup,
+                                                     const std::vector<int>& face_labels,
+                                                     const std::vector<std::string>& comments = {});
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief the display colour of a label: grey-pink for the gingiva (0), then a fixed palette of
+  16 distinct colours for the teeth, repeated.
+*/
+CGAL_DENTAL_SEGMENTATION_DECL std::array<unsigned char, 3> label_color(int label);
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief the label of each vertex from per-face labels: the most frequent label among the
+  vertex's faces, ties to the smallest tooth label; vertices with no face get 0.
+*/
+CGAL_DENTAL_SEGMENTATION_DECL std::vector<int>
+vertex_labels_from_face_labels(std::size_t number_of_points,
+                               const std::vector<std::array<std::size_t, 3> >& triangles,
+                               const std::vector<int>& face_labels);
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief A scan read into a triangle mesh, with the maps between the mesh's faces and the input's.
+
+  \tparam TriangleMesh a model of `MutableFaceGraph` whose points are `Point_3` of a \cgal kernel.
+*/
+template <typename TriangleMesh>
+struct Scan
+{
+  /// face descriptor of the mesh.
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+
+  Triangle_soup input;  ///< the file's soup, as it was
+  TriangleMesh mesh;    ///< the repaired mesh
+  /// for each input face, its face of `mesh`, or a null face when it is not in the mesh.
+  std::vector<face_descriptor> mesh_face;
+  /// for each face of `mesh`, in the order of `faces(mesh)`, its input face.
+  std::vector<std::size_t> input_face;
+  Repair_report report; ///< what the repair changed
+
+  /// `true` when the file had per-face labels.
+  bool has_labels() const { return !input.face_labels.empty(); }
+
+  /*!
+    \brief the labels of the input's faces from labels of the mesh's faces.
+
+    `mesh_labels` is a readable property map from the mesh's faces to `int`. Input faces that
+    are not in the mesh (degenerate faces) take the most frequent label of the mesh faces that
+    share a welded point with them, or 0.
+  */
+  template <typename FaceLabelMap>
+  std::vector<int> labels_on_input_faces(const FaceLabelMap& mesh_labels) const
+  {
+    std::vector<int> result(input.triangles.size(), 0);
+    std::vector<std::size_t> missing;
+    for(std::size_t i = 0; i < input.triangles.size(); ++i)
+    {
+      if(mesh_face[i] == boost::graph_traits<TriangleMesh>::null_face())
+        missing.push_back(i);
+      else
+        result[i] = get(mesh_labels, mesh_face[i]);
+    }
+    if(missing.empty())
+      return result;
+    // point position -> labels of the faces around it
+    std::map<std::array<double, 3>, std::map<int, std::size_t> > around;
+    for(std::size_t i = 0; i < input.triangles.size(); ++i)
+      if(mesh_face[i] != boost::graph_traits<TriangleMesh>::null_face())
+        for(std::size_t k = 0; k < 3; ++k)
+          ++around[input.points[input.triangles[i][k]]][result[i]];
+    for(std::size_t i : missing)
+    {
+      std::map<int, std::size_t> votes;
+      for(std::size_t k = 0; k < 3; ++k)
+      {
+        auto it = around.find(input.points[input.triangles[i][k]]);
+        if(it != around.end())
+          for(const auto& lv : it->second)
+            votes[lv.first] += lv.second;
+      }
+      std::size_t best = 0;
+      for(const auto& lv : votes)
+        if(lv.second > best)
+        {
+          best = lv.second;
+          result[i] = lv.first;
+        }
+    }
+    return result;
+  }
+};
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief builds a mesh of a repaired soup, filling the face maps of `scan`.
+
+  `scan.input` must already hold the soup that `repaired` was made from.
+*/
+template <typename TriangleMesh>
+void build_scan_mesh(const Repaired_soup& repaired, Scan<TriangleMesh>& scan)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+  typedef typename boost::property_traits<
+      typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
+
+  clear(scan.mesh);
+  auto vpm = get(CGAL::vertex_point, scan.mesh);
+  std::vector<vertex_descriptor> vertex(repaired.points.size());
+  for(std::size_t i = 0; i < repaired.points.size(); ++i)
+  {
+    vertex[i] = add_vertex(scan.mesh);
+    put(vpm, vertex[i], Point(repaired.points[i][0], repaired.points[i][1], repaired.points[i][2]));
+  }
+  scan.mesh_face.assign(scan.input.triangles.size(), boost::graph_traits<TriangleMesh>::null_face());
+  scan.input_face.clear();
+  scan.input_face.reserve(repaired.triangles.size());
+  std::vector<vertex_descriptor> face_vertices(3);
+  for(std::size_t i = 0; i < repaired.triangles.size(); ++i)
+  {
+    for(std::size_t k = 0; k < 3; ++k)
+      face_vertices[k] = vertex[repaired.triangles[i][k]];
+    face_descriptor f = CGAL::Euler::add_face(face_vertices, scan.mesh);
+    if(f == boost::graph_traits<TriangleMesh>::null_face())
+      throw Error("internal error: a repaired soup face could not be added to the mesh");
+    scan.mesh_face[repaired.input_face[i]] = f;
+    scan.input_face.push_back(repaired.input_face[i]);
+  }
+  scan.report = repaired.report;
+}
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief reads a scan from `filename` into `scan`: the soup as it is in the file, and a repaired
+  2-manifold oriented triangle mesh with maps between its faces and the file's.
+
+  Every face of the file is kept in `scan.input`, and labels written back with
+  `Scan::labels_on_input_faces()` and `write_labeled_PLY()` are on the file's faces, in its order.
+
+  \tparam TriangleMesh a model of `MutableFaceGraph`
+  \tparam NamedParameters a sequence of named parameters
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{merge_duplicate_points}
+      \cgalParamDescription{whether points at the same position are welded before the mesh is
+        built (files such as STL store each triangle's corners separately)}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`true`}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  \throws Input_error as `read_triangle_soup()`, and when no face is left after the repair.
+*/
+template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
+void read_scan(const std::string& filename, Scan<TriangleMesh>& scan,
+               const NamedParameters& np = parameters::default_values())
+{
+  const bool merge = parameters::choose_parameter(
+      parameters::get_parameter(np, internal_np::merge_duplicate_points), true);
+  scan.input = read_triangle_soup(filename);
+  Repaired_soup repaired = repair_triangle_soup(scan.input, merge);
+  if(repaired.triangles.empty())
+    throw Input_error(filename + ": no valid triangle is left after the repair (all " +
+                      std::to_string(scan.input.triangles.size()) + " faces are degenerate)");
+  build_scan_mesh(repaired, scan);
+}
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief the triangle soup of a triangle mesh, with the faces in the order of `faces(mesh)` and
+  the vertices in the order of `vertices(mesh)`.
+*/
+template <typename TriangleMesh>
+Triangle_soup triangle_soup_of_mesh(const TriangleMesh& mesh)
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  Triangle_soup soup;
+  auto vpm = get(CGAL::vertex_point, mesh);
+  std::map<vertex_descriptor, std::size_t> index;
+  for(vertex_descriptor v : vertices(mesh))
+  {
+    index.emplace(v, soup.points.size());
+    const auto& p = get(vpm, v);
+    soup.points.push_back({{CGAL::to_double(p.x()), CGAL::to_double(p.y()), CGAL::to_double(p.z())}});
+  }
+  for(auto f : faces(mesh))
+  {
+    std::array<std::size_t, 3> t{{0, 0, 0}};
+    std::size_t k = 0;
+    for(vertex_descriptor v : vertices_around_face(halfedge(f, mesh), mesh))
+    {
+      if(k == 3)
+        throw Parameter_error("triangle_soup_of_mesh(): the mesh has a face that is not a triangle");
+      t[k++] = index[v];
+    }
+    if(k != 3)
+      throw Parameter_error("triangle_soup_of_mesh(): the mesh has a face that is not a triangle");
+    soup.triangles.push_back(t);
+  }
+  return soup;
+}
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief writes `mesh` with the per-face labels `face_labels` (a readable property map from faces
+  to `int`) as a labelled binary PLY file, faces in the order of `faces(mesh)`; see
+  `write_labeled_PLY(const std::string&, const Triangle_soup&, const std::vector<int>&, const std::vector<std::string>&)`.
+*/
+template <typename TriangleMesh, typename FaceLabelMap>
+void write_labeled_PLY(const std::string& filename, const TriangleMesh& mesh,
+                       const FaceLabelMap& face_labels,
+                       const std::vector<std::string>& comments = {})
+{
+  Triangle_soup soup = triangle_soup_of_mesh(mesh);
+  std::vector<int> labels;
+  labels.reserve(soup.triangles.size());
+  for(auto f : faces(mesh))
+    labels.push_back(static_cast<int>(get(face_labels, f)));
+  write_labeled_PLY(filename, soup, labels, comments);
+}
+
+} // namespace IO
+} // namespace Dental_segmentation
+} // namespace CGAL
+
+#if CGAL_DENTAL_SEGMENTATION_INCLUDE_IMPLEMENTATION
+#include <CGAL/Dental_segmentation/IO/internal/labeled_mesh_impl.h>
+#endif
+
+#endif // CGAL_DENTAL_SEGMENTATION_IO_LABELED_MESH_H
