@@ -1,1 +1,222 @@
-int main(){return 0;}
+// evaluate_segmentation: scores per-face tooth labels against a ground truth.
+//
+//   evaluate_segmentation GT.ply PRED.ply [--json OUT.json]
+//   evaluate_segmentation --gt-dir D --pred-dir D [--json OUT.json]
+//
+// Both files are labelled meshes (face property `label`, 0 = gingiva) with the same faces in the
+// same order. In batch mode every .ply under --gt-dir is matched by its relative path under
+// --pred-dir; a missing prediction counts as all gingiva and is listed.
+// Exit codes: 0 success, 1 bad command line, 2 file error.
+#include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
+#include <CGAL/Dental_segmentation/evaluation.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdio>
+#include <filesystem>
+#include <fstream>
+#include <iostream>
+
+namespace DS = CGAL::Dental_segmentation;
+namespace fs = std::filesystem;
+
+struct Row
+{
+  std::string name;
+  std::size_t faces = 0;
+  bool missing_prediction = false;
+  DS::Segmentation_scores scores;
+};
+
+static Row evaluate_pair(const std::string& name, const std::string& gt_file, const std::string& pred_file)
+{
+  Row row;
+  row.name = name;
+  const DS::IO::Triangle_soup gt = DS::IO::read_triangle_soup(gt_file);
+  if(gt.face_labels.empty())
+    throw DS::Input_error(gt_file + ": the ground truth has no face property 'label'");
+  row.faces = gt.triangles.size();
+  std::vector<int> predicted(gt.triangles.size(), 0);
+  if(pred_file.empty() || !fs::exists(pred_file))
+    row.missing_prediction = true;
+  else
+  {
+    const DS::IO::Triangle_soup pred = DS::IO::read_triangle_soup(pred_file);
+    if(pred.face_labels.empty())
+      throw DS::Input_error(pred_file + ": the prediction has no face property 'label'");
+    if(pred.triangles.size() != gt.triangles.size())
+      throw DS::Input_error(pred_file + ": " + std::to_string(pred.triangles.size()) + " faces, but the ground truth " +
+                            gt_file + " has " + std::to_string(gt.triangles.size()));
+    predicted = pred.face_labels;
+  }
+  row.scores = DS::evaluate_segmentation(gt, gt.face_labels, predicted);
+  return row;
+}
+
+static std::string fmt(double x, int prec = 3)
+{
+  if(std::isnan(x))
+    return "-";
+  char buf[32];
+  std::snprintf(buf, sizeof buf, "%.*f", prec, x);
+  return buf;
+}
+
+static nlohmann::json to_json(const Row& r)
+{
+  nlohmann::json j;
+  const auto& s = r.scores;
+  j["file"] = r.name;
+  j["faces"] = r.faces;
+  j["missing_prediction"] = r.missing_prediction;
+  j["ground_truth_teeth"] = s.ground_truth_teeth;
+  j["predicted_teeth"] = s.predicted_teeth;
+  j["found"] = s.found;
+  j["missed"] = s.missed;
+  j["spurious"] = s.spurious;
+  j["tsa_binary"] = s.tsa_binary;
+  j["mean_iou"] = s.mean_iou;
+  j["instance_f1"] = s.instance_f1;
+  j["boundary_error_mm"] = std::isnan(s.boundary_error) ? nlohmann::json() : nlohmann::json(s.boundary_error);
+  j["exp_minus_tla"] = s.exp_minus_tla;
+  for(const auto& t : s.teeth)
+    j["teeth"].push_back({{"ground_truth_label", t.ground_truth_label},
+                          {"predicted_label", t.predicted_label},
+                          {"iou", t.iou},
+                          {"dice", t.dice},
+                          {"found", t.found},
+                          {"boundary_error_mm", std::isnan(t.boundary_error) ? nlohmann::json() : nlohmann::json(t.boundary_error)},
+                          {"centroid_error", t.centroid_error}});
+  return j;
+}
+
+int main(int argc, char** argv)
+{
+  CLI::App app{"Score per-face tooth labels against a ground truth (TSA_binary, teeth found, IoU, boundary error in mm)."};
+  std::string gt_file, pred_file, gt_dir, pred_dir, json_file;
+  app.add_option("gt", gt_file, "ground-truth labelled PLY");
+  app.add_option("pred", pred_file, "predicted labelled PLY");
+  app.add_option("--gt-dir", gt_dir, "folder of ground-truth PLY files (searched recursively)");
+  app.add_option("--pred-dir", pred_dir, "folder of predictions, same relative paths");
+  app.add_option("--json", json_file, "write all scores as JSON");
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch(const CLI::ParseError& e)
+  {
+    return app.exit(e) == 0 ? 0 : 1;
+  }
+  const bool batch = !gt_dir.empty() || !pred_dir.empty();
+  if(batch == (!gt_file.empty() || !pred_file.empty()) || (batch && (gt_dir.empty() || pred_dir.empty())) ||
+     (!batch && (gt_file.empty() || pred_file.empty())))
+  {
+    std::cerr << "evaluate_segmentation: give either GT.ply PRED.ply or --gt-dir D --pred-dir D\n" << app.help();
+    return 1;
+  }
+
+  std::vector<Row> rows;
+  try
+  {
+    if(!batch)
+    {
+      if(!fs::exists(pred_file))
+        throw DS::Input_error(pred_file + ": no such file");
+      rows.push_back(evaluate_pair(fs::path(gt_file).filename().string(), gt_file, pred_file));
+    }
+    else
+    {
+      if(!fs::is_directory(gt_dir))
+        throw DS::Input_error(gt_dir + ": not a folder");
+      std::vector<fs::path> files;
+      for(const auto& e : fs::recursive_directory_iterator(gt_dir))
+        if(e.is_regular_file() && e.path().extension() == ".ply")
+          files.push_back(e.path());
+      std::sort(files.begin(), files.end());
+      if(files.empty())
+        throw DS::Input_error(gt_dir + ": no .ply file");
+      for(const auto& f : files)
+      {
+        const fs::path rel = fs::relative(f, gt_dir);
+        rows.push_back(evaluate_pair(rel.string(), f.string(), (fs::path(pred_dir) / rel).string()));
+      }
+    }
+  }
+  catch(const DS::Error& e)
+  {
+    std::cerr << "evaluate_segmentation: " << e.what() << std::endl;
+    return 2;
+  }
+
+  std::printf("%-48s %7s %3s %4s %5s %6s %4s %6s %6s %6s %8s %6s\n", "file", "faces", "gt", "pred", "found",
+              "missed", "spur", "TSA", "mIoU", "F1", "bound_mm", "expTLA");
+  for(const Row& r : rows)
+  {
+    const auto& s = r.scores;
+    std::printf("%-48s %7zu %3zu %4zu %5zu %6zu %4zu %6s %6s %6s %8s %6s%s\n", r.name.c_str(), r.faces,
+                s.ground_truth_teeth, s.predicted_teeth, s.found, s.missed, s.spurious, fmt(s.tsa_binary).c_str(),
+                fmt(s.mean_iou).c_str(), fmt(s.instance_f1).c_str(), fmt(s.boundary_error).c_str(),
+                fmt(s.exp_minus_tla).c_str(), r.missing_prediction ? "  (no prediction: all gingiva)" : "");
+  }
+  // summary over the set
+  auto stat = [&](auto get, bool higher_is_better) {
+    std::vector<double> v;
+    for(const Row& r : rows)
+    {
+      const double x = get(r.scores);
+      if(!std::isnan(x))
+        v.push_back(x);
+    }
+    std::array<double, 3> out{{std::nan(""), std::nan(""), std::nan("")}};
+    if(v.empty())
+      return out;
+    std::sort(v.begin(), v.end());
+    double sum = 0;
+    for(double x : v)
+      sum += x;
+    out[0] = sum / v.size();
+    out[1] = v.size() % 2 ? v[v.size() / 2] : 0.5 * (v[v.size() / 2 - 1] + v[v.size() / 2]);
+    out[2] = higher_is_better ? v.front() : v.back();
+    return out;
+  };
+  std::size_t gt_teeth = 0, found = 0, missing = 0;
+  for(const Row& r : rows)
+  {
+    gt_teeth += r.scores.ground_truth_teeth;
+    found += r.scores.found;
+    missing += r.missing_prediction ? 1 : 0;
+  }
+  const auto tsa = stat([](const DS::Segmentation_scores& s) { return s.tsa_binary; }, true);
+  const auto iou = stat([](const DS::Segmentation_scores& s) { return s.mean_iou; }, true);
+  const auto f1 = stat([](const DS::Segmentation_scores& s) { return s.instance_f1; }, true);
+  const auto bnd = stat([](const DS::Segmentation_scores& s) { return s.boundary_error; }, false);
+  const auto tla = stat([](const DS::Segmentation_scores& s) { return s.exp_minus_tla; }, true);
+  std::printf("\n%zu files, %zu ground-truth teeth, %zu found (%.1f %%)%s\n", rows.size(), gt_teeth, found,
+              gt_teeth ? 100. * found / gt_teeth : 0., missing ? (", " + std::to_string(missing) + " without prediction").c_str() : "");
+  std::printf("%-8s %8s %8s %8s %9s %8s\n", "", "TSA", "mIoU", "F1", "bound_mm", "expTLA");
+  const char* names[3] = {"mean", "median", "worst"};
+  for(int k = 0; k < 3; ++k)
+    std::printf("%-8s %8s %8s %8s %9s %8s\n", names[k], fmt(tsa[k]).c_str(), fmt(iou[k]).c_str(), fmt(f1[k]).c_str(),
+                fmt(bnd[k]).c_str(), fmt(tla[k]).c_str());
+
+  if(!json_file.empty())
+  {
+    nlohmann::json j;
+    for(const Row& r : rows)
+      j["files"].push_back(to_json(r));
+    j["summary"] = {{"files", rows.size()}, {"ground_truth_teeth", gt_teeth}, {"found", found},
+                    {"tsa_binary_mean", tsa[0]}, {"mean_iou_mean", iou[0]}, {"instance_f1_mean", f1[0]},
+                    {"exp_minus_tla_mean", tla[0]}};
+    std::ofstream os(json_file);
+    os << j.dump(1) << "\n";
+    if(!os)
+    {
+      std::cerr << "evaluate_segmentation: " << json_file << ": cannot write" << std::endl;
+      return 2;
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,374 @@
+// Copyright (c) 2026 The Dental_segmentation authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Dental_segmentation package.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Dental_segmentation authors
+
+#ifndef CGAL_DENTAL_SEGMENTATION_EVALUATION_H
+#define CGAL_DENTAL_SEGMENTATION_EVALUATION_H
+
+/// \file evaluation.h
+/// Scores of a per-face tooth labelling against a ground truth on the same mesh.
+
+#include <CGAL/Dental_segmentation/Error.h>
+#include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
+#include <CGAL/Dental_segmentation/internal/hungarian.h>
+
+#include <algorithm>
+#include <array>
+#include <cmath>
+#include <limits>
+#include <map>
+#include <numeric>
+#include <unordered_map>
+#include <vector>
+
+namespace CGAL {
+namespace Dental_segmentation {
+
+/*!
+  \ingroup PkgDentalSegmentationEvaluation
+  \brief The scores of one ground-truth tooth.
+*/
+struct Tooth_score
+{
+  int ground_truth_label = 0;    ///< its label in the ground truth
+  int predicted_label = 0;       ///< the predicted tooth matched to it, 0 when none
+  double iou = 0;                ///< area intersection over union with the match (0 when none)
+  double dice = 0;               ///< area F1 (Dice) with the match (0 when none)
+  bool found = false;            ///< `iou >= 0.5`
+  /// symmetric mean distance between the two boundary curves in mm (found teeth only, else NaN)
+  double boundary_error = std::numeric_limits<double>::quiet_NaN();
+  /// distance of the area centroids over the tooth's size (RMS radius); 5 when not found
+  double centroid_error = 5;
+  double area = 0;               ///< ground-truth tooth area, mm²
+};
+
+/*!
+  \ingroup PkgDentalSegmentationEvaluation
+  \brief The scores of a labelling against a ground truth.
+
+  All areas are face areas, so a dense patch of small faces counts as much as the same surface
+  meshed coarsely. Predicted and ground-truth teeth are matched one to one by the Hungarian
+  method on their IoU.
+*/
+struct Segmentation_scores
+{
+  std::size_t ground_truth_teeth = 0; ///< teeth in the ground truth
+  std::size_t predicted_teeth = 0;    ///< teeth in the prediction
+  std::size_t found = 0;              ///< ground-truth teeth matched with IoU >= 0.5
+  std::size_t missed = 0;             ///< ground-truth teeth not found
+  std::size_t spurious = 0;           ///< predicted teeth matched to no found tooth
+  /// tooth-versus-gingiva area F1: what the 3DTeethSeg22 evaluation code computes as TSA
+  double tsa_binary = 0;
+  double mean_iou = 0;                ///< mean IoU over ground-truth teeth (0 for missed ones)
+  double instance_f1 = 0;             ///< mean Dice over ground-truth teeth (0 for missed ones)
+  /// mean boundary error in mm over found teeth (NaN when no tooth is found)
+  double boundary_error = std::numeric_limits<double>::quiet_NaN();
+  /// challenge-style localisation term: exp(-mean centroid error), missed teeth count 5
+  double exp_minus_tla = 0;
+  std::vector<Tooth_score> teeth;     ///< per ground-truth tooth, by increasing label
+};
+
+namespace internal {
+
+struct Eval_mesh
+{
+  std::vector<double> area;
+  std::vector<std::array<double, 3> > centroid;
+  // edges between two faces: (face a, face b, endpoints p, q)
+  struct Edge { std::size_t a, b; std::array<double, 3> p, q; };
+  std::vector<Edge> inner_edges;
+};
+
+struct Eval_key_hash
+{
+  std::size_t operator()(const std::pair<std::size_t, std::size_t>& k) const
+  {
+    return std::hash<std::size_t>()(k.first * 0x9E3779B97F4A7C15ull ^ k.second);
+  }
+};
+
+inline Eval_mesh make_eval_mesh(const IO::Triangle_soup& soup)
+{
+  Eval_mesh m;
+  const std::size_t nf = soup.triangles.size();
+  m.area.resize(nf);
+  m.centroid.resize(nf);
+  // weld by position so that unwelded scans still have adjacency
+  std::map<std::array<double, 3>, std::size_t> ids;
+  std::vector<std::size_t> id(soup.points.size());
+  for(std::size_t i = 0; i < soup.points.size(); ++i)
+  {
+    std::array<double, 3> key = soup.points[i];
+    for(double& c : key)
+      c += 0.0;
+    id[i] = ids.emplace(key, ids.size()).first->second;
+  }
+  std::unordered_map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>, Eval_key_hash> edge_faces;
+  edge_faces.reserve(3 * nf / 2 + 1);
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const auto& t = soup.triangles[f];
+    const auto& a = soup.points[t[0]];
+    const auto& b = soup.points[t[1]];
+    const auto& c = soup.points[t[2]];
+    const double u[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+    const double v[3] = {c[0] - a[0], c[1] - a[1], c[2] - a[2]};
+    const double n[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    m.area[f] = 0.5 * std::sqrt(n[0] * n[0] + n[1] * n[1] + n[2] * n[2]);
+    for(int k = 0; k < 3; ++k)
+      m.centroid[f][k] = (a[k] + b[k] + c[k]) / 3.;
+    for(int k = 0; k < 3; ++k)
+    {
+      std::size_t i0 = id[t[k]], i1 = id[t[(k + 1) % 3]];
+      if(i0 == i1)
+        continue;
+      if(i0 > i1)
+        std::swap(i0, i1);
+      edge_faces[{i0, i1}].push_back(f);
+    }
+  }
+  // representative position of each welded id
+  std::vector<std::array<double, 3> > pos(ids.size());
+  for(const auto& kv : ids)
+    pos[kv.second] = kv.first;
+  m.inner_edges.reserve(edge_faces.size());
+  for(const auto& kv : edge_faces)
+    for(std::size_t i = 0; i < kv.second.size(); ++i)
+      for(std::size_t j = i + 1; j < kv.second.size(); ++j)
+        m.inner_edges.push_back({kv.second[i], kv.second[j], pos[kv.first.first], pos[kv.first.second]});
+  // deterministic order
+  std::sort(m.inner_edges.begin(), m.inner_edges.end(),
+            [](const Eval_mesh::Edge& x, const Eval_mesh::Edge& y) {
+              return x.a != y.a ? x.a < y.a : x.b < y.b;
+            });
+  return m;
+}
+
+typedef std::array<std::array<double, 3>, 2> Segment;
+
+inline double point_segment_distance(const std::array<double, 3>& p, const Segment& s)
+{
+  double d[3], w[3];
+  for(int k = 0; k < 3; ++k)
+  {
+    d[k] = s[1][k] - s[0][k];
+    w[k] = p[k] - s[0][k];
+  }
+  const double dd = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+  double t = dd > 0 ? (w[0] * d[0] + w[1] * d[1] + w[2] * d[2]) / dd : 0.;
+  t = std::max(0., std::min(1., t));
+  double r = 0;
+  for(int k = 0; k < 3; ++k)
+    r += (w[k] - t * d[k]) * (w[k] - t * d[k]);
+  return std::sqrt(r);
+}
+
+// mean distance from curve A to curve B, length-weighted (Simpson rule on each segment)
+inline double mean_curve_distance(const std::vector<Segment>& A, const std::vector<Segment>& B)
+{
+  double sum = 0, length = 0;
+  auto dist = [&](const std::array<double, 3>& p) {
+    double best = std::numeric_limits<double>::infinity();
+    for(const Segment& s : B)
+      best = std::min(best, point_segment_distance(p, s));
+    return best;
+  };
+  for(const Segment& s : A)
+  {
+    std::array<double, 3> mid;
+    double l2 = 0;
+    for(int k = 0; k < 3; ++k)
+    {
+      mid[k] = 0.5 * (s[0][k] + s[1][k]);
+      l2 += (s[1][k] - s[0][k]) * (s[1][k] - s[0][k]);
+    }
+    const double l = std::sqrt(l2);
+    sum += l * (dist(s[0]) + 4. * dist(mid) + dist(s[1])) / 6.;
+    length += l;
+  }
+  return length > 0 ? sum / length : std::numeric_limits<double>::quiet_NaN();
+}
+
+inline std::vector<Segment> boundary_of(const Eval_mesh& m, const std::vector<int>& labels, int label)
+{
+  std::vector<Segment> out;
+  for(const auto& e : m.inner_edges)
+    if((labels[e.a] == label) != (labels[e.b] == label))
+      out.push_back({{e.p, e.q}});
+  return out;
+}
+
+} // namespace internal
+
+/*!
+  \ingroup PkgDentalSegmentationEvaluation
+  \brief scores the per-face labels `predicted` against `ground_truth` on the faces of `mesh`.
+
+  Labels are 0 for the gingiva and any positive integer for a tooth; the numbers themselves do
+  not matter, teeth are matched. The boundary of a tooth is the set of mesh edges between its
+  faces and other faces (points at equal positions are welded first, so unwelded scans work).
+
+  \throws Parameter_error when a label vector does not have one entry per face.
+*/
+inline Segmentation_scores evaluate_segmentation(const IO::Triangle_soup& mesh,
+                                                 const std::vector<int>& ground_truth,
+                                                 const std::vector<int>& predicted)
+{
+  const std::size_t nf = mesh.triangles.size();
+  if(ground_truth.size() != nf || predicted.size() != nf)
+    throw Parameter_error("evaluate_segmentation(): " + std::to_string(ground_truth.size()) +
+                          " ground-truth and " + std::to_string(predicted.size()) + " predicted labels for " +
+                          std::to_string(nf) + " faces");
+  const internal::Eval_mesh m = internal::make_eval_mesh(mesh);
+  Segmentation_scores s;
+
+  // binary tooth / gingiva F1
+  double tp = 0, fp = 0, fn = 0;
+  std::map<int, std::size_t> gt_index, pr_index;
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const bool g = ground_truth[f] > 0, p = predicted[f] > 0;
+    tp += (g && p) ? m.area[f] : 0.;
+    fp += (!g && p) ? m.area[f] : 0.;
+    fn += (g && !p) ? m.area[f] : 0.;
+    if(g)
+      gt_index.emplace(ground_truth[f], 0);
+    if(p)
+      pr_index.emplace(predicted[f], 0);
+  }
+  s.tsa_binary = (tp + fp + fn) > 0 ? 2. * tp / (2. * tp + fp + fn) : 1.;
+  std::vector<int> gt_labels, pr_labels;
+  for(auto& kv : gt_index)
+  {
+    kv.second = gt_labels.size();
+    gt_labels.push_back(kv.first);
+  }
+  for(auto& kv : pr_index)
+  {
+    kv.second = pr_labels.size();
+    pr_labels.push_back(kv.first);
+  }
+  const std::size_t ng = gt_labels.size(), np = pr_labels.size();
+  s.ground_truth_teeth = ng;
+  s.predicted_teeth = np;
+
+  // areas, intersections, centroids
+  std::vector<double> ga(ng, 0.), pa(np, 0.);
+  std::vector<std::vector<double> > inter(ng, std::vector<double>(np, 0.));
+  std::vector<std::array<double, 3> > gc(ng, {{0, 0, 0}}), pc(np, {{0, 0, 0}});
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const double a = m.area[f];
+    std::size_t gi = ng, pi = np;
+    if(ground_truth[f] > 0)
+    {
+      gi = gt_index[ground_truth[f]];
+      ga[gi] += a;
+      for(int k = 0; k < 3; ++k)
+        gc[gi][k] += a * m.centroid[f][k];
+    }
+    if(predicted[f] > 0)
+    {
+      pi = pr_index[predicted[f]];
+      pa[pi] += a;
+      for(int k = 0; k < 3; ++k)
+        pc[pi][k] += a * m.centroid[f][k];
+    }
+    if(gi < ng && pi < np)
+      inter[gi][pi] += a;
+  }
+  for(std::size_t i = 0; i < ng; ++i)
+    for(int k = 0; k < 3; ++k)
+      gc[i][k] /= ga[i] > 0 ? ga[i] : 1.;
+  for(std::size_t j = 0; j < np; ++j)
+    for(int k = 0; k < 3; ++k)
+      pc[j][k] /= pa[j] > 0 ? pa[j] : 1.;
+  // tooth size: area-weighted RMS distance of face centroids to the tooth centroid
+  std::vector<double> size(ng, 0.);
+  for(std::size_t f = 0; f < nf; ++f)
+    if(ground_truth[f] > 0)
+    {
+      const std::size_t gi = gt_index[ground_truth[f]];
+      double d2 = 0;
+      for(int k = 0; k < 3; ++k)
+        d2 += (m.centroid[f][k] - gc[gi][k]) * (m.centroid[f][k] - gc[gi][k]);
+      size[gi] += m.area[f] * d2;
+    }
+
+  std::vector<std::vector<double> > cost(ng, std::vector<double>(np, 0.));
+  std::vector<std::vector<double> > iou(ng, std::vector<double>(np, 0.));
+  for(std::size_t i = 0; i < ng; ++i)
+    for(std::size_t j = 0; j < np; ++j)
+    {
+      const double u = ga[i] + pa[j] - inter[i][j];
+      iou[i][j] = u > 0 ? inter[i][j] / u : 0.;
+      cost[i][j] = -iou[i][j];
+    }
+  const std::vector<int> match = internal::hungarian_assignment(cost);
+
+  double sum_iou = 0, sum_dice = 0, sum_boundary = 0, sum_centroid = 0;
+  std::vector<bool> pred_used(np, false);
+  for(std::size_t i = 0; i < ng; ++i)
+  {
+    Tooth_score t;
+    t.ground_truth_label = gt_labels[i];
+    t.area = ga[i];
+    const int j = (i < match.size()) ? match[i] : -1;
+    if(j >= 0 && inter[i][static_cast<std::size_t>(j)] > 0)
+    {
+      const std::size_t jj = static_cast<std::size_t>(j);
+      t.predicted_label = pr_labels[jj];
+      t.iou = iou[i][jj];
+      t.dice = 2. * inter[i][jj] / (ga[i] + pa[jj]);
+      t.found = t.iou >= 0.5;
+    }
+    if(t.found)
+    {
+      const std::size_t jj = static_cast<std::size_t>(j);
+      pred_used[jj] = true;
+      const auto gb = internal::boundary_of(m, ground_truth, t.ground_truth_label);
+      const auto pb = internal::boundary_of(m, predicted, t.predicted_label);
+      if(!gb.empty() && !pb.empty())
+        t.boundary_error = 0.5 * (internal::mean_curve_distance(gb, pb) + internal::mean_curve_distance(pb, gb));
+      else
+        t.boundary_error = 0;
+      const double rms = std::sqrt(size[i] / (ga[i] > 0 ? ga[i] : 1.));
+      double d2 = 0;
+      for(int k = 0; k < 3; ++k)
+        d2 += (gc[i][k] - pc[jj][k]) * (gc[i][k] - pc[jj][k]);
+      t.centroid_error = rms > 0 ? std::sqrt(d2) / rms : 0.;
+      ++s.found;
+      sum_boundary += t.boundary_error;
+    }
+    sum_iou += t.iou;
+    sum_dice += t.dice;
+    sum_centroid += t.centroid_error;
+    s.teeth.push_back(t);
+  }
+  s.missed = ng - s.found;
+  s.spurious = static_cast<std::size_t>(std::count(pred_used.begin(), pred_used.end(), false));
+  if(ng > 0)
+  {
+    s.mean_iou = sum_iou / ng;
+    s.instance_f1 = sum_dice / ng;
+    s.exp_minus_tla = std::exp(-sum_centroid / ng);
+  }
+  else
+  {
+    // no tooth in the ground truth: perfect when none is predicted
+    s.mean_iou = s.instance_f1 = s.exp_minus_tla = np == 0 ? 1. : 0.;
+  }
+  if(s.found > 0)
+    s.boundary_error = sum_boundary / s.found;
+  return s;
+}
+
+} // namespace Dental_segmentation
+} // namespace CGAL
+
+#endif // CGAL_DENTAL_SEGMENTATION_EVALUATION_H
