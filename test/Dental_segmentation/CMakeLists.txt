@@ -1,1 +1,47 @@
+# Test suite: few executables with many GoogleTest tests each (the CGAL headers compile slowly).
+find_package(GTest REQUIRED)
+include(GoogleTest)
 
+set(DENTAL_SEGMENTATION_TEST_ENV "DENTAL_SEGMENTATION_EVAL_DIR=${DENTAL_SEGMENTATION_EVAL_DIR}")
+
+add_executable(test_dental_segmentation
+  test_named_parameters.cpp
+  test_labeled_mesh_io.cpp
+  test_teeth3ds_json.cpp
+  test_evaluation.cpp
+  test_synthetic_jaw.cpp
+  test_synthetic_jaw_geometry.cpp
+  test_real_scans.cpp)
+target_link_libraries(test_dental_segmentation PRIVATE dental_segmentation_compiled
+                      nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
+target_compile_options(test_dental_segmentation PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
+gtest_discover_tests(test_dental_segmentation
+  PROPERTIES ENVIRONMENT "${DENTAL_SEGMENTATION_TEST_ENV}"
+  DISCOVERY_TIMEOUT 60)
+
+# The evaluation tool on the real scans with the ground truth as prediction: TSA 1 everywhere.
+add_test(NAME evaluate_real_scans_against_themselves
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:evaluate_segmentation> -DEVAL_DIR=${DENTAL_SEGMENTATION_EVAL_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/evaluate_against_themselves.cmake)
+set_tests_properties(evaluate_real_scans_against_themselves PROPERTIES SKIP_RETURN_CODE 77)
+
+# The example executables' error handling.
+add_test(NAME make_synthetic_jaw_rejects_bad_options
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:make_synthetic_jaw> -DOUT=${CMAKE_CURRENT_BINARY_DIR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/executables_errors.cmake)
+
+# The doc builds without warnings.
+find_program(DOXYGEN_EXECUTABLE doxygen)
+add_test(NAME doc_builds_without_warnings
+  COMMAND ${CMAKE_COMMAND} -DDOXYGEN=${DOXYGEN_EXECUTABLE} -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/doc -P ${CMAKE_CURRENT_SOURCE_DIR}/doc_without_warnings.cmake)
+
+# A user's own CMake project uses the package, through add_subdirectory and through an install.
+add_test(NAME user_project_add_subdirectory
+  COMMAND ${CMAKE_COMMAND} -DMODE=subdirectory -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/user_project_sub -DGENERATOR=${CMAKE_GENERATOR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/user_project.cmake)
+add_test(NAME user_project_installed_config
+  COMMAND ${CMAKE_COMMAND} -DMODE=installed -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/user_project_inst -DGENERATOR=${CMAKE_GENERATOR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/user_project.cmake)

@@ -149,8 +149,8 @@ random_rigid_transformation(std::uint64_t seed, double max_translation = 50.);
       \cgalParamType{`Scan_style`} \cgalParamDefault{`Scan_style::INTRAORAL`}
     \cgalParamNEnd
     \cgalParamNBegin{number_of_faces}
-      \cgalParamDescription{target face count, from 5,000 to 5,000,000}
-      \cgalParamType{`std::size_t`} \cgalParamDefault{50,000}
+      \cgalParamDescription{target face count (5000 to 5000000)}
+      \cgalParamType{`std::size_t`} \cgalParamDefault{50000}
     \cgalParamNEnd
     \cgalParamNBegin{missing_teeth}
       \cgalParamDescription{FDI numbers of the teeth to leave out}
@@ -160,11 +160,11 @@ random_rigid_transformation(std::uint64_t seed, double max_translation = 50.);
       \cgalParamType{`bool`} \cgalParamDefault{`false`}
     \cgalParamNEnd
     \cgalParamNBegin{crowding}
-      \cgalParamDescription{amount of per-tooth rotation and shift, 0 to 1}
+      \cgalParamDescription{amount of per-tooth rotation and shift (0 to 2)}
       \cgalParamType{`double`} \cgalParamDefault{0}
     \cgalParamNEnd
     \cgalParamNBegin{noise_amplitude}
-      \cgalParamDescription{scan noise along the normals, in mm}
+      \cgalParamDescription{scan noise along the normals in mm}
       \cgalParamType{`double`} \cgalParamDefault{0}
     \cgalParamNEnd
     \cgalParamNBegin{random_seed}

@@ -31,6 +31,7 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/remesh.h>
+#include <CGAL/Polygon_mesh_processing/self_intersections.h>
 
 #include <algorithm>
 #include <array>
@@ -667,12 +668,36 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
   const double area = PMP::area(mesh);
   // the remesher's edges average a little shorter than the target: 1.09 calibrates the count
   edge = 1.09 * std::sqrt(4. * area / (std::sqrt(3.) * static_cast<double>(o.number_of_faces)));
-  PMP::isotropic_remeshing(faces(mesh), edge, mesh, CGAL::parameters::number_of_iterations(3));
-  mesh.collect_garbage();
-  jaw.target_edge_length = edge;
+  // remeshing (and noise) may, rarely, make two faces cross where the grid is very uneven
+  // (crowded, overlapping crowns): check, and retry with a slightly shorter edge
+  const Mesh grid_mesh = mesh;
+  internal::Jaw_rng noise_rng(o.seed ^ 0x5EEDull);
+  for(int attempt = 0;; ++attempt)
+  {
+    const double e = edge * (1. - 0.03 * attempt);
+    if(attempt > 0)
+      mesh = grid_mesh;
+    PMP::isotropic_remeshing(faces(mesh), e, mesh, CGAL::parameters::number_of_iterations(3));
+    mesh.collect_garbage();
+    jaw.target_edge_length = e;
+    if(o.noise_amplitude > 0)
+    {
+      auto normals = mesh.add_property_map<Vertex, Epick::Vector_3>("v:synthetic_normal").first;
+      PMP::compute_vertex_normals(mesh, normals);
+      for(Vertex v : vertices(mesh))
+        mesh.point(v) = mesh.point(v) + (o.noise_amplitude * noise_rng.symmetric()) * normals[v];
+      mesh.remove_property_map(normals);
+    }
+    if(!PMP::does_self_intersect(mesh))
+      break;
+    if(attempt == 4)
+      throw Error("make_synthetic_jaw(): could not make a surface free of self-intersections with these options "
+                  "(seed " + std::to_string(o.seed) + "); try another seed or less crowding");
+    if(verbose)
+      std::cerr << "[make_synthetic_jaw] self-intersection after remeshing, retrying\n";
+  }
 
-  timer("remesh");
-  // --- labels of the faces, from the implicit parts ---
+  // --- labels of the faces, from the implicit parts (at the face centroids) ---
   jaw.face_labels.resize(mesh.number_of_faces());
   for(auto f : faces(mesh))
   {
@@ -684,7 +709,7 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
   }
 
   timer("labels");
-  // --- ground truth of the teeth (before noise, mirror and pose) ---
+  // --- ground truth of the teeth (before mirror and pose) ---
   typedef CGAL::AABB_face_graph_triangle_primitive<Mesh> Primitive;
   typedef CGAL::AABB_tree<CGAL::AABB_traits<Epick, Primitive> > Tree;
   Tree tree(faces(mesh).first, faces(mesh).second, mesh);
@@ -722,17 +747,6 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
   }
 
   timer("gt");
-  // --- scan noise along the vertex normals ---
-  if(o.noise_amplitude > 0)
-  {
-    auto normals = mesh.add_property_map<Vertex, Epick::Vector_3>("v:synthetic_normal").first;
-    PMP::compute_vertex_normals(mesh, normals);
-    internal::Jaw_rng rng(o.seed ^ 0x5EEDull);
-    for(Vertex v : vertices(mesh))
-      mesh.point(v) = mesh.point(v) + (o.noise_amplitude * rng.symmetric()) * normals[v];
-    mesh.remove_property_map(normals);
-  }
-
   // --- upper jaw: mirror z; then the pose ---
   Epick::Vector_3 up(0, 0, 1);
   if(o.jaw == Jaw::UPPER)

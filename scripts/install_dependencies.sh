@@ -1,0 +1,28 @@
+#!/usr/bin/env bash
+# Installs the Debian 12 packages Dental_segmentation needs, only those missing.
+# Runs 'apt-get update' only when something is missing; does nothing when all is there.
+set -euo pipefail
+packages=(cmake g++ make libcgal-dev libeigen3-dev libboost-dev libgtest-dev
+          nlohmann-json3-dev libcli11-dev doxygen ccache)
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install_dependencies: all ${#packages[@]} packages are installed"
+  exit 0
+fi
+echo "install_dependencies: installing ${missing[*]}"
+if [ "$(id -u)" -ne 0 ]; then
+  if command -v sudo >/dev/null; then SUDO=sudo; else
+    echo "install_dependencies: not root and no sudo; install as root: apt-get install ${missing[*]}" >&2
+    exit 1
+  fi
+else
+  SUDO=
+fi
+export DEBIAN_FRONTEND=noninteractive
+$SUDO apt-get update -qq
+$SUDO apt-get install -y -qq --no-install-recommends "${missing[@]}"

@@ -1,0 +1,14 @@
+#!/usr/bin/env bash
+# Command 1 of the README: installs what is missing, builds the examples, and runs the main job:
+# generate the built-in example jaw and write it, with its labels and colours, to out/.
+set -euo pipefail
+top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+cd "$top"
+bash scripts/install_dependencies.sh
+build=${DENTAL_SEGMENTATION_BUILD_DIR:-build}
+cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DDENTAL_SEGMENTATION_BUILD_TESTS=OFF >/dev/null
+cmake --build "$build" -j"$(nproc)" --target make_synthetic_jaw evaluate_segmentation
+mkdir -p out
+"$build"/examples/Dental_segmentation/make_synthetic_jaw -o out/example_jaw.ply --json out/example_jaw.json \
+  --faces 100000 --seed 1 "$@"
+echo "setup_and_run: view it with e.g.  f3d out/example_jaw.ply --scalars=RGB --comp=-2 --up=+Z"

@@ -1,0 +1,12 @@
+# The example executables turn bad input into a one-line message and a distinct exit code.
+function(expect_exit code)
+  execute_process(COMMAND ${ARGN} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+  if(NOT rc EQUAL ${code})
+    message(FATAL_ERROR "'${ARGN}' exited with ${rc}, expected ${code}:\n${out}${err}")
+  endif()
+endfunction()
+expect_exit(1 ${TOOL} -o ${OUT}/x.ply --faces 10)
+expect_exit(1 ${TOOL} -o ${OUT}/x.ply --missing 99)
+expect_exit(1 ${TOOL} -o ${OUT}/x.ply --jaw sideways)
+expect_exit(1 ${TOOL})
+expect_exit(2 ${TOOL} -o ${OUT}/no/such/folder/x.ply --faces 5000)

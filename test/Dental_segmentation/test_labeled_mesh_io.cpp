@@ -1,0 +1,203 @@
+// Reading scans into a mesh with a map back to the input's faces, and writing labelled PLY.
+#include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
+
+#include "test_helpers.h"
+
+#include <CGAL/boost/graph/helpers.h>
+
+namespace DS = CGAL::Dental_segmentation;
+typedef CGAL::Surface_mesh<CGAL::Epick::Point_3> Mesh;
+
+namespace {
+
+DS::IO::Triangle_soup square_soup()
+{
+  DS::IO::Triangle_soup s;
+  s.points = {{{0, 0, 0}}, {{1, 0, 0}}, {{1, 1, 0}}, {{0, 1, 0}}, {{2, 0, 0}}};
+  s.triangles = {{{0, 1, 2}}, {{0, 2, 3}}, {{1, 4, 2}}};
+  s.face_labels = {0, 3, 7};
+  return s;
+}
+
+std::vector<int> labels_of_mesh(const DS::IO::Scan<Mesh>& scan)
+{
+  // mesh face labels taken from the input labels through the map
+  std::vector<int> l(scan.mesh.number_of_faces());
+  std::size_t i = 0;
+  for(auto f : faces(scan.mesh))
+    l[f] = scan.input.face_labels[scan.input_face[i++]];
+  return l;
+}
+
+} // namespace
+
+TEST(LabeledMeshIO, BinaryPLYRoundTripKeepsEverything)
+{
+  const auto soup = square_soup();
+  const std::string path = test_helpers::temp_path("square.ply");
+  DS::IO::write_labeled_PLY(path, soup, soup.face_labels, {"made by a test"});
+  const auto back = DS::IO::read_triangle_soup(path);
+  EXPECT_EQ(back.points, soup.points);
+  EXPECT_EQ(back.triangles, soup.triangles);
+  EXPECT_EQ(back.face_labels, soup.face_labels);
+  ASSERT_FALSE(back.comments.empty());
+  EXPECT_EQ(back.comments.front(), "made by a test");
+  // vertex labels: most frequent among the faces, ties to the smallest tooth label
+  const auto vl = DS::IO::vertex_labels_from_face_labels(soup.points.size(), soup.triangles, soup.face_labels);
+  EXPECT_EQ(vl, (std::vector<int>{3, 7, 3, 3, 7}));
+}
+
+TEST(LabeledMeshIO, AsciiPLYWithOtherIntegerTypes)
+{
+  const std::string path = test_helpers::write_text("ascii.ply",
+      "ply\nformat ascii 1.0\nelement vertex 3\nproperty double x\nproperty double y\nproperty double z\n"
+      "element face 1\nproperty list uchar uint vertex_indices\nproperty ushort label\nend_header\n"
+      "0 0 0\n1 0 0\n0 1 0\n3 0 1 2 5\n");
+  const auto s = DS::IO::read_triangle_soup(path);
+  ASSERT_EQ(s.triangles.size(), 1u);
+  EXPECT_EQ(s.face_labels, std::vector<int>{5});
+}
+
+TEST(LabeledMeshIO, STLDuplicatePointsAreWelded)
+{
+  const std::string path = test_helpers::write_text("two.stl",
+      "solid t\nfacet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 0 0\nvertex 1 1 0\nendloop\nendfacet\n"
+      "facet normal 0 0 1\nouter loop\nvertex 0 0 0\nvertex 1 1 0\nvertex 0 1 0\nendloop\nendfacet\nendsolid t\n");
+  DS::IO::Scan<Mesh> scan;
+  DS::IO::read_scan(path, scan);
+  EXPECT_EQ(scan.input.triangles.size(), 2u);
+  EXPECT_EQ(scan.mesh.number_of_faces(), 2u);
+  EXPECT_EQ(scan.mesh.number_of_vertices(), 4u);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(scan.mesh));
+  EXPECT_FALSE(scan.has_labels());
+}
+
+TEST(LabeledMeshIO, UnweldedSoupFallsApartWithoutMerging)
+{
+  DS::IO::Triangle_soup s;
+  s.points = {{{0, 0, 0}}, {{1, 0, 0}}, {{1, 1, 0}}, {{0, 0, 0}}, {{1, 1, 0}}, {{0, 1, 0}}};
+  s.triangles = {{{0, 1, 2}}, {{3, 4, 5}}};
+  const auto merged = DS::IO::repair_triangle_soup(s, true);
+  EXPECT_EQ(merged.report.merged_points, 2u);
+  EXPECT_EQ(merged.points.size(), 4u);
+  const auto apart = DS::IO::repair_triangle_soup(s, false);
+  EXPECT_EQ(apart.points.size(), 6u);
+}
+
+TEST(LabeledMeshIO, NonManifoldEdgeKeepsAllFaces)
+{
+  // three triangles on one edge (0,1), as in 16 of the real scans
+  DS::IO::Triangle_soup s;
+  s.points = {{{0, 0, 0}}, {{1, 0, 0}}, {{0.5, 1, 0}}, {{0.5, -1, 0}}, {{0.5, 0, 1}}};
+  s.triangles = {{{0, 1, 2}}, {{1, 0, 3}}, {{0, 1, 4}}};
+  s.face_labels = {1, 2, 3};
+  const std::string path = test_helpers::temp_path("nonmanifold.ply");
+  DS::IO::write_labeled_PLY(path, s, s.face_labels);
+  DS::IO::Scan<Mesh> scan;
+  DS::IO::read_scan(path, scan);
+  EXPECT_EQ(scan.mesh.number_of_faces(), 3u);
+  EXPECT_GE(scan.report.non_manifold_edges, 1u);
+  EXPECT_GT(scan.report.duplicated_points, 0u);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(scan.mesh));
+  auto map = scan.mesh.add_property_map<Mesh::Face_index, int>("f:l", 0).first;
+  const auto l = labels_of_mesh(scan);
+  for(auto f : faces(scan.mesh))
+    map[f] = l[f];
+  EXPECT_EQ(scan.labels_on_input_faces(map), s.face_labels);
+}
+
+TEST(LabeledMeshIO, InconsistentOrientationIsRepaired)
+{
+  DS::IO::Triangle_soup s;
+  s.points = {{{0, 0, 0}}, {{1, 0, 0}}, {{1, 1, 0}}, {{0, 1, 0}}};
+  s.triangles = {{{0, 1, 2}}, {{0, 3, 2}}}; // the second is flipped
+  const auto r = DS::IO::repair_triangle_soup(s);
+  EXPECT_EQ(r.report.reoriented_faces, 1u);
+  EXPECT_EQ(r.triangles.size(), 2u);
+}
+
+TEST(LabeledMeshIO, DegenerateFaceIsLeftOutButKeepsALabel)
+{
+  DS::IO::Triangle_soup s = square_soup();
+  s.points.push_back({{1, 1, 0}}); // 5: same position as 2
+  s.triangles.push_back({{2, 5, 3}}); // degenerate after welding
+  s.face_labels.push_back(0);
+  const std::string path = test_helpers::temp_path("degenerate.ply");
+  DS::IO::write_labeled_PLY(path, s, s.face_labels);
+  DS::IO::Scan<Mesh> scan;
+  DS::IO::read_scan(path, scan);
+  EXPECT_EQ(scan.input.triangles.size(), 4u);
+  EXPECT_EQ(scan.mesh.number_of_faces(), 3u);
+  EXPECT_EQ(scan.report.degenerate_faces, 1u);
+  EXPECT_EQ(scan.mesh_face[3], Mesh::null_face());
+  auto map = scan.mesh.add_property_map<Mesh::Face_index, int>("f:l", 0).first;
+  const auto l = labels_of_mesh(scan);
+  for(auto f : faces(scan.mesh))
+    map[f] = l[f];
+  const auto back = scan.labels_on_input_faces(map);
+  ASSERT_EQ(back.size(), 4u);
+  EXPECT_EQ(back[0], 0);
+  EXPECT_EQ(back[1], 3);
+  EXPECT_EQ(back[2], 7);
+  EXPECT_EQ(back[3], 3); // the most frequent label around its points
+}
+
+TEST(LabeledMeshIO, GeneratedJawRoundTrip)
+{
+  const auto& jaw = test_helpers::small_jaw();
+  const std::string path = test_helpers::temp_path("jaw.ply");
+  DS::IO::write_labeled_PLY(path, DS::IO::triangle_soup_of_mesh(jaw.mesh), jaw.face_labels);
+  DS::IO::Scan<Mesh> scan;
+  DS::IO::read_scan(path, scan);
+  EXPECT_TRUE(scan.report.unchanged());
+  ASSERT_EQ(scan.mesh.number_of_faces(), jaw.mesh.number_of_faces());
+  EXPECT_EQ(scan.input.face_labels, jaw.face_labels);
+  for(std::size_t i = 0; i < scan.input_face.size(); ++i)
+    ASSERT_EQ(scan.input_face[i], i);
+}
+
+TEST(LabeledMeshIO, ClearErrors)
+{
+  auto expect_error = [](const std::string& path, const std::string& words) {
+    try
+    {
+      DS::IO::read_triangle_soup(path);
+      ADD_FAILURE() << path << ": no error";
+    }
+    catch(const DS::Input_error& e)
+    {
+      const std::string what = e.what();
+      EXPECT_NE(what.find(path), std::string::npos) << what;
+      EXPECT_NE(what.find(words), std::string::npos) << what;
+    }
+  };
+  expect_error(test_helpers::temp_path("does_not_exist.ply"), "cannot open");
+  expect_error(test_helpers::write_text("empty.ply", ""), "empty");
+  expect_error(test_helpers::write_text("empty.stl", ""), "empty");
+  expect_error(test_helpers::write_text("x.xyz", "0 0 0\n"), "unsupported file format");
+  expect_error(test_helpers::write_text("notply.ply", "hello\n"), "not a valid PLY");
+  expect_error(test_helpers::write_text("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"),
+               "only triangle meshes");
+  {
+    DS::IO::Triangle_soup nan_soup = square_soup();
+    nan_soup.points[1][0] = std::numeric_limits<double>::quiet_NaN();
+    const std::string nan_path = test_helpers::temp_path("nan.ply");
+    DS::IO::write_labeled_PLY(nan_path, nan_soup, nan_soup.face_labels);
+    expect_error(nan_path, "not finite");
+  }
+  expect_error(test_helpers::write_text("noface.off", "OFF\n3 0 0\n0 0 0\n1 0 0\n0 1 0\n"), "no face");
+  expect_error(test_helpers::write_text("index.ply",
+                   "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                   "element face 1\nproperty list uchar int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n3 0 1 9\n"),
+               "refers to vertex 9");
+  // a truncated binary PLY
+  const auto soup = square_soup();
+  const std::string full = test_helpers::temp_path("full.ply");
+  DS::IO::write_labeled_PLY(full, soup, soup.face_labels);
+  std::ifstream is(full, std::ios::binary);
+  std::string bytes((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+  expect_error(test_helpers::write_text("truncated.ply", bytes.substr(0, bytes.size() - 10)), "truncated");
+  // writing: wrong label count, unwritable path
+  EXPECT_THROW(DS::IO::write_labeled_PLY(test_helpers::temp_path("w.ply"), soup, {1}), DS::Parameter_error);
+  EXPECT_THROW(DS::IO::write_labeled_PLY("/no/such/folder/w.ply", soup, soup.face_labels), DS::Input_error);
+}

@@ -1,0 +1,88 @@
+// Data-driven: every real scan of the evaluation folder loads with all its faces and labels.
+// The folder is DENTAL_SEGMENTATION_EVAL_DIR (set by CMake from the cache variable of the same
+// name, default ../shared/data/eval next to the source tree); without it the tests are skipped.
+#include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
+
+#include <gtest/gtest.h>
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <filesystem>
+#include <iostream>
+#include <set>
+
+namespace DS = CGAL::Dental_segmentation;
+namespace fs = std::filesystem;
+typedef CGAL::Surface_mesh<CGAL::Epick::Point_3> Mesh;
+
+namespace {
+std::vector<fs::path> eval_files()
+{
+  const char* dir = std::getenv("DENTAL_SEGMENTATION_EVAL_DIR");
+  std::vector<fs::path> files;
+  if(dir == nullptr || !fs::is_directory(dir))
+    return files;
+  for(const auto& e : fs::recursive_directory_iterator(dir))
+    if(e.is_regular_file() && e.path().extension() == ".ply")
+      files.push_back(e.path());
+  std::sort(files.begin(), files.end());
+  return files;
+}
+} // namespace
+
+TEST(RealScans, EveryScanLoadsWithAllFacesAndLabels)
+{
+  const auto files = eval_files();
+  if(files.empty())
+    GTEST_SKIP() << "no real scans: set DENTAL_SEGMENTATION_EVAL_DIR to a folder of labelled PLY files "
+                    "(default ../shared/data/eval); skipped";
+  std::size_t teeth_total = 0, repaired = 0;
+  for(const auto& f : files)
+  {
+    SCOPED_TRACE(f.string());
+    DS::IO::Scan<Mesh> scan;
+    ASSERT_NO_THROW(DS::IO::read_scan(f.string(), scan));
+    ASSERT_TRUE(scan.has_labels());
+    ASSERT_EQ(scan.input.face_labels.size(), scan.input.triangles.size());
+    ASSERT_GT(scan.input.triangles.size(), 1000u);
+    // every input face is in the mesh unless it is degenerate, and maps back to itself
+    EXPECT_EQ(scan.mesh.number_of_faces() + scan.report.degenerate_faces, scan.input.triangles.size());
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(scan.mesh));
+    std::size_t i = 0;
+    for(auto fd : faces(scan.mesh))
+    {
+      ASSERT_EQ(scan.mesh_face[scan.input_face[i]], fd);
+      ++i;
+    }
+    // labels written back on the input's faces are exactly the input's labels
+    auto map = scan.mesh.add_property_map<Mesh::Face_index, int>("f:test_label", 0).first;
+    i = 0;
+    for(auto fd : faces(scan.mesh))
+      map[fd] = scan.input.face_labels[scan.input_face[i++]];
+    const auto back = scan.labels_on_input_faces(map);
+    for(std::size_t k = 0; k < back.size(); ++k)
+    {
+      if(scan.mesh_face[k] != Mesh::null_face())
+      {
+        ASSERT_EQ(back[k], scan.input.face_labels[k]);
+      }
+    }
+    std::set<int> teeth(scan.input.face_labels.begin(), scan.input.face_labels.end());
+    teeth.erase(0);
+    EXPECT_GE(teeth.size(), 1u);
+    EXPECT_LE(teeth.size(), 16u);
+    EXPECT_EQ(*std::min_element(scan.input.face_labels.begin(), scan.input.face_labels.end()), 0);
+    teeth_total += teeth.size();
+    repaired += scan.report.unchanged() ? 0 : 1;
+    std::cout << "  " << fs::relative(f, f.parent_path().parent_path()).string() << ": "
+              << scan.input.triangles.size() << " faces, " << teeth.size() << " teeth, merged "
+              << scan.report.merged_points << ", non-manifold edges " << scan.report.non_manifold_edges
+              << ", degenerate " << scan.report.degenerate_faces << ", reoriented " << scan.report.reoriented_faces
+              << "\n";
+  }
+  std::cout << files.size() << " real scans, " << teeth_total << " teeth, " << repaired << " repaired\n";
+}

@@ -1,0 +1,59 @@
+// Teeth3DS JSON label files: round trip, conversion between per-face and per-vertex labels, errors.
+#include <CGAL/Dental_segmentation/IO/teeth3ds_json.h>
+
+#include "test_helpers.h"
+
+namespace DS = CGAL::Dental_segmentation;
+
+TEST(Teeth3DSJson, RoundTrip)
+{
+  DS::IO::Teeth3DS_labels in;
+  in.id_patient = "P01";
+  in.jaw = "lower";
+  in.labels = {0, 31, 31, 41};
+  in.instances = {0, 1, 1, 2};
+  const std::string path = test_helpers::temp_path("roundtrip.json");
+  DS::IO::write_teeth3ds_json(path, in);
+  const DS::IO::Teeth3DS_labels out = DS::IO::read_teeth3ds_json(path);
+  EXPECT_EQ(out.id_patient, "P01");
+  EXPECT_EQ(out.jaw, "lower");
+  EXPECT_EQ(out.labels, in.labels);
+  EXPECT_EQ(out.instances, in.instances);
+}
+
+TEST(Teeth3DSJson, FaceAndVertexLabelsOfAGeneratedJaw)
+{
+  const auto& jaw = test_helpers::small_jaw();
+  const auto soup = DS::IO::triangle_soup_of_mesh(jaw.mesh);
+  std::vector<int> fdi(jaw.teeth.size() + 1, 0);
+  for(const auto& t : jaw.teeth)
+    fdi[t.label] = t.fdi;
+  const auto v = DS::IO::teeth3ds_labels_from_face_labels(soup.points.size(), soup.triangles, jaw.face_labels,
+                                                          fdi, "synthetic", "lower");
+  ASSERT_EQ(v.labels.size(), soup.points.size());
+  // every FDI number of the jaw appears on some vertex, and only those
+  std::set<int> seen(v.labels.begin(), v.labels.end());
+  seen.erase(0);
+  std::set<int> expected;
+  for(const auto& t : jaw.teeth)
+    expected.insert(t.fdi);
+  EXPECT_EQ(seen, expected);
+  // back to faces: nearly all faces get their label again (only faces across a boundary may not)
+  const auto back = DS::IO::face_labels_from_vertex_labels(soup.triangles, v.instances);
+  std::size_t same = 0;
+  for(std::size_t f = 0; f < back.size(); ++f)
+    same += back[f] == jaw.face_labels[f] ? 1 : 0;
+  EXPECT_GT(double(same) / back.size(), 0.97);
+}
+
+TEST(Teeth3DSJson, Errors)
+{
+  EXPECT_THROW(DS::IO::read_teeth3ds_json(test_helpers::temp_path("does_not_exist.json")), DS::Input_error);
+  EXPECT_THROW(DS::IO::read_teeth3ds_json(test_helpers::write_text("bad.json", "{\"labels\": [1, 2")),
+               DS::Input_error);
+  EXPECT_THROW(DS::IO::read_teeth3ds_json(test_helpers::write_text("nolabels.json", "{\"jaw\": \"upper\"}")),
+               DS::Input_error);
+  EXPECT_THROW(DS::IO::read_teeth3ds_json(
+                   test_helpers::write_text("mismatch.json", "{\"labels\": [0, 11], \"instances\": [0]}")),
+               DS::Input_error);
+}

@@ -1,0 +1,10 @@
+# A user's own project: uses CGAL::Dental_segmentation from an install or a source tree.
+cmake_minimum_required(VERSION 3.16)
+project(user_of_dental_segmentation CXX)
+if(DENTAL_SEGMENTATION_SOURCE_DIR)
+  add_subdirectory(${DENTAL_SEGMENTATION_SOURCE_DIR} dental_segmentation)
+else()
+  find_package(CGAL_Dental_segmentation REQUIRED)
+endif()
+add_executable(user_program user_program.cpp)
+target_link_libraries(user_program PRIVATE CGAL::Dental_segmentation)
