@@ -23,7 +23,7 @@ gtest_discover_tests(test_dental_segmentation
 add_test(NAME evaluate_real_scans_against_themselves
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:evaluate_segmentation> -DEVAL_DIR=${DENTAL_SEGMENTATION_EVAL_DIR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/evaluate_against_themselves.cmake)
-set_tests_properties(evaluate_real_scans_against_themselves PROPERTIES SKIP_RETURN_CODE 77)
+set_tests_properties(evaluate_real_scans_against_themselves PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
 
 # The example executables' error handling.
 add_test(NAME make_synthetic_jaw_rejects_bad_options

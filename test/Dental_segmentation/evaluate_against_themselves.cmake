@@ -1,8 +1,9 @@
 # Runs evaluate_segmentation on the evaluation folder with the ground truth as prediction and
-# checks that every file scores TSA 1 and that all teeth are found. Skips (77) when absent.
+# checks that every file scores TSA 1 and that all teeth are found. When the folder is absent it
+# prints "SKIP:", which the test's SKIP_REGULAR_EXPRESSION reports as skipped.
 if(NOT IS_DIRECTORY "${EVAL_DIR}")
   message("SKIP: no evaluation folder at '${EVAL_DIR}' (set DENTAL_SEGMENTATION_EVAL_DIR)")
-  cmake_language(EXIT 77)
+  return()
 endif()
 execute_process(COMMAND ${TOOL} --gt-dir ${EVAL_DIR} --pred-dir ${EVAL_DIR}
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)

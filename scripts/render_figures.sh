@@ -1,0 +1,26 @@
+#!/usr/bin/env bash
+# Renders the doc's figures headless (Debian f3d + xvfb, installed when missing) from data the
+# project generates itself. Usage: bash scripts/render_figures.sh [BUILD_DIR]
+set -euo pipefail
+top=$(cd "$(dirname "${BASH_SOURCE[0]}")/.." && pwd)
+build=${1:-$top/build}
+fig=$top/doc/Dental_segmentation/fig
+mkdir -p "$fig"
+for p in f3d xvfb; do
+  dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need="${need:-} $p"
+done
+if [ -n "${need:-}" ]; then apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $need; fi
+cmake --build "$build" --target make_synthetic_jaw >/dev/null
+tmp=$(mktemp -d)
+render() { # IN OUT extra-f3d-options...
+  local in=$1 out=$2; shift 2
+  LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a f3d "$in" --output "$out" --resolution 900,600 --up=+Z \
+    --scalars=RGB --comp=-2 "$@" >/dev/null 2>&1
+}
+"$build"/examples/Dental_segmentation/make_synthetic_jaw -o "$tmp/lower.ply" --faces 60000 --seed 1 >/dev/null
+render "$tmp/lower.ply" "$fig/synthetic_lower_jaw.png" --camera-elevation-angle=50
+"$build"/examples/Dental_segmentation/make_synthetic_jaw -o "$tmp/plaster.ply" --faces 60000 --seed 2 \
+  --style plaster --jaw upper --missing 15 --crowding 0.6 >/dev/null
+render "$tmp/plaster.ply" "$fig/synthetic_upper_plaster_jaw.png" --camera-elevation-angle=-40
+rm -rf "$tmp"
+echo "render_figures: wrote $fig/synthetic_lower_jaw.png and synthetic_upper_plaster_jaw.png"
