@@ -562,7 +562,7 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
   const double rough_area = (g.sigma_max - g.sigma_min) * 48.;
   double edge = std::sqrt(4. * rough_area / (std::sqrt(3.) * static_cast<double>(o.number_of_faces)));
   const double h = std::min(0.6, std::max(0.12, edge)); // grid spacing across the arch
-  const double hu = std::min(0.25, h);                    // along the arch (walls interpolated)
+  const double hu = std::min(0.3, h);                     // along the arch (walls interpolated)
 
   // --- grid in (sigma, v): uniform in sigma, adaptive in v (denser where the surface moves fast) ---
   std::vector<double> v_fine;
@@ -586,11 +586,25 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
   double integral_v = 0;
   for(std::size_t i = 1; i < v_fine.size(); ++i)
     integral_v += 0.5 * (stretch_v[i - 1] + stretch_v[i]) * (v_fine[i] - v_fine[i - 1]);
-  const std::size_t nu = static_cast<std::size_t>((g.sigma_max - g.sigma_min) / hu) + 2;
+  // along the arch: fine (0.12 mm) within 1.5 mm of each interproximal contact, where narrow
+  // slots between crowns must be resolved for the remeshed surface to stay free of
+  // self-intersections, and hu elsewhere
+  std::vector<double> contacts;
+  for(std::size_t k = 0; k + 1 < g.teeth.size(); ++k)
+    contacts.push_back(0.5 * (g.teeth[k].sigma + 0.5 * g.teeth[k].L + g.teeth[k + 1].sigma - 0.5 * g.teeth[k + 1].L));
+  std::vector<double> us;
+  for(double s = g.sigma_min; s < g.sigma_max;)
+  {
+    us.push_back(s);
+    double step = hu;
+    for(double c : contacts)
+      if(std::abs(s - c) < 1.5)
+        step = std::min(step, 0.12);
+    s += step;
+  }
+  us.push_back(g.sigma_max);
+  const std::size_t nu = us.size();
   const std::size_t nv = std::max<std::size_t>(20, static_cast<std::size_t>(integral_v / h) + 1);
-  std::vector<double> us(nu);
-  for(std::size_t i = 0; i < nu; ++i)
-    us[i] = g.sigma_min + (g.sigma_max - g.sigma_min) * static_cast<double>(i) / static_cast<double>(nu - 1);
   std::vector<double> vs = internal::equidistribute(v_fine, stretch_v, nv);
   const bool closed = o.style == Scan_style::PLASTER;
   if(verbose)
@@ -694,7 +708,12 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
       throw Error("make_synthetic_jaw(): could not make a surface free of self-intersections with these options "
                   "(seed " + std::to_string(o.seed) + "); try another seed or less crowding");
     if(verbose)
-      std::cerr << "[make_synthetic_jaw] self-intersection after remeshing, retrying\n";
+    {
+      std::vector<std::pair<Mesh::Face_index, Mesh::Face_index> > pairs;
+      PMP::self_intersections(mesh, std::back_inserter(pairs));
+      std::cerr << "[make_synthetic_jaw] " << pairs.size() << " self-intersecting face pairs after remeshing, e.g. at "
+                << mesh.point(target(halfedge(pairs.front().first, mesh), mesh)) << "; retrying\n";
+    }
   }
 
   // --- labels of the faces, from the implicit parts (at the face centroids) ---
