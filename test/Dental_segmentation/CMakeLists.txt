@@ -26,8 +26,9 @@ add_test(NAME evaluate_real_scans_against_themselves
 set_tests_properties(evaluate_real_scans_against_themselves PROPERTIES SKIP_REGULAR_EXPRESSION "SKIP:")
 
 # The example executables' error handling.
-add_test(NAME make_synthetic_jaw_rejects_bad_options
-  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:make_synthetic_jaw> -DOUT=${CMAKE_CURRENT_BINARY_DIR}
+add_test(NAME executables_exit_codes_and_batch_mode
+  COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:make_synthetic_jaw> -DEVAL=$<TARGET_FILE:evaluate_segmentation>
+          -DOUT=${CMAKE_CURRENT_BINARY_DIR}/executables
           -P ${CMAKE_CURRENT_SOURCE_DIR}/executables_errors.cmake)
 
 # The doc builds without warnings.

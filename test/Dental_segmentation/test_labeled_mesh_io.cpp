@@ -80,8 +80,11 @@ TEST(LabeledMeshIO, UnweldedSoupFallsApartWithoutMerging)
   const auto merged = DS::IO::repair_triangle_soup(s, true);
   EXPECT_EQ(merged.report.merged_points, 2u);
   EXPECT_EQ(merged.points.size(), 4u);
+  EXPECT_EQ(merged.report.connected_components, 1u);
   const auto apart = DS::IO::repair_triangle_soup(s, false);
   EXPECT_EQ(apart.points.size(), 6u);
+  EXPECT_EQ(apart.report.connected_components, 2u);
+  EXPECT_EQ(apart.report.faces_in_largest_component, 1u);
 }
 
 TEST(LabeledMeshIO, NonManifoldEdgeKeepsAllFaces)

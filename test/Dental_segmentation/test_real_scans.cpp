@@ -82,7 +82,11 @@ TEST(RealScans, EveryScanLoadsWithAllFacesAndLabels)
               << scan.input.triangles.size() << " faces, " << teeth.size() << " teeth, merged "
               << scan.report.merged_points << ", non-manifold edges " << scan.report.non_manifold_edges
               << ", degenerate " << scan.report.degenerate_faces << ", reoriented " << scan.report.reoriented_faces
-              << "\n";
+              << ", components " << scan.report.connected_components << " (largest "
+              << scan.report.faces_in_largest_component << " faces)\n";
+    // after welding, one piece holds nearly all faces. Not all: alsheghri Upper014C has a real
+    // 630-face piece (parts of three teeth) cut off by a 0.5-2.5 mm gap in the scan.
+    EXPECT_GT(double(scan.report.faces_in_largest_component), 0.9 * double(scan.mesh.number_of_faces()));
   }
   std::cout << files.size() << " real scans, " << teeth_total << " teeth, " << repaired << " repaired\n";
 }

@@ -57,3 +57,46 @@ TEST(Teeth3DSJson, Errors)
                    test_helpers::write_text("mismatch.json", "{\"labels\": [0, 11], \"instances\": [0]}")),
                DS::Input_error);
 }
+
+TEST(Teeth3DSJson, ReadScanFromOBJAndJSON)
+{
+  const auto& jaw = test_helpers::small_jaw();
+  const auto soup = DS::IO::triangle_soup_of_mesh(jaw.mesh);
+  std::vector<int> fdi(jaw.teeth.size() + 1, 0);
+  for(const auto& t : jaw.teeth)
+    fdi[t.label] = t.fdi;
+  auto v = DS::IO::teeth3ds_labels_from_face_labels(soup.points.size(), soup.triangles, jaw.face_labels, fdi,
+                                                    "synthetic", "lower");
+  for(int& i : v.instances) // instance ids need not be dense nor ordered
+    i = i == 0 ? 0 : 1000 - i;
+  const std::string obj = test_helpers::temp_path("scan.obj"), json = test_helpers::temp_path("scan.json");
+  {
+    std::ofstream os(obj);
+    os.precision(17);
+    for(const auto& p : soup.points)
+      os << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+    for(const auto& t : soup.triangles)
+      os << "f " << t[0] + 1 << " " << t[1] + 1 << " " << t[2] + 1 << "\n";
+  }
+  DS::IO::write_teeth3ds_json(json, v);
+  const auto scan = DS::IO::read_teeth3ds_scan(obj, json);
+  ASSERT_EQ(scan.soup.triangles.size(), soup.triangles.size());
+  ASSERT_EQ(scan.fdi_of_label.size(), jaw.teeth.size() + 1);
+  // ids 1000-k in increasing order: label l is tooth 15-l
+  std::size_t same = 0;
+  for(std::size_t f = 0; f < soup.triangles.size(); ++f)
+  {
+    const int l = scan.soup.face_labels[f];
+    const int expected = jaw.face_labels[f] == 0 ? 0 : int(jaw.teeth.size()) + 1 - jaw.face_labels[f];
+    same += l == expected ? 1 : 0;
+  }
+  EXPECT_GT(double(same) / soup.triangles.size(), 0.97);
+  for(std::size_t l = 1; l < scan.fdi_of_label.size(); ++l)
+    EXPECT_EQ(scan.fdi_of_label[l], jaw.teeth[jaw.teeth.size() - l].fdi);
+  // a JSON for another mesh
+  DS::IO::Teeth3DS_labels wrong = v;
+  wrong.labels.pop_back();
+  wrong.instances.pop_back();
+  DS::IO::write_teeth3ds_json(json, wrong);
+  EXPECT_THROW(DS::IO::read_teeth3ds_scan(obj, json), DS::Input_error);
+}

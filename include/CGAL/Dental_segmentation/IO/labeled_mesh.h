@@ -67,6 +67,10 @@ struct Repair_report
   std::size_t non_manifold_vertices = 0;  ///< vertices whose faces do not form one fan, duplicated
   std::size_t duplicated_points = 0;      ///< points added to resolve non-manifoldness or orientation
   std::size_t reoriented_faces = 0;       ///< faces whose orientation was reversed
+  /// connected components of the repaired mesh (faces sharing a vertex are connected)
+  std::size_t connected_components = 0;
+  /// faces in the largest connected component
+  std::size_t faces_in_largest_component = 0;
   /// `true` when the mesh is the input as it was (no change at all).
   bool unchanged() const
   {

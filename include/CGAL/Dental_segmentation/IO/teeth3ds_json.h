@@ -173,6 +173,71 @@ inline std::vector<int> face_labels_from_vertex_labels(const std::vector<std::ar
   return out;
 }
 
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief A Teeth3DS scan: the mesh of its OBJ file with per-face labels from its JSON file.
+*/
+struct Teeth3DS_scan
+{
+  /// the OBJ file's soup; `face_labels` are dense tooth labels 1..K (0 = gingiva) made from the
+  /// JSON's `instances` (or from its `labels` when it has no instances)
+  Triangle_soup soup;
+  Teeth3DS_labels labels;        ///< the JSON file's content
+  /// `fdi_of_label[k]` is the FDI number of label `k` (the most frequent one on its vertices)
+  std::vector<int> fdi_of_label;
+};
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief reads a Teeth3DS scan: `obj_file` (its vertex order is the JSON's) and `json_file`.
+
+  Faces take the label that at least two of their vertices have (see
+  `face_labels_from_vertex_labels()`).
+
+  \throws Input_error as `read_triangle_soup()` and `read_teeth3ds_json()`, and when the JSON
+  does not have one label per vertex of the OBJ file.
+*/
+inline Teeth3DS_scan read_teeth3ds_scan(const std::string& obj_file, const std::string& json_file)
+{
+  Teeth3DS_scan scan;
+  scan.soup = read_triangle_soup(obj_file);
+  scan.labels = read_teeth3ds_json(json_file);
+  if(scan.labels.labels.size() != scan.soup.points.size())
+    throw Input_error(json_file + ": " + std::to_string(scan.labels.labels.size()) + " vertex labels, but " +
+                      obj_file + " has " + std::to_string(scan.soup.points.size()) + " vertices");
+  const std::vector<int>& ids = scan.labels.instances.empty() ? scan.labels.labels : scan.labels.instances;
+  // dense labels 1..K in increasing id order
+  std::map<int, int> dense;
+  for(int id : ids)
+    if(id != 0)
+      dense.emplace(id, 0);
+  int k = 0;
+  for(auto& kv : dense)
+    kv.second = ++k;
+  std::vector<int> vertex_labels(ids.size(), 0);
+  std::vector<std::map<int, std::size_t> > fdi_votes(dense.size() + 1);
+  for(std::size_t v = 0; v < ids.size(); ++v)
+    if(ids[v] != 0)
+    {
+      vertex_labels[v] = dense[ids[v]];
+      ++fdi_votes[static_cast<std::size_t>(vertex_labels[v])][scan.labels.labels[v]];
+    }
+  scan.fdi_of_label.assign(dense.size() + 1, 0);
+  for(std::size_t l = 1; l < fdi_votes.size(); ++l)
+  {
+    std::size_t best = 0;
+    for(const auto& kv : fdi_votes[l])
+      if(kv.second > best)
+      {
+        best = kv.second;
+        scan.fdi_of_label[l] = kv.first;
+      }
+  }
+  scan.soup.face_labels = face_labels_from_vertex_labels(scan.soup.triangles, vertex_labels);
+  return scan;
+}
+
 } // namespace IO
 } // namespace Dental_segmentation
 } // namespace CGAL

@@ -19,6 +19,8 @@
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 
+#include <boost/pending/disjoint_sets.hpp>
+
 #include <algorithm>
 #include <cctype>
 #include <cmath>
@@ -368,6 +370,22 @@ CGAL_DENTAL_SEGMENTATION_DECL Repaired_soup repair_triangle_soup(const Triangle_
   for(const auto& p : polygons)
     out.triangles.push_back({{p[0], p[1], p[2]}});
   out.input_face = std::move(input_face);
+
+  // connected components (Boost disjoint sets over the points of each face)
+  {
+    boost::disjoint_sets_with_storage<> sets(out.points.size());
+    for(const auto& t : out.triangles)
+    {
+      sets.union_set(t[0], t[1]);
+      sets.union_set(t[0], t[2]);
+    }
+    std::unordered_map<std::size_t, std::size_t> faces_of_root;
+    for(const auto& t : out.triangles)
+      ++faces_of_root[sets.find_set(t[0])];
+    report.connected_components = faces_of_root.size();
+    for(const auto& kv : faces_of_root)
+      report.faces_in_largest_component = std::max(report.faces_in_largest_component, kv.second);
+  }
   return out;
 }
 
