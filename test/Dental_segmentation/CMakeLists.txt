@@ -46,3 +46,6 @@ add_test(NAME user_project_installed_config
   COMMAND ${CMAKE_COMMAND} -DMODE=installed -DSOURCE_DIR=${PROJECT_SOURCE_DIR}
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/user_project_inst -DGENERATOR=${CMAKE_GENERATOR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/user_project.cmake)
+
+# The README's code example runs.
+add_test(NAME quick_start_example COMMAND quick_start ${CMAKE_CURRENT_BINARY_DIR}/quick_start_upper.ply)
