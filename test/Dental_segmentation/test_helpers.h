@@ -39,6 +39,15 @@ inline const CGAL::Dental_segmentation::Synthetic_jaw& small_jaw()
   return jaw;
 }
 
+// fdi[k] is the FDI number of label k of a generated jaw (fdi[0] = 0, the gingiva)
+inline std::vector<int> fdi_of_labels(const CGAL::Dental_segmentation::Synthetic_jaw& jaw)
+{
+  std::vector<int> fdi(jaw.teeth.size() + 1, 0);
+  for(const auto& t : jaw.teeth)
+    fdi[t.label] = t.fdi;
+  return fdi;
+}
+
 } // namespace test_helpers
 
 #endif

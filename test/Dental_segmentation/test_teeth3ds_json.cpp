@@ -25,9 +25,7 @@ TEST(Teeth3DSJson, FaceAndVertexLabelsOfAGeneratedJaw)
 {
   const auto& jaw = test_helpers::small_jaw();
   const auto soup = DS::IO::triangle_soup_of_mesh(jaw.mesh);
-  std::vector<int> fdi(jaw.teeth.size() + 1, 0);
-  for(const auto& t : jaw.teeth)
-    fdi[t.label] = t.fdi;
+  const std::vector<int> fdi = test_helpers::fdi_of_labels(jaw);
   const auto v = DS::IO::teeth3ds_labels_from_face_labels(soup.points.size(), soup.triangles, jaw.face_labels,
                                                           fdi, "synthetic", "lower");
   ASSERT_EQ(v.labels.size(), soup.points.size());
@@ -62,9 +60,7 @@ TEST(Teeth3DSJson, ReadScanFromOBJAndJSON)
 {
   const auto& jaw = test_helpers::small_jaw();
   const auto soup = DS::IO::triangle_soup_of_mesh(jaw.mesh);
-  std::vector<int> fdi(jaw.teeth.size() + 1, 0);
-  for(const auto& t : jaw.teeth)
-    fdi[t.label] = t.fdi;
+  const std::vector<int> fdi = test_helpers::fdi_of_labels(jaw);
   auto v = DS::IO::teeth3ds_labels_from_face_labels(soup.points.size(), soup.triangles, jaw.face_labels, fdi,
                                                     "synthetic", "lower");
   for(int& i : v.instances) // instance ids need not be dense nor ordered
