@@ -1,6 +1,7 @@
 // Data-driven: every real scan of the evaluation folder loads with all its faces and labels.
 // The folder is DENTAL_SEGMENTATION_EVAL_DIR (set by CMake from the cache variable of the same
 // name, default ../shared/data/eval next to the source tree); without it the tests are skipped.
+#include <CGAL/Dental_segmentation/Harmonic_field.h>
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 
 #include <gtest/gtest.h>
@@ -89,4 +90,55 @@ TEST(RealScans, EveryScanLoadsWithAllFacesAndLabels)
     EXPECT_GT(double(scan.report.faces_in_largest_component), 0.9 * double(scan.mesh.number_of_faces()));
   }
   std::cout << files.size() << " real scans, " << teeth_total << " teeth, " << repaired << " repaired\n";
+}
+
+// The harmonic field on every real scan stays inside the range of its constraints (the maximum
+// principle), with no NaN: teeth constrained to alternate 0 / 1 (their vertices all of whose
+// faces are of that tooth), the scan's boundary to 0.5, as in the perfect-seed prototype.
+TEST(RealScans, HarmonicFieldKeepsTheMaximumPrinciple)
+{
+  const auto files = eval_files();
+  if(files.empty())
+    GTEST_SKIP() << "no real scans: set DENTAL_SEGMENTATION_EVAL_DIR; skipped";
+  for(const auto& f : files)
+  {
+    SCOPED_TRACE(f.string());
+    DS::IO::Scan<Mesh> scan;
+    DS::IO::read_scan(f.string(), scan);
+    std::vector<int> face_label(scan.mesh.number_of_faces());
+    std::size_t i = 0;
+    for(auto fd : faces(scan.mesh))
+      face_label[fd] = scan.input.face_labels[scan.input_face[i++]];
+    for(DS::Constraint_form form : {DS::Constraint_form::HARD, DS::Constraint_form::PENALTY})
+    {
+      DS::Harmonic_field<Mesh> h(scan.mesh, DS::Concavity_aware_cotangent_weights<>(),
+                                 DS::parameters::constraint_form(form));
+      for(auto v : vertices(scan.mesh))
+      {
+        if(is_border(v, scan.mesh))
+        {
+          h.add_constraint(v, 0.5);
+          continue;
+        }
+        int label = -1;
+        bool one = true;
+        for(auto fd : CGAL::faces_around_target(halfedge(v, scan.mesh), scan.mesh))
+          if(fd != Mesh::null_face())
+          {
+            if(label >= 0 && face_label[fd] != label)
+              one = false;
+            label = face_label[fd];
+          }
+        if(one && label > 0)
+          h.add_constraint(v, label % 2);
+      }
+      std::vector<double> field(scan.mesh.number_of_vertices());
+      ASSERT_NO_THROW(h.update(CGAL::make_property_map(field)));
+      const double lo = *std::min_element(field.begin(), field.end());
+      const double hi = *std::max_element(field.begin(), field.end());
+      const double tolerance = form == DS::Constraint_form::HARD ? 1e-9 : 1e-6;
+      EXPECT_GE(lo, -tolerance);
+      EXPECT_LE(hi, 1. + tolerance);
+    }
+  }
 }

@@ -1,0 +1,151 @@
+// Copyright (c) 2026 The Dental_segmentation authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Dental_segmentation package.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Dental_segmentation authors
+
+#ifndef CGAL_DENTAL_SEGMENTATION_CONCAVITY_AWARE_COTANGENT_WEIGHTS_H
+#define CGAL_DENTAL_SEGMENTATION_CONCAVITY_AWARE_COTANGENT_WEIGHTS_H
+
+/// \file Concavity_aware_cotangent_weights.h
+/// Liao et al. 2015, eq. 6: cotangent weights made small on concave edges.
+
+#include <CGAL/Dental_segmentation/Cotangent_weights.h>
+#include <CGAL/Dental_segmentation/Error.h>
+
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <cmath>
+#include <vector>
+
+namespace CGAL {
+namespace Dental_segmentation {
+
+/*!
+  \ingroup PkgDentalSegmentationHarmonicField
+  \brief The normal-difference concavity test (Au et al. 2012, as in the design notes, A1).
+
+  A vertex i is concave when some neighbour j has
+  `<(p_i - p_j) / |p_i - p_j|, n_j - n_i> > threshold`, with n the unit vertex normals
+  (`CGAL::Polygon_mesh_processing::compute_vertex_normals()`): the normals converge across the edge,
+  as in a valley. An edge is concave when one of its vertices is. The normals must point out of
+  the solid (a consistently oriented mesh).
+
+  \cgalModels `EdgeConcavityTest`
+*/
+class Normal_difference_concavity
+{
+public:
+  /// `threshold` in [0, 2]: larger flags fewer edges (default 0.1; 0.001 flags about 38 % of the
+  /// edges of a real scan).
+  explicit Normal_difference_concavity(double threshold = 0.1) : m_threshold(threshold)
+  {
+    if(!(threshold >= 0. && threshold <= 2.))
+      throw Parameter_error("Normal_difference_concavity: the threshold must be in [0, 2]");
+  }
+  /// the threshold.
+  double threshold() const { return m_threshold; }
+
+  /// for each edge of `mesh`, in the order of `edges(mesh)`, whether it is concave.
+  template <typename TriangleMesh, typename VertexPointMap>
+  std::vector<bool> concave_edges(const TriangleMesh& mesh, const VertexPointMap& vpm) const
+  {
+    typedef typename boost::property_traits<VertexPointMap>::value_type Point;
+    typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+    typedef typename Kernel::Vector_3 Vector;
+    typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+    auto normals = get(CGAL::dynamic_vertex_property_t<Vector>(), mesh);
+    CGAL::Polygon_mesh_processing::compute_vertex_normals(mesh, normals,
+                                                          CGAL::parameters::vertex_point_map(vpm));
+    auto concave = get(CGAL::dynamic_vertex_property_t<bool>(), mesh);
+    for(vertex_descriptor v : vertices(mesh))
+      put(concave, v, false);
+    for(auto e : edges(mesh))
+    {
+      const auto h = halfedge(e, mesh);
+      const vertex_descriptor i = source(h, mesh), j = target(h, mesh);
+      const Vector d = get(vpm, i) - get(vpm, j);
+      const double len = std::sqrt(CGAL::to_double(d.squared_length()));
+      if(!(len > 0.))
+        continue;
+      const Vector dn_ij = get(normals, j) - get(normals, i);
+      // the test is symmetric in i and j: <(p_j - p_i), n_i - n_j> is the same number
+      const double s = CGAL::to_double(d * dn_ij) / len;
+      if(s > m_threshold)
+      {
+        put(concave, i, true);
+        put(concave, j, true);
+      }
+    }
+    std::vector<bool> out;
+    for(auto e : edges(mesh))
+    {
+      const auto h = halfedge(e, mesh);
+      out.push_back(get(concave, source(h, mesh)) || get(concave, target(h, mesh)));
+    }
+    return out;
+  }
+
+private:
+  double m_threshold;
+};
+
+/*!
+  \ingroup PkgDentalSegmentationHarmonicField
+  \brief Liao et al. 2015, eq. 6: w*_ij = gamma_ij (cot alpha_ij + cot beta_ij) / 2, with
+  gamma_ij = `concavity_factor` on concave edges and 1 elsewhere.
+
+  The cotangent part is `Cotangent_weights` (clamped to a positive range). The concavity test is a
+  model of `EdgeConcavityTest`, by default `Normal_difference_concavity`. With the small factor
+  (default 0.01, from three independent implementations), the field changes fast across the
+  concave crease at a tooth's neck and between teeth, which is where the boundaries are.
+
+  \tparam ConcavityTest a model of `EdgeConcavityTest`
+
+  \cgalModels `HarmonicFieldWeights`
+*/
+template <typename ConcavityTest = Normal_difference_concavity>
+class Concavity_aware_cotangent_weights
+{
+public:
+  /// \throws Parameter_error unless `0 < concavity_factor <= 1`.
+  explicit Concavity_aware_cotangent_weights(double concavity_factor = 0.01,
+                                             const ConcavityTest& test = ConcavityTest(),
+                                             const Cotangent_weights& cotangent = Cotangent_weights())
+    : m_factor(concavity_factor), m_test(test), m_cotangent(cotangent)
+  {
+    if(!(concavity_factor > 0. && concavity_factor <= 1.))
+      throw Parameter_error("Concavity_aware_cotangent_weights: the concavity factor must be in (0, 1]");
+  }
+
+  /// the factor gamma of concave edges.
+  double concavity_factor() const { return m_factor; }
+  /// the concavity test.
+  const ConcavityTest& concavity_test() const { return m_test; }
+
+  /// the weight of each edge of `mesh`, in the order of `edges(mesh)`.
+  template <typename TriangleMesh, typename VertexPointMap>
+  std::vector<double> edge_weights(const TriangleMesh& mesh, const VertexPointMap& vpm) const
+  {
+    std::vector<double> w = m_cotangent.edge_weights(mesh, vpm);
+    const std::vector<bool> concave = m_test.concave_edges(mesh, vpm);
+    for(std::size_t k = 0; k < w.size(); ++k)
+      if(concave[k])
+        w[k] *= m_factor;
+    return w;
+  }
+
+private:
+  double m_factor;
+  ConcavityTest m_test;
+  Cotangent_weights m_cotangent;
+};
+
+} // namespace Dental_segmentation
+} // namespace CGAL
+
+#endif // CGAL_DENTAL_SEGMENTATION_CONCAVITY_AWARE_COTANGENT_WEIGHTS_H

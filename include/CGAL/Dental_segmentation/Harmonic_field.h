@@ -1,0 +1,410 @@
+// Copyright (c) 2026 The Dental_segmentation authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Dental_segmentation package.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Dental_segmentation authors
+
+#ifndef CGAL_DENTAL_SEGMENTATION_HARMONIC_FIELD_H
+#define CGAL_DENTAL_SEGMENTATION_HARMONIC_FIELD_H
+
+/// \file Harmonic_field.h
+/// A harmonic field on a triangle mesh with value constraints (Liao et al. 2015, eq. 4-6), with a
+/// precompute (factor) and an update (solve) step.
+
+#include <CGAL/Dental_segmentation/Concavity_aware_cotangent_weights.h>
+#include <CGAL/Dental_segmentation/Error.h>
+#include <CGAL/Dental_segmentation/named_parameters.h>
+
+#include <CGAL/Eigen_solver_traits.h>
+#include <CGAL/Kernel/global_functions.h>
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
+#include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+
+#include <Eigen/Sparse>
+#include <boost/pending/disjoint_sets.hpp>
+
+#include <cmath>
+#include <map>
+#include <vector>
+
+namespace CGAL {
+namespace Dental_segmentation {
+
+/// \ingroup PkgDentalSegmentationHarmonicField
+/// How the value constraints enter the linear system. With L the weighted Laplacian (L_ii = sum
+/// of the weights around i, L_ij = -w_ij), S the diagonal selector of the constrained vertices, b
+/// their values and w the constraint weight:
+enum class Constraint_form
+{
+  /// `(L + w^2 S) x = w^2 S b`, the penalty form of Xu et al. 2009: symmetric positive definite,
+  /// as sparse as L; constraints are met up to O(1/w^2) relative to the weights.
+  PENALTY,
+  /// the paper's soft least squares `[L; wC] x ~ [0; w b]` through its normal equations
+  /// `(L^T L + w^2 S) x = w^2 S b`: a 2-ring stencil, slower, and, since it minimises |Lx|^2
+  /// instead of solving Lx = 0 at free vertices, a slightly different field.
+  SOFT_LEAST_SQUARES,
+  /// Dirichlet conditions: the constrained vertices are eliminated and
+  /// `L_ff x_f = -L_fc b` is solved; constraints are met exactly.
+  HARD
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType> >
+    Default_field_solver;
+}
+/// \endcond
+
+/*!
+  \ingroup PkgDentalSegmentationHarmonicField
+  \brief A harmonic field on a triangle mesh with value constraints.
+
+  Built once from a mesh, it assembles the Laplacian of the weights `WeightTraits` gives. Then
+  constraints are added, removed or changed, `precompute()` factors the system for the current
+  set of constrained vertices, and `update()` solves for the current values and writes the field
+  into a vertex property map. Changing only constraint *values* re-uses the factorisation (the
+  paper's "update", Fig. 9); changing the *set* of constrained vertices re-factors at the next
+  `update()`.
+
+  Connected components of the mesh that hold no constraint have no defined field: they are left
+  out of the system and get `unconstrained_value` (default 0); `number_of_unconstrained_vertices()`
+  says how many vertices that is.
+
+  \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
+  \tparam WeightTraits a model of `HarmonicFieldWeights`
+  \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d` whose matrix is
+          `CGAL::Eigen_sparse_matrix<double>`; the default is `CGAL::Eigen_solver_traits` with
+          Eigen's `SimplicialLDLT`
+  \tparam VertexPointMap a readable vertex point map
+*/
+template <typename TriangleMesh,
+          typename WeightTraits = Concavity_aware_cotangent_weights<>,
+          typename SolverTraits = internal::Default_field_solver,
+          typename VertexPointMap = typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type>
+class Harmonic_field
+{
+public:
+  /// vertex descriptor of the mesh
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+
+  /*!
+    builds the field's Laplacian on `mesh`, which must outlive the field.
+
+    \cgalNamedParamsBegin
+      \cgalParamNBegin{vertex_point_map}
+        \cgalParamType{`VertexPointMap`} \cgalParamDefault{`get(CGAL::vertex_point, mesh)`}
+      \cgalParamNEnd
+      \cgalParamNBegin{constraint_form}
+        \cgalParamType{`Constraint_form`} \cgalParamDefault{`Constraint_form::HARD`}
+      \cgalParamNEnd
+      \cgalParamNBegin{constraint_weight}
+        \cgalParamDescription{w of the penalty and soft forms}
+        \cgalParamType{`double`} \cgalParamDefault{1000}
+      \cgalParamNEnd
+      \cgalParamNBegin{unconstrained_value}
+        \cgalParamDescription{the field on components without a constraint}
+        \cgalParamType{`double`} \cgalParamDefault{0}
+      \cgalParamNEnd
+    \cgalNamedParamsEnd
+
+    \throws Parameter_error when `mesh` is not a triangle mesh or a parameter is out of range.
+  */
+  template <typename NamedParameters = parameters::Default_named_parameters>
+  explicit Harmonic_field(const TriangleMesh& mesh, const WeightTraits& weights = WeightTraits(),
+                          const NamedParameters& np = parameters::default_values())
+    : m_mesh(mesh),
+      m_vpm(parameters::choose_parameter(parameters::get_parameter(np, CGAL::internal_np::vertex_point),
+                                         get_const_property_map(CGAL::vertex_point, mesh))),
+      m_form(parameters::choose_parameter(parameters::get_parameter(np, internal_np::constraint_form),
+                                          Constraint_form::HARD)),
+      m_w(parameters::choose_parameter(parameters::get_parameter(np, internal_np::constraint_weight), 1000.)),
+      m_unconstrained_value(parameters::choose_parameter(
+          parameters::get_parameter(np, internal_np::unconstrained_value), 0.)),
+      m_index(get(CGAL::dynamic_vertex_property_t<std::size_t>(), mesh))
+  {
+    if(!CGAL::is_triangle_mesh(mesh))
+      throw Parameter_error("Harmonic_field: the mesh must be a triangle mesh");
+    if(!(m_w > 0.) || !std::isfinite(m_w))
+      throw Parameter_error("Harmonic_field: the constraint weight must be positive");
+    std::size_t n = 0;
+    for(vertex_descriptor v : vertices(mesh))
+    {
+      put(m_index, v, n++);
+      m_vertices.push_back(v);
+    }
+    const std::vector<double> w = weights.edge_weights(mesh, m_vpm);
+    std::vector<Eigen::Triplet<double> > triplets;
+    std::vector<double> diagonal(n, 0.);
+    boost::disjoint_sets_with_storage<> sets(n);
+    std::size_t k = 0;
+    for(auto e : edges(mesh))
+    {
+      const std::size_t i = get(m_index, source(halfedge(e, mesh), mesh));
+      const std::size_t j = get(m_index, target(halfedge(e, mesh), mesh));
+      const double wij = w.at(k++);
+      if(!(wij > 0.) || !std::isfinite(wij))
+        throw Parameter_error("Harmonic_field: the weights must be positive and finite (edge " +
+                              std::to_string(k - 1) + " has " + std::to_string(wij) + ")");
+      triplets.emplace_back(int(i), int(j), -wij);
+      triplets.emplace_back(int(j), int(i), -wij);
+      diagonal[i] += wij;
+      diagonal[j] += wij;
+      sets.union_set(i, j);
+    }
+    for(std::size_t i = 0; i < n; ++i)
+      triplets.emplace_back(int(i), int(i), diagonal[i]);
+    m_L.resize(int(n), int(n));
+    m_L.setFromTriplets(triplets.begin(), triplets.end());
+    m_component.resize(n);
+    for(std::size_t i = 0; i < n; ++i)
+      m_component[i] = sets.find_set(i);
+  }
+
+  /// \name Constraints
+  /// @{
+
+  /// constrains `v` to `value`, which must be finite (the paper uses 0, 0.5 and 1); replaces an
+  /// earlier constraint of `v`.
+  void add_constraint(vertex_descriptor v, double value)
+  {
+    if(!std::isfinite(value))
+      throw Parameter_error("Harmonic_field::add_constraint(): the value must be finite");
+    const std::size_t i = get(m_index, v);
+    if(m_constraints.emplace(i, value).second)
+      m_set_changed = true;
+    else
+      m_constraints[i] = value;
+  }
+  /// removes the constraint of `v`, if any.
+  void remove_constraint(vertex_descriptor v)
+  {
+    if(m_constraints.erase(get(m_index, v)) > 0)
+      m_set_changed = true;
+  }
+  /// removes all constraints.
+  void clear_constraints()
+  {
+    if(!m_constraints.empty())
+      m_set_changed = true;
+    m_constraints.clear();
+  }
+  /// the number of constrained vertices.
+  std::size_t number_of_constraints() const { return m_constraints.size(); }
+  /// @}
+
+  /// \name Solving
+  /// @{
+
+  /// factors the system for the current set of constrained vertices.
+  /// \throws Error when there is no constraint or the factorisation fails.
+  void precompute()
+  {
+    if(m_constraints.empty())
+      throw Error("Harmonic_field::precompute(): no constraint: the field is undefined");
+    const std::size_t n = m_vertices.size();
+    // vertices of components holding a constraint
+    std::vector<bool> constrained_component(n, false);
+    for(const auto& c : m_constraints)
+      constrained_component[m_component[c.first]] = true;
+    m_row.assign(n, -1);
+    m_unknowns.clear();
+    for(std::size_t i = 0; i < n; ++i)
+      if(constrained_component[m_component[i]] &&
+         (m_form != Constraint_form::HARD || m_constraints.count(i) == 0))
+      {
+        m_row[i] = static_cast<long>(m_unknowns.size());
+        m_unknowns.push_back(i);
+      }
+    m_number_of_unconstrained = 0;
+    for(std::size_t i = 0; i < n; ++i)
+      if(!constrained_component[m_component[i]])
+        ++m_number_of_unconstrained;
+
+    const int m = int(m_unknowns.size());
+    Eigen::SparseMatrix<double> A(m, m);
+    if(m > 0)
+    {
+      std::vector<Eigen::Triplet<double> > t;
+      const double w2 = m_w * m_w;
+      // L restricted to the unknowns
+      Eigen::SparseMatrix<double> Lr;
+      {
+        std::vector<Eigen::Triplet<double> > lt;
+        for(int col = 0; col < m_L.outerSize(); ++col)
+          for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, col); it; ++it)
+          {
+            const long r = m_row[std::size_t(it.row())], c = m_row[std::size_t(it.col())];
+            if(r >= 0 && c >= 0)
+              lt.emplace_back(int(r), int(c), it.value());
+          }
+        Lr.resize(m, m);
+        Lr.setFromTriplets(lt.begin(), lt.end());
+      }
+      if(m_form == Constraint_form::SOFT_LEAST_SQUARES)
+        A = Lr.transpose() * Lr;
+      else
+        A = Lr;
+      if(m_form != Constraint_form::HARD)
+      {
+        Eigen::SparseMatrix<double> S(m, m);
+        std::vector<Eigen::Triplet<double> > st;
+        for(const auto& c : m_constraints)
+          st.emplace_back(int(m_row[c.first]), int(m_row[c.first]), w2);
+        S.setFromTriplets(st.begin(), st.end());
+        A += S;
+      }
+      A.makeCompressed();
+    }
+    m_A = typename SolverTraits::Matrix(A);
+    m_solver = SolverTraits();
+    double D = 0;
+    if(m > 0 && !m_solver.factor(m_A, D))
+      throw Error("Harmonic_field::precompute(): the factorisation failed (the system is not positive definite)");
+    m_set_changed = false;
+    m_factored = true;
+    ++m_factorizations;
+  }
+
+  /*!
+    solves for the current constraint values and writes the field into `field` (a writable vertex
+    property map with value type `double`). Calls `precompute()` first when the set of
+    constrained vertices changed since the last factorisation.
+    \throws Error as `precompute()`, and when the solve fails or gives a value that is not finite.
+  */
+  template <typename VertexFieldMap>
+  void update(VertexFieldMap field)
+  {
+    if(!m_factored || m_set_changed)
+      precompute();
+    const std::size_t n = m_vertices.size();
+    const int m = int(m_unknowns.size());
+    typename SolverTraits::Vector b(m), x(m);
+    for(int r = 0; r < m; ++r)
+      b[r] = 0.;
+    const double w2 = m_w * m_w;
+    if(m_form == Constraint_form::HARD)
+    {
+      // b = -L_fc x_c
+      for(const auto& c : m_constraints)
+        for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, int(c.first)); it; ++it)
+        {
+          const long r = m_row[std::size_t(it.row())];
+          if(r >= 0)
+            b[r] -= it.value() * c.second;
+        }
+    }
+    else
+      for(const auto& c : m_constraints)
+        b[m_row[c.first]] = w2 * c.second;
+    if(m > 0 && !m_solver.linear_solver(b, x))
+      throw Error("Harmonic_field::update(): the solve failed");
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      double value = m_unconstrained_value;
+      if(m_row[i] >= 0)
+        value = x[m_row[i]];
+      else if(m_form == Constraint_form::HARD)
+      {
+        auto it = m_constraints.find(i);
+        if(it != m_constraints.end())
+          value = it->second;
+      }
+      if(!std::isfinite(value))
+        throw Error("Harmonic_field::update(): the solution is not finite (degenerate mesh or weights)");
+      put(field, m_vertices[i], value);
+    }
+  }
+  /// @}
+
+  /// the number of vertices in components without a constraint (at the last `precompute()`).
+  std::size_t number_of_unconstrained_vertices() const { return m_number_of_unconstrained; }
+  /// the number of unknowns of the factored system.
+  std::size_t number_of_unknowns() const { return m_unknowns.size(); }
+  /// the constraint form.
+  Constraint_form constraint_form() const { return m_form; }
+  /// how many times the system was factored.
+  std::size_t number_of_factorizations() const { return m_factorizations; }
+
+private:
+  const TriangleMesh& m_mesh;
+  VertexPointMap m_vpm;
+  Constraint_form m_form;
+  double m_w;
+  double m_unconstrained_value;
+  typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::const_type m_index;
+  std::vector<vertex_descriptor> m_vertices;
+  Eigen::SparseMatrix<double> m_L;
+  std::vector<std::size_t> m_component;
+  std::map<std::size_t, double> m_constraints;
+  std::vector<long> m_row;
+  std::vector<std::size_t> m_unknowns;
+  std::size_t m_number_of_unconstrained = 0;
+  typename SolverTraits::Matrix m_A;
+  SolverTraits m_solver;
+  bool m_set_changed = true;
+  bool m_factored = false;
+  std::size_t m_factorizations = 0;
+};
+
+/*!
+  \ingroup PkgDentalSegmentationHarmonicField
+  \brief computes the harmonic field with the constraints `constraints` (a range of
+  `std::pair<vertex_descriptor, double>`) and writes it into `field`, in one call.
+
+  Named parameters as for the constructor of `Harmonic_field`; the weights are
+  `Concavity_aware_cotangent_weights<>` with their defaults.
+*/
+template <typename TriangleMesh, typename ConstraintRange, typename VertexFieldMap,
+          typename NamedParameters = parameters::Default_named_parameters>
+void compute_harmonic_field(const TriangleMesh& mesh, const ConstraintRange& constraints, VertexFieldMap field,
+                            const NamedParameters& np = parameters::default_values())
+{
+  typedef typename CGAL::GetVertexPointMap<TriangleMesh, NamedParameters>::const_type VPM;
+  Harmonic_field<TriangleMesh, Concavity_aware_cotangent_weights<>, internal::Default_field_solver, VPM> h(
+      mesh, Concavity_aware_cotangent_weights<>(), np);
+  for(const auto& c : constraints)
+    h.add_constraint(c.first, c.second);
+  h.update(field);
+}
+
+/*!
+  \ingroup PkgDentalSegmentationHarmonicField
+  \brief the gradient of a piecewise-linear vertex field on each face: writes a `Vector_3` of the
+  point's kernel into `gradients` (a writable face property map); 0 on a zero-area face.
+*/
+template <typename TriangleMesh, typename VertexFieldMap, typename FaceGradientMap>
+void compute_face_gradients(const TriangleMesh& mesh, const VertexFieldMap& field, FaceGradientMap gradients)
+{
+  typedef typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::const_type VPM;
+  typedef typename boost::property_traits<VPM>::value_type Point;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel::Vector_3 Vector;
+  const VPM vpm = get(CGAL::vertex_point, mesh);
+  for(auto f : faces(mesh))
+  {
+    const auto h = halfedge(f, mesh);
+    const auto a = source(h, mesh), b = target(h, mesh), c = target(next(h, mesh), mesh);
+    const Vector n = CGAL::cross_product(get(vpm, b) - get(vpm, a), get(vpm, c) - get(vpm, a));
+    const double n2 = CGAL::to_double(n.squared_length());
+    if(!(n2 > 0.))
+    {
+      put(gradients, f, Vector(0, 0, 0));
+      continue;
+    }
+    // grad = sum_i f_i (n x e_i) / |n|^2, e_i the edge opposite vertex i, counter-clockwise
+    const Vector g = get(field, a) * CGAL::cross_product(n, get(vpm, c) - get(vpm, b)) +
+                     get(field, b) * CGAL::cross_product(n, get(vpm, a) - get(vpm, c)) +
+                     get(field, c) * CGAL::cross_product(n, get(vpm, b) - get(vpm, a));
+    put(gradients, f, g / n2);
+  }
+}
+
+} // namespace Dental_segmentation
+} // namespace CGAL
+
+#endif // CGAL_DENTAL_SEGMENTATION_HARMONIC_FIELD_H

@@ -1,0 +1,50 @@
+// Copyright (c) 2026 The Dental_segmentation authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Dental_segmentation package.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Dental_segmentation authors
+
+#ifndef CGAL_DENTAL_SEGMENTATION_INTERNAL_EDGE_GEOMETRY_H
+#define CGAL_DENTAL_SEGMENTATION_INTERNAL_EDGE_GEOMETRY_H
+
+#include <CGAL/boost/graph/helpers.h>
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/Kernel_traits.h>
+
+#include <algorithm>
+#include <cmath>
+#include <limits>
+
+namespace CGAL {
+namespace Dental_segmentation {
+namespace internal {
+
+// cotangent of the angle at the vertex opposite to h in its face; +infinity for a degenerate
+// (zero-area) face, 0 for a border halfedge
+template <typename TriangleMesh, typename VertexPointMap>
+double opposite_cotangent(typename boost::graph_traits<TriangleMesh>::halfedge_descriptor h,
+                          const TriangleMesh& mesh, const VertexPointMap& vpm)
+{
+  if(is_border(h, mesh))
+    return 0.;
+  const auto& a = get(vpm, source(h, mesh));
+  const auto& b = get(vpm, target(h, mesh));
+  const auto& c = get(vpm, target(next(h, mesh), mesh));
+  const double ux = CGAL::to_double(a.x() - c.x()), uy = CGAL::to_double(a.y() - c.y()), uz = CGAL::to_double(a.z() - c.z());
+  const double vx = CGAL::to_double(b.x() - c.x()), vy = CGAL::to_double(b.y() - c.y()), vz = CGAL::to_double(b.z() - c.z());
+  const double dot = ux * vx + uy * vy + uz * vz;
+  const double cx = uy * vz - uz * vy, cy = uz * vx - ux * vz, cz = ux * vy - uy * vx;
+  const double cross = std::sqrt(cx * cx + cy * cy + cz * cz);
+  if(!(cross > 0.))
+    return std::numeric_limits<double>::infinity();
+  return dot / cross;
+}
+
+} // namespace internal
+} // namespace Dental_segmentation
+} // namespace CGAL
+
+#endif // CGAL_DENTAL_SEGMENTATION_INTERNAL_EDGE_GEOMETRY_H

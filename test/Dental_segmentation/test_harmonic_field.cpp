@@ -1,0 +1,292 @@
+// The harmonic field: linear reproduction, maximum principle, the three constraint forms,
+// precompute / update, unconstrained components, degenerate faces, and the concavity factor.
+#include <CGAL/Dental_segmentation/Harmonic_field.h>
+#include <CGAL/Dental_segmentation/Cotangent_weights.h>
+#include <CGAL/Dental_segmentation/Uniform_weights.h>
+
+#include "test_helpers.h"
+
+#include <CGAL/boost/graph/helpers.h>
+
+#include <algorithm>
+#include <limits>
+
+namespace DS = CGAL::Dental_segmentation;
+typedef CGAL::Surface_mesh<CGAL::Epick::Point_3> Mesh;
+typedef Mesh::Vertex_index Vertex;
+
+namespace {
+
+// a strip of equilateral triangles, rows x columns, x in [0, length]
+Mesh equilateral_strip(int rows, int columns, double offset_y = 0.)
+{
+  Mesh m;
+  std::vector<std::vector<Vertex> > v(rows + 1);
+  for(int r = 0; r <= rows; ++r)
+    for(int c = 0; c <= columns; ++c)
+      v[r].push_back(m.add_vertex(CGAL::Epick::Point_3(c + 0.5 * (r % 2), offset_y + r * std::sqrt(3.) / 2., 0)));
+  for(int r = 0; r < rows; ++r)
+    for(int c = 0; c < columns; ++c)
+      if(r % 2 == 0)
+      {
+        m.add_face(v[r][c], v[r][c + 1], v[r + 1][c]);
+        if(c + 1 <= columns)
+          m.add_face(v[r][c + 1], v[r + 1][c + 1], v[r + 1][c]);
+      }
+      else
+      {
+        m.add_face(v[r][c], v[r + 1][c + 1], v[r + 1][c]);
+        m.add_face(v[r][c], v[r][c + 1], v[r + 1][c + 1]);
+      }
+  return m;
+}
+
+// constrains the first and last vertex of each row to x / length
+template <typename Field>
+void constrain_ends(const Mesh& m, Field& h, double length)
+{
+  double xmin = 1e9, xmax = -1e9;
+  for(Vertex v : vertices(m))
+  {
+    xmin = std::min(xmin, m.point(v).x());
+    xmax = std::max(xmax, m.point(v).x());
+  }
+  for(Vertex v : vertices(m))
+    if(m.point(v).x() < xmin + 0.6 || m.point(v).x() > xmax - 0.6)
+      h.add_constraint(v, m.point(v).x() / length);
+}
+
+template <typename Weights>
+double max_linear_error(const Mesh& m, DS::Constraint_form form, double w = 1000.)
+{
+  DS::Harmonic_field<Mesh, Weights> h(m, Weights(),
+                                      DS::parameters::constraint_form(form, DS::parameters::constraint_weight(w)));
+  const double length = 20.5;
+  constrain_ends(m, h, length);
+  auto field = get(CGAL::dynamic_vertex_property_t<double>(), m);
+  h.update(field);
+  double e = 0;
+  for(Vertex v : vertices(m))
+    e = std::max(e, std::abs(get(field, v) - m.point(v).x() / length));
+  return e;
+}
+
+std::pair<double, double> range(const Mesh& m, const std::vector<double>& f)
+{
+  (void)m;
+  return {*std::min_element(f.begin(), f.end()), *std::max_element(f.begin(), f.end())};
+}
+
+} // namespace
+
+TEST(HarmonicField, ReproducesLinearFunctionsOnAStrip)
+{
+  const Mesh m = equilateral_strip(6, 20);
+  EXPECT_LT(max_linear_error<DS::Uniform_weights>(m, DS::Constraint_form::HARD), 1e-9);
+  EXPECT_LT(max_linear_error<DS::Cotangent_weights>(m, DS::Constraint_form::HARD), 1e-9);
+  EXPECT_LT(max_linear_error<DS::Cotangent_weights>(m, DS::Constraint_form::PENALTY), 1e-4);
+  // the paper's soft least squares also minimises |Lx|^2 on the constrained rows, where a linear
+  // function has a non-zero Laplacian (the strip's ends): it does not give the harmonic field
+  const double soft = max_linear_error<DS::Cotangent_weights>(m, DS::Constraint_form::SOFT_LEAST_SQUARES);
+  EXPECT_GT(soft, 1e-2);
+  EXPECT_LT(soft, 0.1);
+}
+
+TEST(HarmonicField, FaceGradientOfALinearField)
+{
+  const Mesh m = equilateral_strip(4, 10);
+  auto field = get(CGAL::dynamic_vertex_property_t<double>(), m);
+  for(Vertex v : vertices(m))
+    put(field, v, 2. * m.point(v).x() - 3. * m.point(v).y());
+  auto grad = get(CGAL::dynamic_face_property_t<CGAL::Epick::Vector_3>(), m);
+  DS::compute_face_gradients(m, field, grad);
+  for(auto f : faces(m))
+  {
+    EXPECT_NEAR(get(grad, f).x(), 2., 1e-9);
+    EXPECT_NEAR(get(grad, f).y(), -3., 1e-9);
+    EXPECT_NEAR(get(grad, f).z(), 0., 1e-9);
+  }
+}
+
+TEST(HarmonicField, PenaltyConvergesToHardAndUpdateReusesTheFactorisation)
+{
+  const Mesh& m = test_helpers::small_jaw().mesh;
+  auto constrain = [&](auto& h, double top) {
+    for(Vertex v : vertices(m))
+    {
+      if(is_border(v, m))
+        h.add_constraint(v, 0.5);
+      else if(m.point(v).z() > 15.5)
+        h.add_constraint(v, m.point(v).x() < 0 ? top : 1. - top);
+    }
+  };
+  auto solve = [&](DS::Constraint_form form, double w, double top) {
+    DS::Harmonic_field<Mesh> h(m, DS::Concavity_aware_cotangent_weights<>(),
+                               DS::parameters::constraint_form(form, DS::parameters::constraint_weight(w)));
+    constrain(h, top);
+    std::vector<double> f(m.number_of_vertices());
+    h.update(CGAL::make_property_map(f));
+    return f;
+  };
+  const auto hard = solve(DS::Constraint_form::HARD, 1., 1.);
+  auto diff = [&](const std::vector<double>& a) {
+    double d = 0;
+    for(std::size_t i = 0; i < a.size(); ++i)
+      d = std::max(d, std::abs(a[i] - hard[i]));
+    return d;
+  };
+  const double d100 = diff(solve(DS::Constraint_form::PENALTY, 100., 1.));
+  const double d10000 = diff(solve(DS::Constraint_form::PENALTY, 10000., 1.));
+  EXPECT_LT(d10000, d100);
+  EXPECT_LT(d10000, 1e-3);
+  // the maximum principle: hard and penalty stay inside the constraint range
+  const auto r = range(m, hard);
+  EXPECT_GE(r.first, -1e-9);
+  EXPECT_LE(r.second, 1. + 1e-9);
+
+  // update after changing values only: no new factorisation, same as a fresh solve
+  DS::Harmonic_field<Mesh> h(m);
+  constrain(h, 1.);
+  std::vector<double> f(m.number_of_vertices());
+  h.update(CGAL::make_property_map(f));
+  EXPECT_EQ(h.number_of_factorizations(), 1u);
+  constrain(h, 0.); // same vertices, other values
+  h.update(CGAL::make_property_map(f));
+  EXPECT_EQ(h.number_of_factorizations(), 1u);
+  const auto fresh = solve(DS::Constraint_form::HARD, 1., 0.);
+  for(std::size_t i = 0; i < f.size(); ++i)
+    ASSERT_NEAR(f[i], fresh[i], 1e-10);
+  // changing the set re-factors
+  Vertex border_vertex = *vertices(m).begin();
+  for(Vertex v : vertices(m))
+    if(is_border(v, m))
+    {
+      border_vertex = v;
+      break;
+    }
+  h.remove_constraint(border_vertex);
+  h.update(CGAL::make_property_map(f));
+  EXPECT_EQ(h.number_of_factorizations(), 2u);
+}
+
+TEST(HarmonicField, SoftLeastSquaresMeetsItsConstraintsAsTheWeightGrows)
+{
+  const Mesh& m = test_helpers::small_jaw().mesh;
+  auto residual = [&](double w) {
+    DS::Harmonic_field<Mesh> h(m, DS::Concavity_aware_cotangent_weights<>(),
+                               DS::parameters::constraint_form(DS::Constraint_form::SOFT_LEAST_SQUARES,
+                                                               DS::parameters::constraint_weight(w)));
+    std::vector<std::pair<Vertex, double> > c;
+    for(Vertex v : vertices(m))
+      if(is_border(v, m))
+        c.emplace_back(v, 0.);
+      else if(m.point(v).z() > 15.5)
+        c.emplace_back(v, 1.);
+    for(const auto& vc : c)
+      h.add_constraint(vc.first, vc.second);
+    std::vector<double> f(m.number_of_vertices());
+    h.update(CGAL::make_property_map(f));
+    double r = 0;
+    for(const auto& vc : c)
+      r = std::max(r, std::abs(f[vc.first] - vc.second));
+    return r;
+  };
+  const double r10 = residual(10.), r1000 = residual(1000.);
+  EXPECT_LT(r1000, r10);
+  EXPECT_LT(r1000, 1e-3);
+}
+
+TEST(HarmonicField, UnconstrainedComponentGetsTheStatedValue)
+{
+  Mesh m = equilateral_strip(2, 6);
+  const Mesh other = equilateral_strip(2, 6, 100.);
+  CGAL::copy_face_graph(other, m);
+  DS::Harmonic_field<Mesh, DS::Cotangent_weights> h(m, DS::Cotangent_weights(),
+                                                    DS::parameters::unconstrained_value(-1.));
+  Vertex first = *vertices(m).begin(), last = first;
+  for(Vertex v : vertices(m))
+    if(m.point(v).y() < 50. && m.point(v).x() > m.point(last).x())
+      last = v;
+  h.add_constraint(first, 0.);
+  h.add_constraint(last, 1.);
+  std::vector<double> f(m.number_of_vertices());
+  ASSERT_NO_THROW(h.update(CGAL::make_property_map(f)));
+  EXPECT_EQ(h.number_of_unconstrained_vertices(), other.number_of_vertices());
+  for(Vertex v : vertices(m))
+  {
+    if(m.point(v).y() > 50.)
+    {
+      EXPECT_EQ(f[v], -1.);
+    }
+    else
+    {
+      EXPECT_GE(f[v], 0.);
+      EXPECT_LE(f[v], 1.);
+    }
+  }
+}
+
+TEST(HarmonicField, ErrorsAndDegenerateFaces)
+{
+  Mesh m = equilateral_strip(2, 6);
+  DS::Harmonic_field<Mesh> none(m);
+  std::vector<double> f(m.number_of_vertices());
+  EXPECT_THROW(none.update(CGAL::make_property_map(f)), DS::Error);
+  EXPECT_THROW(none.add_constraint(*vertices(m).begin(), std::numeric_limits<double>::quiet_NaN()),
+               DS::Parameter_error);
+  EXPECT_THROW(DS::Cotangent_weights(-1.), DS::Parameter_error);
+  EXPECT_THROW(DS::Concavity_aware_cotangent_weights<>(0.), DS::Parameter_error);
+  // zero-area faces: a vertex moved onto its neighbour
+  Vertex a = Vertex(1), b = Vertex(2);
+  m.point(a) = m.point(b);
+  DS::Harmonic_field<Mesh, DS::Cotangent_weights> h(m);
+  h.add_constraint(Vertex(0), 0.);
+  h.add_constraint(Vertex(6), 1.);
+  ASSERT_NO_THROW(h.update(CGAL::make_property_map(f)));
+  for(double x : f)
+  {
+    EXPECT_TRUE(std::isfinite(x));
+    EXPECT_GE(x, -1e-9);
+    EXPECT_LE(x, 1. + 1e-9);
+  }
+}
+
+TEST(HarmonicField, ConcavityFactorPutsTheHalfLevelOnTheCrease)
+{
+  // one tooth's feature points at 1, the scan's boundary (a gum ring) at 0: the region above 0.5
+  // should be that tooth
+  const auto& jaw = test_helpers::small_jaw();
+  const Mesh& m = jaw.mesh;
+  const auto& tooth = jaw.teeth[5]; // 42
+  auto iou = [&](const auto& weights) {
+    DS::Harmonic_field<Mesh, std::decay_t<decltype(weights)> > h(m, weights);
+    for(Vertex v : vertices(m))
+    {
+      if(is_border(v, m))
+        h.add_constraint(v, 0.);
+      for(const auto& p : tooth.feature_points)
+        if(CGAL::squared_distance(m.point(v), p) < 1.0)
+          h.add_constraint(v, 1.);
+    }
+    std::vector<double> f(m.number_of_vertices());
+    h.update(CGAL::make_property_map(f));
+    double inter = 0, uni = 0;
+    for(auto fd : faces(m))
+    {
+      double mean = 0;
+      for(Vertex v : CGAL::vertices_around_face(halfedge(fd, m), m))
+        mean += f[v] / 3.;
+      const bool pred = mean > 0.5, truth = jaw.face_labels[fd] == tooth.label;
+      const double area = CGAL::Polygon_mesh_processing::face_area(fd, m);
+      inter += (pred && truth) ? area : 0.;
+      uni += (pred || truth) ? area : 0.;
+    }
+    return inter / uni;
+  };
+  const double plain = iou(DS::Cotangent_weights());
+  const double concave = iou(DS::Concavity_aware_cotangent_weights<>());
+  std::cout << "IoU of the 0.5 region with the tooth: cotangent " << plain << ", concavity-aware " << concave
+            << std::endl;
+  EXPECT_GT(concave, plain + 0.2);
+  EXPECT_GT(concave, 0.6);
+}
