@@ -94,18 +94,19 @@ double floor_time(const Mesh& m)
 
 struct Row
 {
-  std::string mesh, weights, form;
+  std::string mesh, weights, form, solver = "ldlt";
   std::size_t faces = 0, unknowns = 0;
   double assembly = 1e9, precompute = 1e9, solve = 1e9, update = 1e9, refactor = 1e9, floor = 1e9;
   double field_min = 0, field_max = 0;
 };
 
-template <typename Weights>
+template <typename Weights, typename Solver = DS::Simplicial_LDLT_field_solver>
 void run(const std::string& name, const Mesh& m, const std::vector<int>& labels, const Weights& weights,
          const std::string& weights_name, DS::Constraint_form form, const std::string& form_name, int repeat,
-         double floor, std::vector<Row>& rows)
+         double floor, std::vector<Row>& rows, const std::string& solver_name = "ldlt")
 {
   Row r;
+  r.solver = solver_name;
   r.mesh = name;
   r.weights = weights_name;
   r.form = form_name;
@@ -116,7 +117,7 @@ void run(const std::string& name, const Mesh& m, const std::vector<int>& labels,
   for(int k = 0; k < repeat; ++k)
   {
     double t0 = now();
-    DS::Harmonic_field<Mesh, Weights> h(m, weights, DS::parameters::constraint_form(form));
+    DS::Harmonic_field<Mesh, Weights, Solver> h(m, weights, DS::parameters::constraint_form(form));
     double t1 = now();
     r.assembly = std::min(r.assembly, t1 - t0);
     for(const auto& vc : c)
@@ -206,15 +207,21 @@ int main(int argc, char** argv)
       run(mm.first, m, mm.second.second, DS::Cotangent_weights(), "cotangent", fm.first, fm.second, repeat, floor, rows);
       run(mm.first, m, mm.second.second, DS::Concavity_aware_cotangent_weights<>(), "concavity", fm.first,
           fm.second, repeat, floor, rows);
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+      if(fm.first != DS::Constraint_form::SOFT_LEAST_SQUARES)
+        run<DS::Concavity_aware_cotangent_weights<>, DS::Cholmod_field_solver>(
+            mm.first, m, mm.second.second, DS::Concavity_aware_cotangent_weights<>(), "concavity", fm.first,
+            fm.second, repeat, floor, rows, "cholmod");
+#endif
     }
   }
 
-  std::printf("%-22s %8s %-10s %-8s %8s | %9s %9s %9s %9s %9s %9s | %6s %6s %6s | %6s %6s\n", "mesh", "faces",
-              "weights", "form", "unknowns", "floor_ms", "assem_ms", "factor_ms", "solve_ms", "update_ms",
+  std::printf("%-22s %8s %-10s %-8s %-7s %8s | %9s %9s %9s %9s %9s %9s | %6s %6s %6s | %6s %6s\n", "mesh", "faces",
+              "weights", "form", "solver", "unknowns", "floor_ms", "assem_ms", "factor_ms", "solve_ms", "update_ms",
               "refac_ms", "as/fl", "pre/fl", "upd/fl", "min", "max");
   for(const Row& r : rows)
-    std::printf("%-22s %8zu %-10s %-8s %8zu | %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f | %6.2f %6.2f %6.2f | %6.3f %6.3f\n",
-                r.mesh.c_str(), r.faces, r.weights.c_str(), r.form.c_str(), r.unknowns, 1e3 * r.floor,
+    std::printf("%-22s %8zu %-10s %-8s %-7s %8zu | %9.2f %9.2f %9.2f %9.2f %9.2f %9.2f | %6.2f %6.2f %6.2f | %6.3f %6.3f\n",
+                r.mesh.c_str(), r.faces, r.weights.c_str(), r.form.c_str(), r.solver.c_str(), r.unknowns, 1e3 * r.floor,
                 1e3 * r.assembly, 1e3 * r.precompute, 1e3 * r.solve, 1e3 * r.update, 1e3 * r.refactor,
                 r.assembly / r.floor, r.precompute / r.floor, r.update / r.floor, r.field_min, r.field_max);
   struct rusage usage;
@@ -224,7 +231,7 @@ int main(int argc, char** argv)
   {
     nlohmann::json j;
     for(const Row& r : rows)
-      j["rows"].push_back({{"mesh", r.mesh}, {"faces", r.faces}, {"weights", r.weights}, {"form", r.form},
+      j["rows"].push_back({{"mesh", r.mesh}, {"faces", r.faces}, {"weights", r.weights}, {"form", r.form}, {"solver", r.solver},
                            {"unknowns", r.unknowns}, {"floor_s", r.floor}, {"assembly_s", r.assembly},
                            {"precompute_s", r.precompute}, {"solve_s", r.solve}, {"update_s", r.update},
                            {"refactor_s", r.refactor}, {"field_min", r.field_min}, {"field_max", r.field_max}});

@@ -3,6 +3,7 @@
 #include <CGAL/Dental_segmentation/Harmonic_field.h>
 #include <CGAL/Dental_segmentation/Cotangent_weights.h>
 #include <CGAL/Dental_segmentation/Uniform_weights.h>
+#include <CGAL/Dental_segmentation/Minimum_curvature_concavity.h>
 
 #include "test_helpers.h"
 
@@ -285,8 +286,78 @@ TEST(HarmonicField, ConcavityFactorPutsTheHalfLevelOnTheCrease)
   };
   const double plain = iou(DS::Cotangent_weights());
   const double concave = iou(DS::Concavity_aware_cotangent_weights<>());
-  std::cout << "IoU of the 0.5 region with the tooth: cotangent " << plain << ", concavity-aware " << concave
-            << std::endl;
+  // minimum curvature from a 2-ring jet fit: on this coarse mesh (1.15 mm edges) the fit smooths
+  // the crease; measured IoU 0.51 at threshold 0.3, 0.74 at 0.6, 0.71 (= plain) from 1.0 up
+  const double curvature =
+      iou(DS::Concavity_aware_cotangent_weights<DS::Minimum_curvature_concavity>(0.01, DS::Minimum_curvature_concavity()));
+  std::cout << "IoU of the 0.5 region with the tooth: cotangent " << plain << ", concavity-aware (normals) "
+            << concave << ", concavity-aware (minimum curvature) " << curvature << std::endl;
   EXPECT_GT(concave, plain + 0.2);
   EXPECT_GT(concave, 0.6);
+  EXPECT_GT(curvature, plain + 0.01);
+}
+
+TEST(HarmonicField, CholmodAgreesWithSimplicialLDLT)
+{
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+  const Mesh& m = test_helpers::small_jaw().mesh;
+  auto solve = [&](auto solver_tag) {
+    typedef decltype(solver_tag) Solver;
+    DS::Harmonic_field<Mesh, DS::Concavity_aware_cotangent_weights<>, Solver> h(m);
+    for(Vertex v : vertices(m))
+      if(is_border(v, m))
+        h.add_constraint(v, 0.5);
+      else if(m.point(v).z() > 15.5)
+        h.add_constraint(v, m.point(v).x() < 0 ? 1. : 0.);
+    std::vector<double> f(m.number_of_vertices());
+    h.update(CGAL::make_property_map(f));
+    return f;
+  };
+  const auto a = solve(DS::Simplicial_LDLT_field_solver());
+  const auto b = solve(DS::Cholmod_field_solver());
+  for(std::size_t i = 0; i < a.size(); ++i)
+    ASSERT_NEAR(a[i], b[i], 1e-8);
+#else
+  GTEST_SKIP() << "built without CHOLMOD (DENTAL_SEGMENTATION_WITH_CHOLMOD=OFF or libsuitesparse-dev missing)";
+#endif
+}
+
+TEST(HarmonicField, RejectsNonFiniteCoordinates)
+{
+  Mesh m = equilateral_strip(2, 4);
+  m.point(Vertex(3)) = CGAL::Epick::Point_3(std::numeric_limits<double>::quiet_NaN(), 0, 0);
+  EXPECT_THROW(DS::Harmonic_field<Mesh>{m}, DS::Parameter_error);
+}
+
+TEST(HarmonicField, MinimumCurvatureSign)
+{
+  // a convex bump (crown) has positive minimum curvature at its top; the neck crease negative
+  const auto& jaw = test_helpers::small_jaw();
+  const Mesh& m = jaw.mesh;
+  const auto k = DS::Minimum_curvature_concavity().minimum_curvatures(m, m.points());
+  double crease = 0, crown = 0;
+  std::size_t nc = 0, nt = 0;
+  for(Vertex v : vertices(m))
+  {
+    std::set<int> labels;
+    for(auto f : CGAL::faces_around_target(halfedge(v, m), m))
+      if(f != Mesh::null_face())
+        labels.insert(jaw.face_labels[f]);
+    if(labels.size() == 2 && labels.count(0))
+    {
+      crease += k[v];
+      ++nc;
+    }
+  }
+  for(const auto& t : jaw.teeth)
+  {
+    Vertex best = *vertices(m).begin();
+    for(Vertex v : vertices(m))
+      if(CGAL::squared_distance(m.point(v), t.crown_tip) < CGAL::squared_distance(m.point(best), t.crown_tip))
+        best = v;
+    crown += k[best];
+    ++nt;
+  }
+  EXPECT_LT(crease / nc, -0.3) << "mean minimum curvature on the tooth-gum boundary";
+  EXPECT_GT(crown / nt, -0.3) << "mean minimum curvature at the crown tips";
 }

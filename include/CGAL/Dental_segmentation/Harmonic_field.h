@@ -27,6 +27,9 @@
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <Eigen/Sparse>
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+#include <Eigen/CholmodSupport>
+#endif
 #include <boost/pending/disjoint_sets.hpp>
 
 #include <cmath>
@@ -60,6 +63,22 @@ typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matri
     Default_field_solver;
 }
 /// \endcond
+
+/// \ingroup PkgDentalSegmentationHarmonicField
+/// The default solver of `Harmonic_field`: Eigen's `SimplicialLDLT` through
+/// `CGAL::Eigen_solver_traits`.
+typedef internal::Default_field_solver Simplicial_LDLT_field_solver;
+
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD) || defined(DOXYGEN_RUNNING)
+/// \ingroup PkgDentalSegmentationHarmonicField
+/// SuiteSparse CHOLMOD's supernodal Cholesky factorisation through `CGAL::Eigen_solver_traits`
+/// (Debian `libsuitesparse-dev`). Available when `CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD` is defined
+/// before the header is included and the program links `cholmod` (the package's CMake does both
+/// when it finds CHOLMOD, unless `DENTAL_SEGMENTATION_WITH_CHOLMOD` is `OFF`). With Debian's
+/// reference BLAS it is slower than the default on these systems.
+typedef CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<CGAL::Eigen_sparse_matrix<double>::EigenType> >
+    Cholmod_field_solver;
+#endif
 
 /*!
   \ingroup PkgDentalSegmentationHarmonicField
@@ -113,7 +132,8 @@ public:
       \cgalParamNEnd
     \cgalNamedParamsEnd
 
-    \throws Parameter_error when `mesh` is not a triangle mesh or a parameter is out of range.
+    \throws Parameter_error when `mesh` is not a triangle mesh, has a coordinate that is not
+    finite, or a parameter is out of range.
   */
   template <typename NamedParameters = parameters::Default_named_parameters>
   explicit Harmonic_field(const TriangleMesh& mesh, const WeightTraits& weights = WeightTraits(),
@@ -135,6 +155,10 @@ public:
     std::size_t n = 0;
     for(vertex_descriptor v : vertices(mesh))
     {
+      const auto& p = get(m_vpm, v);
+      if(!std::isfinite(CGAL::to_double(p.x())) || !std::isfinite(CGAL::to_double(p.y())) ||
+         !std::isfinite(CGAL::to_double(p.z())))
+        throw Parameter_error("Harmonic_field: vertex " + std::to_string(n) + " has a coordinate that is not finite");
       put(m_index, v, n++);
       m_vertices.push_back(v);
     }

@@ -1,0 +1,138 @@
+// Copyright (c) 2026 The Dental_segmentation authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Dental_segmentation package.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Dental_segmentation authors
+
+#ifndef CGAL_DENTAL_SEGMENTATION_MINIMUM_CURVATURE_CONCAVITY_H
+#define CGAL_DENTAL_SEGMENTATION_MINIMUM_CURVATURE_CONCAVITY_H
+
+/// \file Minimum_curvature_concavity.h
+/// A concavity test from the minimum principal curvature (jet fitting).
+
+#include <CGAL/Dental_segmentation/Error.h>
+
+#include <CGAL/Monge_via_jet_fitting.h>
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <vector>
+
+namespace CGAL {
+namespace Dental_segmentation {
+
+/*!
+  \ingroup PkgDentalSegmentationHarmonicField
+  \brief Concave where the minimum principal curvature is below `-threshold`.
+
+  The curvature of each vertex comes from `CGAL::Monge_via_jet_fitting` (a degree-2 jet fitted to
+  the vertex's `rings`-ring), with the sign that makes a convex bump positive and a valley negative
+  for outward normals (`CGAL::Polygon_mesh_processing::compute_vertex_normals()`). An edge is
+  concave when one of its vertices is. This is the curvature Liao et al. use for the gingiva cut;
+  it costs a jet fit per vertex (about 0.7 s for a 100k-face scan with 2 rings), much more than
+  `Normal_difference_concavity`.
+
+  \cgalModels `EdgeConcavityTest`
+*/
+class Minimum_curvature_concavity
+{
+public:
+  /// `threshold` in 1/mm (default 0.6: a valley with a radius under about 1.7 mm), `rings` 1 to 4.
+  /// The neighbourhood is counted in rings, so the curvature of a crease depends on the mesh's
+  /// resolution: on coarse meshes the fit smooths it (see the user manual).
+  explicit Minimum_curvature_concavity(double threshold = 0.6, int rings = 2)
+    : m_threshold(threshold), m_rings(rings)
+  {
+    if(!(threshold >= 0.) || rings < 1 || rings > 4)
+      throw Parameter_error("Minimum_curvature_concavity: need threshold >= 0 and 1 <= rings <= 4");
+  }
+  /// the threshold, 1/mm.
+  double threshold() const { return m_threshold; }
+
+  /// the minimum principal curvature of each vertex, in the order of `vertices(mesh)` (0 where
+  /// the neighbourhood has fewer than 6 points).
+  template <typename TriangleMesh, typename VertexPointMap>
+  std::vector<double> minimum_curvatures(const TriangleMesh& mesh, const VertexPointMap& vpm) const
+  {
+    typedef typename boost::property_traits<VertexPointMap>::value_type Point;
+    typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
+    typedef typename Kernel::Vector_3 Vector;
+    typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+    auto normals = get(CGAL::dynamic_vertex_property_t<Vector>(), mesh);
+    CGAL::Polygon_mesh_processing::compute_vertex_normals(mesh, normals, CGAL::parameters::vertex_point_map(vpm));
+    auto mark = get(CGAL::dynamic_vertex_property_t<int>(), mesh);
+    for(vertex_descriptor v : vertices(mesh))
+      put(mark, v, -1);
+    std::vector<double> out;
+    std::vector<vertex_descriptor> ring, next_ring, touched;
+    std::vector<Point> points;
+    int stamp = 0;
+    for(vertex_descriptor v : vertices(mesh))
+    {
+      ++stamp;
+      points.assign(1, get(vpm, v));
+      ring.assign(1, v);
+      put(mark, v, stamp);
+      for(int r = 0; r < m_rings; ++r)
+      {
+        next_ring.clear();
+        for(vertex_descriptor u : ring)
+          if(halfedge(u, mesh) != boost::graph_traits<TriangleMesh>::null_halfedge())
+            for(auto h : CGAL::halfedges_around_target(halfedge(u, mesh), mesh))
+            {
+              const vertex_descriptor w = source(h, mesh);
+              if(get(mark, w) != stamp)
+              {
+                put(mark, w, stamp);
+                next_ring.push_back(w);
+                points.push_back(get(vpm, w));
+              }
+            }
+        ring.swap(next_ring);
+      }
+      if(points.size() < 6)
+      {
+        out.push_back(0.);
+        continue;
+      }
+      CGAL::Monge_via_jet_fitting<Kernel> fitter;
+      auto monge = fitter(points.begin(), points.end(), 2, 2);
+      const Vector n = get(normals, v);
+      if(n.squared_length() > 0)
+        monge.comply_wrt_given_normal(n);
+      // CGAL's curvatures are negative on a convex bump for an outward normal: flip the sign
+      out.push_back(-CGAL::to_double(monge.principal_curvatures(0)));
+    }
+    return out;
+  }
+
+  /// for each edge of `mesh`, in the order of `edges(mesh)`, whether it is concave.
+  template <typename TriangleMesh, typename VertexPointMap>
+  std::vector<bool> concave_edges(const TriangleMesh& mesh, const VertexPointMap& vpm) const
+  {
+    const std::vector<double> k = minimum_curvatures(mesh, vpm);
+    auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), mesh);
+    std::size_t i = 0;
+    for(auto v : vertices(mesh))
+      put(index, v, i++);
+    std::vector<bool> out;
+    for(auto e : edges(mesh))
+    {
+      const auto h = halfedge(e, mesh);
+      out.push_back(k[get(index, source(h, mesh))] < -m_threshold || k[get(index, target(h, mesh))] < -m_threshold);
+    }
+    return out;
+  }
+
+private:
+  double m_threshold;
+  int m_rings;
+};
+
+} // namespace Dental_segmentation
+} // namespace CGAL
+
+#endif // CGAL_DENTAL_SEGMENTATION_MINIMUM_CURVATURE_CONCAVITY_H
