@@ -10,7 +10,7 @@ for p in f3d xvfb; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need="${need:-} $p"
 done
 if [ -n "${need:-}" ]; then apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $need; fi
-cmake --build "$build" --target make_synthetic_jaw >/dev/null
+cmake --build "$build" --target make_synthetic_jaw harmonic_field_with_own_seeds >/dev/null
 tmp=$(mktemp -d)
 render() { # IN OUT extra-f3d-options...
   local in=$1 out=$2; shift 2
@@ -22,5 +22,9 @@ render "$tmp/lower.ply" "$fig/synthetic_lower_jaw.png" --camera-elevation-angle=
 "$build"/examples/Dental_segmentation/make_synthetic_jaw -o "$tmp/plaster.ply" --faces 60000 --seed 2 \
   --style plaster --jaw upper --missing 15 --crowding 0.6 >/dev/null
 render "$tmp/plaster.ply" "$fig/synthetic_upper_plaster_jaw.png" --camera-elevation-angle=-40
+"$build"/examples/Dental_segmentation/harmonic_field_with_own_seeds "$tmp/field.ply" >/dev/null
+render "$tmp/field.ply" "$fig/harmonic_field_concavity_aware.png" --camera-elevation-angle=50
+"$build"/examples/Dental_segmentation/harmonic_field_with_own_seeds "$tmp/field_plain.ply" --plain >/dev/null
+render "$tmp/field_plain.ply" "$fig/harmonic_field_cotangent.png" --camera-elevation-angle=50
 rm -rf "$tmp"
-echo "render_figures: wrote $fig/synthetic_lower_jaw.png and synthetic_upper_plaster_jaw.png"
+echo "render_figures: wrote $(ls "$fig" | tr '\n' ' ')"

@@ -50,3 +50,4 @@ add_test(NAME user_project_installed_config
 
 # The README's code example runs.
 add_test(NAME quick_start_example COMMAND quick_start ${CMAKE_CURRENT_BINARY_DIR}/quick_start_upper.ply)
+add_test(NAME harmonic_field_example COMMAND harmonic_field_with_own_seeds ${CMAKE_CURRENT_BINARY_DIR}/harmonic_field.ply)

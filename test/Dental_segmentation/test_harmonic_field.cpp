@@ -361,3 +361,14 @@ TEST(HarmonicField, MinimumCurvatureSign)
   EXPECT_LT(crease / nc, -0.3) << "mean minimum curvature on the tooth-gum boundary";
   EXPECT_GT(crown / nt, -0.3) << "mean minimum curvature at the crown tips";
 }
+
+TEST(HarmonicField, ConcavityParametersAsNamedParameters)
+{
+  const auto w = DS::make_concavity_aware_cotangent_weights(
+      DS::parameters::concavity_threshold(0.2, DS::parameters::concavity_factor(0.05)));
+  EXPECT_DOUBLE_EQ(w.concavity_factor(), 0.05);
+  EXPECT_DOUBLE_EQ(w.concavity_test().threshold(), 0.2);
+  const auto d = DS::make_concavity_aware_cotangent_weights();
+  EXPECT_DOUBLE_EQ(d.concavity_factor(), 0.01);
+  EXPECT_DOUBLE_EQ(d.concavity_test().threshold(), 0.1);
+}

@@ -15,6 +15,7 @@
 
 #include <CGAL/Dental_segmentation/Cotangent_weights.h>
 #include <CGAL/Dental_segmentation/Error.h>
+#include <CGAL/Dental_segmentation/named_parameters.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -144,6 +145,31 @@ private:
   ConcavityTest m_test;
   Cotangent_weights m_cotangent;
 };
+
+/*!
+  \ingroup PkgDentalSegmentationHarmonicField
+  \brief the default concavity-aware weights (normal-difference test) from named parameters.
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{concavity_factor}
+      \cgalParamDescription{gamma on concave edges}
+      \cgalParamType{`double`} \cgalParamDefault{0.01}
+    \cgalParamNEnd
+    \cgalParamNBegin{concavity_threshold}
+      \cgalParamDescription{the threshold of `Normal_difference_concavity`}
+      \cgalParamType{`double`} \cgalParamDefault{0.1}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+*/
+template <typename NamedParameters = parameters::Default_named_parameters>
+Concavity_aware_cotangent_weights<> make_concavity_aware_cotangent_weights(
+    const NamedParameters& np = parameters::default_values())
+{
+  const double factor = parameters::choose_parameter(parameters::get_parameter(np, internal_np::concavity_factor), 0.01);
+  const double threshold =
+      parameters::choose_parameter(parameters::get_parameter(np, internal_np::concavity_threshold), 0.1);
+  return Concavity_aware_cotangent_weights<>(factor, Normal_difference_concavity(threshold));
+}
 
 } // namespace Dental_segmentation
 } // namespace CGAL
