@@ -17,7 +17,7 @@
 #include <CGAL/Dental_segmentation/Error.h>
 #include <CGAL/Dental_segmentation/named_parameters.h>
 
-#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Kernel/global_functions.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <cmath>
@@ -31,10 +31,10 @@ namespace Dental_segmentation {
   \brief The normal-difference concavity test (Au et al. 2012, as in the design notes, A1).
 
   A vertex i is concave when some neighbour j has
-  `<(p_i - p_j) / |p_i - p_j|, n_j - n_i> > threshold`, with n the unit vertex normals
-  (`CGAL::Polygon_mesh_processing::compute_vertex_normals()`): the normals converge across the edge,
-  as in a valley. An edge is concave when one of its vertices is. The normals must point out of
-  the solid (a consistently oriented mesh).
+  `<(p_i - p_j) / |p_i - p_j|, n_j - n_i> > threshold`, with n the unit vertex normals: the
+  normals converge across the edge, as in a valley. An edge is concave when one of its vertices is. The vertex normals are the
+  normalised sums of the area-weighted normals of the vertex's faces; they must point out of the
+  solid (a consistently oriented mesh).
 
   \cgalModels `EdgeConcavityTest`
 */
@@ -59,9 +59,26 @@ public:
     typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
     typedef typename Kernel::Vector_3 Vector;
     typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+    // area-weighted vertex normals: each face's normal computed once (cheaper than
+    // PMP::compute_vertex_normals, which recomputes them around every vertex)
+    auto face_normals = get(CGAL::dynamic_face_property_t<Vector>(), mesh);
+    for(auto f : faces(mesh))
+    {
+      const auto h = halfedge(f, mesh);
+      const auto& a = get(vpm, source(h, mesh));
+      put(face_normals, f, CGAL::cross_product(get(vpm, target(h, mesh)) - a, get(vpm, target(next(h, mesh), mesh)) - a));
+    }
     auto normals = get(CGAL::dynamic_vertex_property_t<Vector>(), mesh);
-    CGAL::Polygon_mesh_processing::compute_vertex_normals(mesh, normals,
-                                                          CGAL::parameters::vertex_point_map(vpm));
+    for(vertex_descriptor v : vertices(mesh))
+    {
+      Vector n(0, 0, 0);
+      if(halfedge(v, mesh) != boost::graph_traits<TriangleMesh>::null_halfedge())
+        for(auto f : CGAL::faces_around_target(halfedge(v, mesh), mesh))
+          if(f != boost::graph_traits<TriangleMesh>::null_face())
+            n = n + get(face_normals, f);
+      const double l = std::sqrt(CGAL::to_double(n.squared_length()));
+      put(normals, v, l > 0 ? n / l : n);
+    }
     auto concave = get(CGAL::dynamic_vertex_property_t<bool>(), mesh);
     for(vertex_descriptor v : vertices(mesh))
       put(concave, v, false);
