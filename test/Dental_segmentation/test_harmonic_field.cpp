@@ -235,6 +235,7 @@ TEST(HarmonicField, ErrorsAndDegenerateFaces)
   EXPECT_THROW(none.update(CGAL::make_property_map(f)), DS::Error);
   EXPECT_THROW(none.add_constraint(*vertices(m).begin(), std::numeric_limits<double>::quiet_NaN()),
                DS::Parameter_error);
+  EXPECT_THROW(none.add_constraint(*vertices(m).begin(), 1.5), DS::Parameter_error);
   EXPECT_THROW(DS::Cotangent_weights(-1.), DS::Parameter_error);
   EXPECT_THROW(DS::Concavity_aware_cotangent_weights<>(0.), DS::Parameter_error);
   // zero-area faces: a vertex moved onto its neighbour

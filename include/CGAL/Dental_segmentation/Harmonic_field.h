@@ -193,12 +193,14 @@ public:
   /// \name Constraints
   /// @{
 
-  /// constrains `v` to `value`, which must be finite (the paper uses 0, 0.5 and 1); replaces an
-  /// earlier constraint of `v`.
+  /// constrains `v` to `value`, in [0, 1] (the paper uses 0, 0.5 and 1); replaces an earlier
+  /// constraint of `v` (a value change: no new factorisation).
+  /// \throws Parameter_error when `value` is not in [0, 1].
   void add_constraint(vertex_descriptor v, double value)
   {
-    if(!std::isfinite(value))
-      throw Parameter_error("Harmonic_field::add_constraint(): the value must be finite");
+    if(!(value >= 0. && value <= 1.))
+      throw Parameter_error("Harmonic_field::add_constraint(): the value must be in [0, 1] (got " +
+                            std::to_string(value) + ")");
     const std::size_t i = get(m_index, v);
     if(m_constraints.emplace(i, value).second)
       m_set_changed = true;
