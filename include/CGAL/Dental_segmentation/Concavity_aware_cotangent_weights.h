@@ -16,6 +16,7 @@
 #include <CGAL/Dental_segmentation/Cotangent_weights.h>
 #include <CGAL/Dental_segmentation/Error.h>
 #include <CGAL/Dental_segmentation/named_parameters.h>
+#include <CGAL/Dental_segmentation/internal/edge_geometry.h>
 
 #include <CGAL/Kernel/global_functions.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -59,26 +60,9 @@ public:
     typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
     typedef typename Kernel::Vector_3 Vector;
     typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
-    // area-weighted vertex normals: each face's normal computed once (cheaper than
-    // PMP::compute_vertex_normals, which recomputes them around every vertex)
-    auto face_normals = get(CGAL::dynamic_face_property_t<Vector>(), mesh);
-    for(auto f : faces(mesh))
-    {
-      const auto h = halfedge(f, mesh);
-      const auto& a = get(vpm, source(h, mesh));
-      put(face_normals, f, CGAL::cross_product(get(vpm, target(h, mesh)) - a, get(vpm, target(next(h, mesh), mesh)) - a));
-    }
-    auto normals = get(CGAL::dynamic_vertex_property_t<Vector>(), mesh);
-    for(vertex_descriptor v : vertices(mesh))
-    {
-      Vector n(0, 0, 0);
-      if(halfedge(v, mesh) != boost::graph_traits<TriangleMesh>::null_halfedge())
-        for(auto f : CGAL::faces_around_target(halfedge(v, mesh), mesh))
-          if(f != boost::graph_traits<TriangleMesh>::null_face())
-            n = n + get(face_normals, f);
-      const double l = std::sqrt(CGAL::to_double(n.squared_length()));
-      put(normals, v, l > 0 ? n / l : n);
-    }
+    // each face normal computed once (PMP::compute_vertex_normals recomputes them around every
+    // vertex, three times slower here)
+    const auto normals = internal::area_weighted_vertex_normals(mesh, vpm);
     auto concave = get(CGAL::dynamic_vertex_property_t<bool>(), mesh);
     for(vertex_descriptor v : vertices(mesh))
       put(concave, v, false);

@@ -16,7 +16,7 @@
 #include <CGAL/Dental_segmentation/Error.h>
 
 #include <CGAL/Monge_via_jet_fitting.h>
-#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+#include <CGAL/Dental_segmentation/internal/edge_geometry.h>
 #include <CGAL/boost/graph/iterator.h>
 
 #include <vector>
@@ -30,7 +30,7 @@ namespace Dental_segmentation {
 
   The curvature of each vertex comes from `CGAL::Monge_via_jet_fitting` (a degree-2 jet fitted to
   the vertex's `rings`-ring), with the sign that makes a convex bump positive and a valley negative
-  for outward normals (`CGAL::Polygon_mesh_processing::compute_vertex_normals()`). An edge is
+  for outward normals (area-weighted vertex normals). An edge is
   concave when one of its vertices is. This is the curvature Liao et al. use for the gingiva cut;
   it costs a jet fit per vertex (about 0.7 s for a 100k-face scan with 2 rings), much more than
   `Normal_difference_concavity`.
@@ -61,8 +61,7 @@ public:
     typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
     typedef typename Kernel::Vector_3 Vector;
     typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
-    auto normals = get(CGAL::dynamic_vertex_property_t<Vector>(), mesh);
-    CGAL::Polygon_mesh_processing::compute_vertex_normals(mesh, normals, CGAL::parameters::vertex_point_map(vpm));
+    const auto normals = internal::area_weighted_vertex_normals(mesh, vpm);
     auto mark = get(CGAL::dynamic_vertex_property_t<int>(), mesh);
     for(vertex_descriptor v : vertices(mesh))
       put(mark, v, -1);

@@ -12,6 +12,8 @@
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
+#include <CGAL/Dynamic_property_map.h>
+#include <CGAL/Kernel/global_functions.h>
 #include <CGAL/Kernel_traits.h>
 
 #include <algorithm>
@@ -41,6 +43,34 @@ double opposite_cotangent(typename boost::graph_traits<TriangleMesh>::halfedge_d
   if(!(cross > 0.))
     return std::numeric_limits<double>::infinity();
   return dot / cross;
+}
+
+// unit vertex normals: the normalised sum of the area-weighted normals of the vertex's faces
+// (each face normal computed once), in a dynamic vertex property map; 0 for isolated vertices
+template <typename TriangleMesh, typename VertexPointMap>
+auto area_weighted_vertex_normals(const TriangleMesh& mesh, const VertexPointMap& vpm)
+{
+  typedef typename boost::property_traits<VertexPointMap>::value_type Point;
+  typedef typename CGAL::Kernel_traits<Point>::Kernel::Vector_3 Vector;
+  auto face_normals = get(CGAL::dynamic_face_property_t<Vector>(), mesh);
+  for(auto f : faces(mesh))
+  {
+    const auto h = halfedge(f, mesh);
+    const auto& a = get(vpm, source(h, mesh));
+    put(face_normals, f, CGAL::cross_product(get(vpm, target(h, mesh)) - a, get(vpm, target(next(h, mesh), mesh)) - a));
+  }
+  auto normals = get(CGAL::dynamic_vertex_property_t<Vector>(), mesh);
+  for(auto v : vertices(mesh))
+  {
+    Vector n(0, 0, 0);
+    if(halfedge(v, mesh) != boost::graph_traits<TriangleMesh>::null_halfedge())
+      for(auto f : CGAL::faces_around_target(halfedge(v, mesh), mesh))
+        if(f != boost::graph_traits<TriangleMesh>::null_face())
+          n = n + get(face_normals, f);
+    const double l = std::sqrt(CGAL::to_double(n.squared_length()));
+    put(normals, v, l > 0 ? n / l : n);
+  }
+  return normals;
 }
 
 } // namespace internal
