@@ -3,7 +3,8 @@
 // floor: one Eigen SimplicialLDLT analyse + factorise + solve of the plain cotangent Laplacian
 // plus the identity on the same mesh. Prints a table, and JSON with --json FILE.
 //
-//   benchmark_harmonic_field [--faces 10000,100000] [--repeat 3] [--json OUT.json] [SCAN.ply ...]
+//   benchmark_harmonic_field [--faces 10000,100000] [--repeat 3] [--forms hard,penalty,soft]
+//                            [--json OUT.json] [SCAN.ply ...]
 //
 // Constraints: the teeth alternate 0 / 1 (vertices all of whose faces are of one tooth), the
 // scan's boundary 0.5, as the segmentation will set them. Times are the minimum over the repeats.
@@ -152,11 +153,12 @@ void run(const std::string& name, const Mesh& m, const std::vector<int>& labels,
 int main(int argc, char** argv)
 {
   CLI::App app{"Per-stage times of the harmonic field, with the ratio to an Eigen SimplicialLDLT floor."};
-  std::string faces_list = "10000,100000", json_file;
+  std::string faces_list = "10000,100000", json_file, forms_list = "hard,penalty,soft";
   int repeat = 3;
   std::vector<std::string> scans;
   app.add_option("--faces", faces_list, "comma-separated face counts of generated jaws (empty: none)")->capture_default_str();
   app.add_option("--repeat", repeat, "repeats (the minimum is reported)")->capture_default_str();
+  app.add_option("--forms", forms_list, "constraint forms to time (hard, penalty, soft)")->capture_default_str();
   app.add_option("--json", json_file, "write the rows as JSON");
   app.add_option("scans", scans, "labelled PLY scans to time as well");
   CLI11_PARSE(app, argc, argv);
@@ -203,6 +205,8 @@ int main(int argc, char** argv)
         {DS::Constraint_form::SOFT_LEAST_SQUARES, "soft"}};
     for(const auto& fm : forms)
     {
+      if(("," + forms_list + ",").find("," + fm.second + ",") == std::string::npos)
+        continue;
       run(mm.first, m, mm.second.second, DS::Uniform_weights(), "uniform", fm.first, fm.second, repeat, floor, rows);
       run(mm.first, m, mm.second.second, DS::Cotangent_weights(), "cotangent", fm.first, fm.second, repeat, floor, rows);
       run(mm.first, m, mm.second.second, DS::Concavity_aware_cotangent_weights<>(), "concavity", fm.first,
