@@ -83,13 +83,7 @@ public:
         put(concave, j, true);
       }
     }
-    std::vector<bool> out;
-    for(auto e : edges(mesh))
-    {
-      const auto h = halfedge(e, mesh);
-      out.push_back(get(concave, source(h, mesh)) || get(concave, target(h, mesh)));
-    }
-    return out;
+    return internal::edges_with_a_flagged_vertex(mesh, concave);
   }
 
 private:

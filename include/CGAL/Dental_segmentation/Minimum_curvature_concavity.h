@@ -66,7 +66,7 @@ public:
     for(vertex_descriptor v : vertices(mesh))
       put(mark, v, -1);
     std::vector<double> out;
-    std::vector<vertex_descriptor> ring, next_ring, touched;
+    std::vector<vertex_descriptor> ring, next_ring;
     std::vector<Point> points;
     int stamp = 0;
     for(vertex_descriptor v : vertices(mesh))
@@ -113,17 +113,11 @@ public:
   std::vector<bool> concave_edges(const TriangleMesh& mesh, const VertexPointMap& vpm) const
   {
     const std::vector<double> k = minimum_curvatures(mesh, vpm);
-    auto index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), mesh);
+    auto concave = get(CGAL::dynamic_vertex_property_t<bool>(), mesh);
     std::size_t i = 0;
     for(auto v : vertices(mesh))
-      put(index, v, i++);
-    std::vector<bool> out;
-    for(auto e : edges(mesh))
-    {
-      const auto h = halfedge(e, mesh);
-      out.push_back(k[get(index, source(h, mesh))] < -m_threshold || k[get(index, target(h, mesh))] < -m_threshold);
-    }
-    return out;
+      put(concave, v, k[i++] < -m_threshold);
+    return internal::edges_with_a_flagged_vertex(mesh, concave);
   }
 
 private:

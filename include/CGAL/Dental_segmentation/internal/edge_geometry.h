@@ -19,6 +19,7 @@
 #include <algorithm>
 #include <cmath>
 #include <limits>
+#include <vector>
 
 namespace CGAL {
 namespace Dental_segmentation {
@@ -71,6 +72,20 @@ auto area_weighted_vertex_normals(const TriangleMesh& mesh, const VertexPointMap
     put(normals, v, l > 0 ? n / l : n);
   }
   return normals;
+}
+
+// for each edge, in the order of edges(mesh), whether one of its vertices is flagged
+// (concave_vertex: a readable vertex property map to bool)
+template <typename TriangleMesh, typename VertexFlagMap>
+std::vector<bool> edges_with_a_flagged_vertex(const TriangleMesh& mesh, const VertexFlagMap& concave_vertex)
+{
+  std::vector<bool> out;
+  for(auto e : edges(mesh))
+  {
+    const auto h = halfedge(e, mesh);
+    out.push_back(get(concave_vertex, source(h, mesh)) || get(concave_vertex, target(h, mesh)));
+  }
+  return out;
 }
 
 } // namespace internal
