@@ -106,6 +106,8 @@ public:
   double c2 = 1. / 32., c4 = 0;
   std::vector<double> table_x, table_s;         // arc length table for x >= 0
   std::array<double, 8> phase{};                // ragged boundary
+  // arch points every 1 mm, (x, y, sigma): the coarse search of local(), made once
+  std::vector<std::array<double, 3> > coarse_arch;
 
   explicit Jaw_geometry(const Synthetic_jaw_options& o)
   {
@@ -190,6 +192,11 @@ public:
       x += dx;
       table_x.push_back(x);
       table_s.push_back(s);
+    }
+    for(double sg = sigma_min; sg <= sigma_max; sg += 1.0)
+    {
+      const auto c = point(sg, 0, 0);
+      coarse_arch.push_back({{c[0], c[1], sg}});
     }
   }
 
@@ -314,7 +321,7 @@ public:
       h -= 0.6 * end * end;
     return h;
   }
-  double gum(double sigma, double t, double z, double bg, double hg) const
+  double gum(double t, double z, double bg, double hg) const
   {
     double f;
     if(z >= 0)
@@ -326,7 +333,6 @@ public:
       f = std::abs(t) - bg;
     if(style == Scan_style::PLASTER)
       f = std::max(f, base_height - z);
-    (void)sigma;
     return f;
   }
   static double superellipse(double x, double y, double p)
@@ -370,7 +376,7 @@ public:
   // F and the label of the part that wins
   double field(double sigma, double t, double z, double bg, double hg, int* label = nullptr) const
   {
-    const double fg = gum(sigma, t, z, bg, hg);
+    const double fg = gum(t, z, bg, hg);
     double fc = std::numeric_limits<double>::infinity();
     int best = 0;
     for(const Tooth_model& k : teeth)
@@ -440,14 +446,13 @@ public:
   {
     // coarse then fine search of the closest arch point
     double best = std::numeric_limits<double>::infinity(), bs = 0;
-    for(double s = sigma_min; s <= sigma_max; s += 1.0)
+    for(const auto& c : coarse_arch)
     {
-      const auto c = point(s, 0, 0);
       const double d = sq(c[0] - p[0]) + sq(c[1] - p[1]);
       if(d < best)
       {
         best = d;
-        bs = s;
+        bs = c[2];
       }
     }
     double lo = std::max(sigma_min, bs - 1.0), hi = std::min(sigma_max, bs + 1.0);
