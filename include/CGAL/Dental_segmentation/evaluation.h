@@ -99,15 +99,7 @@ inline Eval_mesh make_eval_mesh(const IO::Triangle_soup& soup)
   m.area.resize(nf);
   m.centroid.resize(nf);
   // weld by position so that unwelded scans still have adjacency
-  std::map<std::array<double, 3>, std::size_t> ids;
-  std::vector<std::size_t> id(soup.points.size());
-  for(std::size_t i = 0; i < soup.points.size(); ++i)
-  {
-    std::array<double, 3> key = soup.points[i];
-    for(double& c : key)
-      c += 0.0;
-    id[i] = ids.emplace(key, ids.size()).first->second;
-  }
+  const std::vector<std::size_t> id = IO::internal::weld_by_position(soup.points);
   std::unordered_map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>, Eval_key_hash> edge_faces;
   edge_faces.reserve(3 * nf / 2 + 1);
   for(std::size_t f = 0; f < nf; ++f)
@@ -132,15 +124,11 @@ inline Eval_mesh make_eval_mesh(const IO::Triangle_soup& soup)
       edge_faces[{i0, i1}].push_back(f);
     }
   }
-  // representative position of each welded id
-  std::vector<std::array<double, 3> > pos(ids.size());
-  for(const auto& kv : ids)
-    pos[kv.second] = kv.first;
   m.inner_edges.reserve(edge_faces.size());
   for(const auto& kv : edge_faces)
     for(std::size_t i = 0; i < kv.second.size(); ++i)
       for(std::size_t j = i + 1; j < kv.second.size(); ++j)
-        m.inner_edges.push_back({kv.second[i], kv.second[j], pos[kv.first.first], pos[kv.first.second]});
+        m.inner_edges.push_back({kv.second[i], kv.second[j], soup.points[kv.first.first], soup.points[kv.first.second]});
   // deterministic order
   std::sort(m.inner_edges.begin(), m.inner_edges.end(),
             [](const Eval_mesh::Edge& x, const Eval_mesh::Edge& y) {

@@ -28,13 +28,52 @@
 #include <array>
 #include <cstddef>
 #include <cstdint>
+#include <cstring>
 #include <map>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
 namespace Dental_segmentation {
 namespace IO {
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+struct Point_hash
+{
+  std::size_t operator()(const std::array<double, 3>& p) const
+  {
+    std::size_t h = 1469598103934665603ull;
+    for(double c : p)
+    {
+      std::uint64_t bits = 0;
+      std::memcpy(&bits, &c, sizeof(double));
+      h ^= static_cast<std::size_t>(bits + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2));
+    }
+    return h;
+  }
+};
+
+// for each point, the index of the first point at the same position (-0.0 and 0.0 are equal)
+inline std::vector<std::size_t> weld_by_position(const std::vector<std::array<double, 3> >& points)
+{
+  std::vector<std::size_t> representative(points.size());
+  std::unordered_map<std::array<double, 3>, std::size_t, Point_hash> first;
+  first.reserve(points.size());
+  for(std::size_t i = 0; i < points.size(); ++i)
+  {
+    std::array<double, 3> key = points[i];
+    for(double& c : key)
+      c += 0.0;
+    representative[i] = first.emplace(key, i).first->second;
+  }
+  return representative;
+}
+
+} // namespace internal
+/// \endcond
 
 /*!
   \ingroup PkgDentalSegmentationIO

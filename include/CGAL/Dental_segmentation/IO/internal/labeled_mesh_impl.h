@@ -222,21 +222,6 @@ struct Counting_orientation_visitor : public CGAL::Polygon_mesh_processing::Defa
   void polygon_orientation_reversed(std::size_t) { ++report->reoriented_faces; }
 };
 
-struct Point_hash
-{
-  std::size_t operator()(const std::array<double, 3>& p) const
-  {
-    std::size_t h = 1469598103934665603ull;
-    for(double c : p)
-    {
-      std::uint64_t bits = 0;
-      std::memcpy(&bits, &c, sizeof(double));
-      h ^= static_cast<std::size_t>(bits + 0x9e3779b97f4a7c15ull + (h << 6) + (h >> 2));
-    }
-    return h;
-  }
-};
-
 template <typename T>
 void put_le(std::ostream& os, T value)
 {
@@ -303,18 +288,10 @@ CGAL_DENTAL_SEGMENTATION_DECL Repaired_soup repair_triangle_soup(const Triangle_
   std::vector<std::size_t> representative(soup.points.size());
   if(merge_duplicate_points)
   {
-    std::unordered_map<std::array<double, 3>, std::size_t, internal::Point_hash> first;
-    first.reserve(soup.points.size());
-    for(std::size_t i = 0; i < soup.points.size(); ++i)
-    {
-      std::array<double, 3> key = soup.points[i];
-      for(double& c : key)
-        c += 0.0; // -0.0 and 0.0 are the same position
-      auto it = first.emplace(key, i).first;
-      representative[i] = it->second;
-      if(it->second != i)
+    representative = internal::weld_by_position(soup.points);
+    for(std::size_t i = 0; i < representative.size(); ++i)
+      if(representative[i] != i)
         ++report.merged_points;
-    }
   }
   else
     for(std::size_t i = 0; i < soup.points.size(); ++i)
