@@ -239,18 +239,19 @@ struct Scan
     }
     if(missing.empty())
       return result;
-    // point position -> labels of the faces around it
-    std::map<std::array<double, 3>, std::map<int, std::size_t> > around;
+    // welded point -> labels of the faces around it
+    const std::vector<std::size_t> welded = internal::weld_by_position(input.points);
+    std::unordered_map<std::size_t, std::map<int, std::size_t> > around;
     for(std::size_t i = 0; i < input.triangles.size(); ++i)
       if(mesh_face[i] != boost::graph_traits<TriangleMesh>::null_face())
         for(std::size_t k = 0; k < 3; ++k)
-          ++around[input.points[input.triangles[i][k]]][result[i]];
+          ++around[welded[input.triangles[i][k]]][result[i]];
     for(std::size_t i : missing)
     {
       std::map<int, std::size_t> votes;
       for(std::size_t k = 0; k < 3; ++k)
       {
-        auto it = around.find(input.points[input.triangles[i][k]]);
+        auto it = around.find(welded[input.triangles[i][k]]);
         if(it != around.end())
           for(const auto& lv : it->second)
             votes[lv.first] += lv.second;
