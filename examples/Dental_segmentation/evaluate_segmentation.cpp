@@ -2,6 +2,14 @@
 //
 //   evaluate_segmentation GT.ply PRED.ply [--json OUT.json]
 //   evaluate_segmentation --gt-dir D --pred-dir D [--json OUT.json]
+//   evaluate_segmentation --seeds (GT.ply | --gt-dir D | --synthetic N [--faces F]) [--json OUT.json]
+//
+// --seeds runs steps 1 and 2 (occlusal frame, feature points, arch and spokes, one seed group per
+// tooth, FDI numbers) on each labelled scan, or on N generated jaws in random poses with missing
+// teeth and crowding, and scores the groups: teeth with exactly one group (correct), none (lost),
+// several (split), groups covering two teeth (merged) or on the gingiva (spurious), the share of
+// seed vertices inside their own tooth, the jaw and FDI numbers where known (a file name saying
+// upper/up or lower/down/_L, and "missing_12_26"; the generator's ground truth).
 //
 // Both files are labelled meshes (face property `label`, 0 = gingiva) with the same faces in the
 // same order. In batch mode every .ply under --gt-dir is matched by its relative path under
@@ -9,6 +17,8 @@
 // Exit codes: 0 success, 1 bad command line, 2 file error.
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/evaluation.h>
+
+#include "evaluate_segmentation_seeds.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -19,6 +29,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <set>
 
 namespace DS = CGAL::Dental_segmentation;
 namespace fs = std::filesystem;
@@ -102,6 +113,16 @@ int main(int argc, char** argv)
   app.add_option("--gt-dir", gt_dir, "folder of ground-truth PLY files (searched recursively)");
   app.add_option("--pred-dir", pred_dir, "folder of predictions, same relative paths");
   app.add_option("--json", json_file, "write all scores as JSON");
+  bool seeds = false, verbose = false;
+  int synthetic = 0;
+  std::size_t synthetic_faces = 30000;
+  app.add_flag("--seeds", seeds, "score the per-tooth seed groups of steps 1-2 instead of labels");
+  app.add_option("--synthetic", synthetic, "with --seeds: score N generated jaws instead of files")->check(CLI::Range(1, 100000));
+  app.add_option("--faces", synthetic_faces, "with --synthetic: faces per generated jaw")->check(CLI::Range(5000, 5000000));
+  app.add_flag("--verbose", verbose, "with --seeds: print what each stage found");
+  std::vector<std::string> settings;
+  app.add_option("--set", settings, "with --seeds: a detection threshold NAME=VALUE (a named parameter of "
+                                    "detect_teeth(), e.g. interstice_prominence=0.4); repeatable");
   try
   {
     app.parse(argc, argv);
@@ -109,6 +130,46 @@ int main(int argc, char** argv)
   catch(const CLI::ParseError& e)
   {
     return app.exit(e) == 0 ? 0 : 1;
+  }
+  if(seeds)
+  {
+    if(!pred_file.empty() || !pred_dir.empty() || (synthetic > 0) + !gt_file.empty() + !gt_dir.empty() != 1)
+    {
+      std::cerr << "evaluate_segmentation: --seeds takes one of GT.ply, --gt-dir D, --synthetic N\n" << app.help();
+      return 1;
+    }
+    Seed_evaluation_options o;
+    o.gt_file = gt_file;
+    o.gt_dir = gt_dir;
+    o.json_file = json_file;
+    o.synthetic = synthetic;
+    o.synthetic_faces = synthetic_faces;
+    o.verbose = verbose;
+    static const std::set<std::string> known{"feature_radius", "feature_depth", "seed_depth", "spoke_half_length",
+                                             "spoke_spacing", "spoke_rotations", "spoke_angle_step", "spoke_width_weight",
+                                             "interstice_prominence", "minimum_tooth_width", "maximum_tooth_width"};
+    for(const std::string& kv : settings)
+    {
+      const auto eq = kv.find('=');
+      const std::string name = kv.substr(0, eq);
+      char* end = nullptr;
+      const double value = eq == std::string::npos ? 0. : std::strtod(kv.c_str() + eq + 1, &end);
+      if(eq == std::string::npos || !known.count(name) || end == kv.c_str() + eq + 1 || *end != '\0')
+      {
+        std::cerr << "evaluate_segmentation: --set " << kv << ": expected NAME=VALUE with NAME one of";
+        for(const auto& k : known)
+          std::cerr << " " << k;
+        std::cerr << "\n";
+        return 1;
+      }
+      o.parameters[name] = value;
+    }
+    return run_seed_evaluation(o);
+  }
+  if(synthetic > 0 || verbose)
+  {
+    std::cerr << "evaluate_segmentation: --synthetic and --verbose need --seeds\n";
+    return 1;
   }
   const bool batch = !gt_dir.empty() || !pred_dir.empty();
   if(batch == (!gt_file.empty() || !pred_file.empty()) || (batch && (gt_dir.empty() || pred_dir.empty())) ||

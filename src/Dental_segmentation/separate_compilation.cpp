@@ -7,3 +7,4 @@
 #define CGAL_DENTAL_SEGMENTATION_BUILDING_LIBRARY
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/Synthetic_jaw.h>
+#include <CGAL/Dental_segmentation/internal/tooth_detection_core.h>

@@ -15,6 +15,7 @@
 
 #include <CGAL/Dental_segmentation/Error.h>
 #include <CGAL/Dental_segmentation/named_parameters.h>
+#include <CGAL/Dental_segmentation/tooth_numbering.h>
 #include <CGAL/Dental_segmentation/internal/config.h>
 
 #include <CGAL/Aff_transformation_3.h>
@@ -28,30 +29,12 @@
 namespace CGAL {
 namespace Dental_segmentation {
 
-/// \ingroup PkgDentalSegmentationRef
-/// Which jaw a scan shows.
-enum class Jaw
-{
-  LOWER, ///< the mandibular arch (FDI quadrants 3 and 4); teeth point up
-  UPPER  ///< the maxillary arch (FDI quadrants 1 and 2); teeth point down
-};
-
 /// \ingroup PkgDentalSegmentationSyntheticJaw
 /// The kind of scan the generator imitates.
 enum class Scan_style
 {
   INTRAORAL, ///< an open surface with a ragged boundary on the gingiva, no base
   PLASTER    ///< a closed model of a plaster cast with a flat base, as in Liao et al. 2015
-};
-
-/// \ingroup PkgDentalSegmentationRef
-/// The class of a tooth.
-enum class Tooth_class
-{
-  INCISOR,  ///< central and lateral incisors: an incisal edge
-  CANINE,   ///< one cusp
-  PREMOLAR, ///< two cusps
-  MOLAR     ///< four or five cusps
 };
 
 /*!
@@ -196,37 +179,6 @@ Synthetic_jaw make_synthetic_jaw(const NamedParameters& np = parameters::default
   o.pose = choose_parameter(get_parameter(np, internal_np::rigid_transformation), o.pose);
   return make_synthetic_jaw(o);
 }
-
-/// \ingroup PkgDentalSegmentationSyntheticJaw
-/// the FDI number of the tooth at `position` (1 = central incisor .. 8 = third molar) of `jaw`,
-/// on the patient's right side when `right` is true.
-inline int fdi_number(Jaw jaw, bool right, int position)
-{
-  const int quadrant = jaw == Jaw::UPPER ? (right ? 1 : 2) : (right ? 4 : 3);
-  return 10 * quadrant + position;
-}
-
-/// \ingroup PkgDentalSegmentationRef
-/// the class of the tooth with FDI number `fdi` (its last digit: 1-2 incisor, 3 canine, 4-5
-/// premolar, 6-8 molar).
-inline Tooth_class tooth_class_of_fdi(int fdi)
-{
-  const int p = fdi % 10;
-  return p <= 2 ? Tooth_class::INCISOR : p == 3 ? Tooth_class::CANINE
-                                                : p <= 5 ? Tooth_class::PREMOLAR : Tooth_class::MOLAR;
-}
-
-/// \ingroup PkgDentalSegmentationRef
-/// the lower-case name of a tooth class ("incisor", "canine", "premolar", "molar").
-inline std::string to_string(Tooth_class c)
-{
-  return c == Tooth_class::INCISOR ? "incisor" : c == Tooth_class::CANINE ? "canine"
-                                               : c == Tooth_class::PREMOLAR ? "premolar" : "molar";
-}
-
-/// \ingroup PkgDentalSegmentationRef
-/// "lower" or "upper".
-inline std::string to_string(Jaw j) { return j == Jaw::UPPER ? "upper" : "lower"; }
 
 /// \ingroup PkgDentalSegmentationSyntheticJaw
 /// "intraoral" or "plaster".

@@ -16,6 +16,10 @@
 #include <CGAL/Dental_segmentation/Error.h>
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/internal/hungarian.h>
+#include <CGAL/Dental_segmentation/internal/tooth_detection_core.h>
+
+#include <CGAL/boost/graph/iterator.h>
+#include <CGAL/boost/graph/properties.h>
 
 #include <algorithm>
 #include <array>
@@ -353,6 +357,153 @@ inline Segmentation_scores evaluate_segmentation(const IO::Triangle_soup& mesh,
   }
   if(s.found > 0)
     s.boundary_error = sum_boundary / s.found;
+  return s;
+}
+
+
+/*!
+  \ingroup PkgDentalSegmentationEvaluation
+  \brief The scores of per-tooth constraint groups (seeds) against ground-truth face labels.
+
+  A seed vertex is *inside* tooth `k` when all its faces have label `k`, *on the gingiva* when all
+  have label 0, and on a boundary otherwise. Each group is assigned to the ground-truth tooth
+  holding most of its vertices (a vertex on a boundary counts for every tooth it touches), or
+  to the gingiva when most of its vertices are there. A group *covers* a tooth when at least 10 %
+  of its vertices (and 3) are inside it.
+*/
+struct Seed_scores
+{
+  std::size_t ground_truth_teeth = 0; ///< teeth in the ground truth
+  std::size_t groups = 0;             ///< groups given
+  std::size_t correct = 0;            ///< ground-truth teeth with exactly one group, which covers no other tooth
+  std::size_t lost = 0;               ///< ground-truth teeth with no group
+  std::size_t split = 0;              ///< ground-truth teeth with two or more groups
+  std::size_t merged = 0;             ///< groups that cover two or more teeth
+  std::size_t spurious = 0;           ///< groups assigned to the gingiva
+  std::size_t seed_vertices = 0;      ///< constrained vertices, all groups
+  std::size_t in_own_tooth = 0;       ///< of them, inside (or on the boundary of) their group's tooth
+  std::size_t on_gingiva = 0;         ///< of them, with only gingiva faces
+  std::size_t fdi_checked = 0;        ///< groups whose tooth has a known FDI number
+  std::size_t fdi_correct = 0;        ///< of them, with that number
+  /// per group: the ground-truth label it is assigned to (0 = gingiva)
+  std::vector<int> group_label;
+  /// the share of seed vertices inside their own tooth (1 when there are none)
+  double precision() const { return seed_vertices == 0 ? 1. : double(in_own_tooth) / double(seed_vertices); }
+};
+
+/*!
+  \ingroup PkgDentalSegmentationEvaluation
+  \brief scores `seeds` (from `compute_tooth_seeds()` or `detect_teeth()`) against the
+  ground-truth labels `face_label` of the same mesh (0 = gingiva).
+
+  `fdi_of_label`, when not empty, gives the FDI number of ground-truth labels; groups assigned to
+  a label it has are checked against it.
+*/
+template <typename TriangleMesh, typename FaceLabelMap, typename VertexDescriptor>
+Seed_scores evaluate_seeds(const TriangleMesh& mesh, const FaceLabelMap& face_label,
+                           const std::vector<Tooth_seed<VertexDescriptor> >& seeds,
+                           const std::map<int, int>& fdi_of_label = std::map<int, int>())
+{
+  Seed_scores s;
+  std::map<int, std::size_t> teeth_faces;
+  for(auto f : faces(mesh))
+    if(get(face_label, f) > 0)
+      ++teeth_faces[get(face_label, f)];
+  s.ground_truth_teeth = teeth_faces.size();
+  s.groups = seeds.size();
+  // the labels around a vertex
+  auto labels_around = [&](VertexDescriptor v) {
+    std::vector<int> l;
+    for(auto f : CGAL::faces_around_target(halfedge(v, mesh), mesh))
+      if(f != boost::graph_traits<TriangleMesh>::null_face())
+        l.push_back(get(face_label, f));
+    std::sort(l.begin(), l.end());
+    l.erase(std::unique(l.begin(), l.end()), l.end());
+    return l;
+  };
+  std::map<int, std::size_t> groups_of_tooth;
+  for(const auto& seed : seeds)
+  {
+    std::map<int, std::size_t> touch, inside;
+    std::size_t gingiva = 0;
+    std::vector<std::vector<int> > around;
+    for(auto v : seed.vertices)
+    {
+      around.push_back(labels_around(v));
+      const auto& l = around.back();
+      if(l.size() == 1)
+      {
+        ++inside[l[0]];
+        if(l[0] == 0)
+          ++gingiva;
+      }
+      for(int x : l)
+        if(x > 0)
+          ++touch[x];
+    }
+    int label = 0;
+    std::size_t best = gingiva;
+    for(const auto& t : touch)
+      if(t.second > best)
+      {
+        best = t.second;
+        label = t.first;
+      }
+    s.group_label.push_back(label);
+    s.seed_vertices += seed.vertices.size();
+    s.on_gingiva += gingiva;
+    for(const auto& l : around)
+      if(label > 0 && std::find(l.begin(), l.end(), label) != l.end())
+        ++s.in_own_tooth;
+    std::size_t covered = 0;
+    for(const auto& t : inside)
+      if(t.first > 0 && t.second >= 3 && 10 * t.second >= seed.vertices.size())
+        ++covered;
+    if(covered >= 2)
+      ++s.merged;
+    if(label == 0)
+      ++s.spurious;
+    else
+    {
+      ++groups_of_tooth[label];
+      const auto it = fdi_of_label.find(label);
+      if(it != fdi_of_label.end())
+      {
+        ++s.fdi_checked;
+        if(it->second == seed.fdi)
+          ++s.fdi_correct;
+      }
+    }
+  }
+  // a tooth is correct when exactly one group is assigned to it and that group is not merged
+  std::map<int, bool> merged_group_of;
+  for(std::size_t k = 0; k < seeds.size(); ++k)
+  {
+    if(s.group_label[k] == 0)
+      continue;
+    std::map<int, std::size_t> inside;
+    for(auto v : seeds[k].vertices)
+    {
+      const auto l = labels_around(v);
+      if(l.size() == 1 && l[0] > 0)
+        ++inside[l[0]];
+    }
+    std::size_t covered = 0;
+    for(const auto& t : inside)
+      if(t.second >= 3 && 10 * t.second >= seeds[k].vertices.size())
+        ++covered;
+    merged_group_of[s.group_label[k]] = merged_group_of[s.group_label[k]] || covered >= 2;
+  }
+  for(const auto& t : teeth_faces)
+  {
+    const std::size_t g = groups_of_tooth.count(t.first) ? groups_of_tooth[t.first] : 0;
+    if(g == 0)
+      ++s.lost;
+    else if(g >= 2)
+      ++s.split;
+    else if(!merged_group_of[t.first])
+      ++s.correct;
+  }
   return s;
 }
 

@@ -1,0 +1,111 @@
+// Copyright (c) 2026 The Dental_segmentation authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Dental_segmentation package.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Dental_segmentation authors
+
+#ifndef CGAL_DENTAL_SEGMENTATION_DENTAL_ARCH_H
+#define CGAL_DENTAL_SEGMENTATION_DENTAL_ARCH_H
+
+/// \file dental_arch.h
+/// Step 2a: the dental arch, its inspection spokes and the interstices between the teeth.
+
+#include <CGAL/Dental_segmentation/internal/tooth_detection_front.h>
+
+namespace CGAL {
+namespace Dental_segmentation {
+
+/*!
+  \ingroup PkgDentalSegmentationTeeth
+  \brief fits the dental arch to the feature points and finds the interstices between the teeth
+  with inspection spokes (after Kondo et al. 2004), then orients the arch.
+
+  - **Curve.** The features are ordered along the longest path of their minimum spanning tree in
+    the occlusal plane, and a parametric polynomial (degree 4; 2 or 1 for short partial arches) is
+    fitted to them with robust weights, reparametrised by projection five times; it is resampled
+    every `spoke_spacing` mm and extended 6 mm past both ends.
+  - **Spokes.** At every sample, `spoke_rotations` spokes `spoke_angle_step` degrees apart (around
+    the arch's normal) reach `spoke_half_length` mm to both sides. The surface is sampled about
+    every 0.3 mm; each spoke records its highest surface point, and the lowest of the rotations is
+    the depth graph (`Dental_arch::depth_profile`). Rotating the spokes is what finds the gap
+    between two overlapping or rotated teeth.
+  - **Interstices** are the graph's minima at least `interstice_prominence` mm lower than its
+    maxima within 6 mm on both sides, at least `minimum_tooth_width` apart; a group wider than
+    `maximum_tooth_width` is split at its most prominent inner minimum. A stretch whose highest
+    point is more than `feature_depth` below the occlusal plane is a gap (a missing tooth).
+  - **Orientation.** The midline is the arch's apex (the point farthest from the chord between the
+    outermost teeth), moved onto an interstice within 3.5 mm. The jaw is the `jaw` hint if given,
+    else a vote of two cues: the width of the teeth next to the midline (upper central incisors
+    are about 8.5 mm wide, lower ones about 5.4 mm; threshold 7 mm) and a palate (the share of the
+    plan area inside the arch, 8 mm away from it, that the surface covers; threshold 0.35). The
+    patient's left follows from the jaw, `up` and the anterior direction.
+
+  \tparam TriangleMesh a model of `FaceListGraph` with triangle faces
+  \param mesh the scan, in mm
+  \param frame its occlusal frame
+  \param features its feature points, from `detect_tooth_features()`
+  \param np optional named parameters:
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{vertex_point_map}
+      \cgalParamDescription{the points of the mesh's vertices}
+      \cgalParamDefault{`get(CGAL::vertex_point, mesh)`}
+    \cgalParamNEnd
+    \cgalParamNBegin{jaw}
+      \cgalParamDescription{a `Jaw`: the jaw, when known}
+      \cgalParamDefault{none: detected}
+    \cgalParamNEnd
+    \cgalParamNBegin{spoke_spacing}
+      \cgalParamDescription{mm between spokes along the arch}
+      \cgalParamDefault{0.5}
+    \cgalParamNEnd
+    \cgalParamNBegin{spoke_half_length}
+      \cgalParamDescription{mm each spoke reaches on each side of the arch}
+      \cgalParamDefault{7.0}
+    \cgalParamNEnd
+    \cgalParamNBegin{spoke_rotations}
+      \cgalParamDescription{`int`: spokes tried at each position}
+      \cgalParamDefault{7}
+    \cgalParamNEnd
+    \cgalParamNBegin{spoke_angle_step}
+      \cgalParamDescription{degrees between the rotated spokes}
+      \cgalParamDefault{10.0}
+    \cgalParamNEnd
+    \cgalParamNBegin{interstice_prominence}
+      \cgalParamDescription{mm an interstice lies below the crowns on both sides}
+      \cgalParamDefault{0.5}
+    \cgalParamNEnd
+    \cgalParamNBegin{minimum_tooth_width}
+      \cgalParamDescription{mm between interstices, at least}
+      \cgalParamDefault{3.5}
+    \cgalParamNEnd
+    \cgalParamNBegin{maximum_tooth_width}
+      \cgalParamDescription{mm: wider groups are split}
+      \cgalParamDefault{13.0}
+    \cgalParamNEnd
+    \cgalParamNBegin{feature_depth}
+      \cgalParamDescription{mm below the occlusal plane under which a stretch of the arch is a gap}
+      \cgalParamDefault{4.0}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  \throws Input_error when fewer than two feature points are given (no arch to fit).
+  \throws Parameter_error when a parameter is out of range.
+*/
+template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
+Dental_arch fit_dental_arch(
+    const TriangleMesh& mesh, const Occlusal_frame& frame,
+    const std::vector<Tooth_feature<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> >& features,
+    const NamedParameters& np = parameters::default_values())
+{
+  const auto m = internal::mesh_arrays(mesh, np);
+  return internal::fit_dental_arch(internal::prepare_surface(m.arrays), frame, internal::to_indices(mesh, features),
+                                   internal::detection_options(np));
+}
+
+} // namespace Dental_segmentation
+} // namespace CGAL
+
+#endif // CGAL_DENTAL_SEGMENTATION_DENTAL_ARCH_H

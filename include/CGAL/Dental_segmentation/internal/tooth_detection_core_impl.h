@@ -1,0 +1,1372 @@
+// Copyright (c) 2026 The Dental_segmentation authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Dental_segmentation package.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Dental_segmentation authors
+
+#ifndef CGAL_DENTAL_SEGMENTATION_INTERNAL_TOOTH_DETECTION_CORE_IMPL_H
+#define CGAL_DENTAL_SEGMENTATION_INTERNAL_TOOTH_DETECTION_CORE_IMPL_H
+
+#include <CGAL/Dental_segmentation/internal/tooth_detection_core.h>
+
+#include <Eigen/Dense>
+
+#include <algorithm>
+#include <cstdint>
+#include <functional>
+#include <iostream>
+#include <numeric>
+#include <queue>
+#include <unordered_map>
+#include <utility>
+
+namespace CGAL {
+namespace Dental_segmentation {
+namespace internal {
+
+namespace detection {
+
+typedef Eigen::Vector3d V3;
+typedef Eigen::Vector2d V2;
+
+inline V3 v3(const std::array<double, 3>& a) { return V3(a[0], a[1], a[2]); }
+inline V3 v3(const Epick::Vector_3& v) { return V3(v.x(), v.y(), v.z()); }
+inline V3 v3(const Epick::Point_3& p) { return V3(p.x(), p.y(), p.z()); }
+inline Epick::Point_3 to_point(const V3& v) { return Epick::Point_3(v[0], v[1], v[2]); }
+inline Epick::Vector_3 to_vector(const V3& v) { return Epick::Vector_3(v[0], v[1], v[2]); }
+inline double nan() { return std::numeric_limits<double>::quiet_NaN(); }
+inline double clamp01(double x) { return std::max(0., std::min(1., x)); }
+inline double degrees(double radians) { return radians * 180. / CGAL_PI; }
+inline double angle_between(const V3& a, const V3& b)
+{
+  return degrees(std::acos(std::max(-1., std::min(1., a.normalized().dot(b.normalized())))));
+}
+
+// a hash grid over points, cell size `h`
+class Point_grid
+{
+public:
+  Point_grid(const std::vector<std::array<double, 3> >& p, double h) : h_(h)
+  {
+    for(std::size_t i = 0; i < p.size(); ++i)
+      cells_[key(cell(p[i][0]), cell(p[i][1]), cell(p[i][2]))].push_back(i);
+  }
+  // calls f(j) for every point j in the 27 cells around q, until f returns false
+  template <typename F>
+  bool for_each_near(const std::array<double, 3>& q, const F& f) const
+  {
+    const std::int64_t cx = cell(q[0]), cy = cell(q[1]), cz = cell(q[2]);
+    for(std::int64_t dx = -1; dx <= 1; ++dx)
+      for(std::int64_t dy = -1; dy <= 1; ++dy)
+        for(std::int64_t dz = -1; dz <= 1; ++dz)
+        {
+          const auto it = cells_.find(key(cx + dx, cy + dy, cz + dz));
+          if(it == cells_.end())
+            continue;
+          for(std::size_t j : it->second)
+            if(!f(j))
+              return false;
+        }
+    return true;
+  }
+
+private:
+  std::int64_t cell(double x) const { return std::int64_t(std::floor(x / h_)); }
+  static std::uint64_t key(std::int64_t x, std::int64_t y, std::int64_t z)
+  {
+    const std::uint64_t m = (std::uint64_t(1) << 21) - 1;
+    return ((std::uint64_t(x) & m) << 42) | ((std::uint64_t(y) & m) << 21) | (std::uint64_t(z) & m);
+  }
+  double h_;
+  std::unordered_map<std::uint64_t, std::vector<std::size_t> > cells_;
+};
+
+// vertices that are the highest (along `up`) within Euclidean distance `r`, at least
+// `border_margin` from the border
+inline std::vector<std::size_t> local_maxima(const Prepared_surface& s, const V3& up, double r,
+                                             double border_margin)
+{
+  const std::size_t n = s.p.size();
+  std::vector<double> h(n);
+  for(std::size_t i = 0; i < n; ++i)
+    h[i] = v3(s.p[i]).dot(up);
+  auto higher = [&](std::size_t w, std::size_t v) { return h[w] > h[v] || (h[w] == h[v] && w > v); };
+  std::vector<std::size_t> candidates;
+  for(std::size_t v = 0; v < n; ++v)
+  {
+    if(s.neighbours[v].empty() || s.border_distance[v] < border_margin)
+      continue;
+    bool top = true;
+    for(std::size_t w : s.neighbours[v])
+      if(higher(w, v))
+      {
+        top = false;
+        break;
+      }
+    if(top)
+      candidates.push_back(v);
+  }
+  std::vector<std::size_t> result;
+  if(candidates.empty())
+    return result;
+  const Point_grid grid(s.p, r);
+  const double r2 = r * r;
+  for(std::size_t v : candidates)
+  {
+    const V3 pv = v3(s.p[v]);
+    const bool top = grid.for_each_near(s.p[v], [&](std::size_t w) {
+      return !((v3(s.p[w]) - pv).squaredNorm() < r2 && higher(w, v));
+    });
+    if(top)
+      result.push_back(v);
+  }
+  return result;
+}
+
+struct Plane_fit
+{
+  bool well_posed = false;
+  V3 origin = V3::Zero(), normal = V3::UnitZ(), axis = V3::UnitX();
+  std::vector<std::size_t> inliers;
+};
+
+// the occlusal plane through the highest local maxima. The first plane is the "top envelope"
+// found by sampling: among planes through three maxima, within 35 degrees of `up`, moved up to
+// the 98th percentile of the maxima's heights above them, the one with the most maxima within
+// `depth` below it. Then a least-squares plane and its inliers within `depth` below it (or a
+// little above) alternate.
+inline Plane_fit fit_occlusal_plane(const Prepared_surface& s, const std::vector<std::size_t>& maxima,
+                                    const V3& up, double depth)
+{
+  Plane_fit fit;
+  fit.normal = up;
+  if(maxima.empty())
+    return fit;
+  const std::size_t m = maxima.size();
+  auto envelope = [&](const V3& n, double& offset) {
+    std::vector<double> h(m);
+    for(std::size_t i = 0; i < m; ++i)
+      h[i] = v3(s.p[maxima[i]]).dot(n);
+    std::vector<double> sorted = h;
+    const std::size_t k = std::size_t(0.98 * double(m - 1));
+    std::nth_element(sorted.begin(), sorted.begin() + k, sorted.end());
+    offset = sorted[k];
+    std::size_t count = 0;
+    for(double x : h)
+      count += x >= offset - depth ? 1 : 0;
+    return count;
+  };
+  double top = 0;
+  V3 best_n = up;
+  std::size_t best = envelope(up, top);
+  std::uint64_t state = 0x9E3779B97F4A7C15ull;
+  auto next = [&]() {
+    state ^= state << 13;
+    state ^= state >> 7;
+    state ^= state << 17;
+    return state;
+  };
+  if(m >= 3)
+    for(int it = 0; it < 600; ++it)
+    {
+      const V3 a = v3(s.p[maxima[next() % m]]), b = v3(s.p[maxima[next() % m]]), c = v3(s.p[maxima[next() % m]]);
+      V3 n = (b - a).cross(c - a);
+      if(n.norm() < 1e-9 || (b - a).norm() < 10. || (c - a).norm() < 10. || (c - b).norm() < 10.)
+        continue;
+      n.normalize();
+      if(n.dot(up) < 0)
+        n = -n;
+      if(angle_between(n, up) > 35.)
+        continue;
+      double offset = 0;
+      const std::size_t count = envelope(n, offset);
+      if(count > best)
+      {
+        best = count;
+        best_n = n;
+        top = offset;
+      }
+    }
+  V3 n = best_n;
+  V3 o = best_n * top;
+  std::vector<std::size_t> inliers;
+  for(int it = 0; it < 8; ++it)
+  {
+    std::vector<std::size_t> next;
+    for(std::size_t v : maxima)
+    {
+      const double r = (v3(s.p[v]) - o).dot(n);
+      if(r >= -depth && r <= depth + 4.)
+        next.push_back(v);
+    }
+    if(next == inliers || next.size() < 3)
+      break;
+    inliers.swap(next);
+    V3 c = V3::Zero();
+    for(std::size_t v : inliers)
+      c += v3(s.p[v]);
+    c /= double(inliers.size());
+    Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+    for(std::size_t v : inliers)
+    {
+      const V3 d = v3(s.p[v]) - c;
+      C += d * d.transpose();
+    }
+    Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+    const Eigen::Vector3d l = es.eigenvalues().cwiseMax(0.) / double(inliers.size());
+    V3 m = es.eigenvectors().col(0);
+    if(m.dot(up) < 0)
+      m = -m;
+    fit.axis = es.eigenvectors().col(2);
+    // a plane only when the tips spread in two directions, and not far from the first guess
+    fit.well_posed = inliers.size() >= 6 && l[1] > 4. * l[0] && std::sqrt(l[1]) > 4. && angle_between(m, up) < 35.;
+    o = c;
+    n = fit.well_posed ? m : up;
+  }
+  fit.origin = o;
+  fit.normal = n;
+  fit.inliers = inliers;
+  return fit;
+}
+
+// per vertex: arc length along the arch, signed distance across it (along the sample's normal),
+// height above the occlusal plane; `valid` when the vertex is within reach of the curve
+struct Arch_coordinates
+{
+  std::vector<double> s, t, h;
+  std::vector<char> valid;
+};
+
+struct Plane_curve
+{
+  std::vector<V2> c, T, N; // samples, unit tangents, unit normals (T rotated by +90 degrees)
+  double spacing = 0.5;
+};
+
+inline V2 plane_xy(const V3& p, const V3& o, const V3& e1, const V3& e2)
+{
+  const V3 d = p - o;
+  return V2(d.dot(e1), d.dot(e2));
+}
+
+inline Arch_coordinates arch_coordinates(const Prepared_surface& s, const Occlusal_frame& frame,
+                                         const Plane_curve& curve, double reach)
+{
+  const V3 o = v3(frame.origin), up = v3(frame.up), e1 = v3(frame.first_axis), e2 = v3(frame.second_axis);
+  const std::size_t n = s.p.size();
+  Arch_coordinates a;
+  a.s.assign(n, nan());
+  a.t.assign(n, nan());
+  a.h.assign(n, nan());
+  a.valid.assign(n, 0);
+  if(curve.c.empty())
+    return a;
+  std::vector<std::array<double, 3> > samples;
+  for(const V2& c : curve.c)
+    samples.push_back({{c[0], c[1], 0.}});
+  const Point_grid grid(samples, reach);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    const V3 p = v3(s.p[i]);
+    a.h[i] = (p - o).dot(up);
+    const V2 q = plane_xy(p, o, e1, e2);
+    std::size_t best = samples.size();
+    double best_d = reach * reach;
+    grid.for_each_near({{q[0], q[1], 0.}}, [&](std::size_t k) {
+      const double d = (curve.c[k] - q).squaredNorm();
+      if(d < best_d)
+      {
+        best_d = d;
+        best = k;
+      }
+      return true;
+    });
+    if(best == samples.size())
+      continue;
+    const V2 d = q - curve.c[best];
+    a.s[i] = curve.spacing * double(best) + d.dot(curve.T[best]);
+    a.t[i] = d.dot(curve.N[best]);
+    a.valid[i] = 1;
+  }
+  return a;
+}
+
+inline Plane_curve plane_curve(const Dental_arch& arch, const Occlusal_frame& frame)
+{
+  Plane_curve pc;
+  pc.spacing = arch.spacing;
+  const V3 o = v3(frame.origin), e1 = v3(frame.first_axis), e2 = v3(frame.second_axis);
+  for(const auto& p : arch.curve)
+    pc.c.push_back(plane_xy(v3(p), o, e1, e2));
+  const std::size_t m = pc.c.size();
+  for(std::size_t k = 0; k < m; ++k)
+  {
+    const V2 d = pc.c[std::min(k + 1, m - 1)] - pc.c[k == 0 ? 0 : k - 1];
+    const V2 T = d.norm() > 0 ? V2(d.normalized()) : V2(1, 0);
+    pc.T.push_back(T);
+    pc.N.push_back(V2(-T[1], T[0]));
+  }
+  return pc;
+}
+
+// a polynomial curve (x(u), y(u)) of degree `d` fitted to weighted points with parameters u in [-1, 1]
+inline std::array<Eigen::VectorXd, 2> fit_polynomial_curve(const std::vector<V2>& q, const std::vector<double>& u,
+                                                          const std::vector<double>& w, int d)
+{
+  Eigen::MatrixXd A(q.size(), d + 1);
+  Eigen::VectorXd bx(q.size()), by(q.size());
+  for(std::size_t i = 0; i < q.size(); ++i)
+  {
+    const double sw = std::sqrt(w[i]);
+    double x = 1;
+    for(int j = 0; j <= d; ++j, x *= u[i])
+      A(i, j) = sw * x;
+    bx[i] = sw * q[i][0];
+    by[i] = sw * q[i][1];
+  }
+  const auto qr = A.colPivHouseholderQr();
+  return {{qr.solve(bx), qr.solve(by)}};
+}
+
+inline V2 eval_polynomial_curve(const std::array<Eigen::VectorXd, 2>& c, double u)
+{
+  V2 r(0, 0);
+  double x = 1;
+  for(int j = 0; j < c[0].size(); ++j, x *= u)
+    r += x * V2(c[0][j], c[1][j]);
+  return r;
+}
+
+// order points along their minimum spanning tree's longest path; returns a parameter per point
+inline std::vector<double> mst_diameter_parameter(const std::vector<V2>& q)
+{
+  const std::size_t n = q.size();
+  std::vector<double> key(n, std::numeric_limits<double>::infinity());
+  std::vector<std::size_t> parent(n, n);
+  std::vector<char> in(n, 0);
+  std::vector<std::vector<std::pair<std::size_t, double> > > adj(n);
+  key[0] = 0;
+  for(std::size_t it = 0; it < n; ++it)
+  {
+    std::size_t u = n;
+    for(std::size_t i = 0; i < n; ++i)
+      if(!in[i] && (u == n || key[i] < key[u]))
+        u = i;
+    in[u] = 1;
+    if(parent[u] != n)
+    {
+      adj[u].push_back({parent[u], key[u]});
+      adj[parent[u]].push_back({u, key[u]});
+    }
+    for(std::size_t v = 0; v < n; ++v)
+      if(!in[v])
+      {
+        const double d = (q[u] - q[v]).norm();
+        if(d < key[v])
+        {
+          key[v] = d;
+          parent[v] = u;
+        }
+      }
+  }
+  auto farthest = [&](std::size_t src, std::vector<double>& dist, std::vector<std::size_t>& from) {
+    dist.assign(n, -1.);
+    from.assign(n, n);
+    std::vector<std::size_t> stack{src};
+    dist[src] = 0;
+    while(!stack.empty())
+    {
+      const std::size_t u = stack.back();
+      stack.pop_back();
+      for(const auto& e : adj[u])
+        if(dist[e.first] < 0)
+        {
+          dist[e.first] = dist[u] + e.second;
+          from[e.first] = u;
+          stack.push_back(e.first);
+        }
+    }
+    return std::size_t(std::max_element(dist.begin(), dist.end()) - dist.begin());
+  };
+  std::vector<double> dist;
+  std::vector<std::size_t> from;
+  const std::size_t a = farthest(0, dist, from);
+  const std::size_t b = farthest(a, dist, from);
+  std::vector<V2> path;
+  for(std::size_t v = b; v != n; v = from[v])
+    path.push_back(q[v]);
+  std::reverse(path.begin(), path.end()); // from a to b
+  std::vector<double> cum(path.size(), 0.);
+  for(std::size_t k = 1; k < path.size(); ++k)
+    cum[k] = cum[k - 1] + (path[k] - path[k - 1]).norm();
+  std::vector<double> u(n, 0.);
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    double best = std::numeric_limits<double>::infinity();
+    for(std::size_t k = 0; k + 1 < path.size(); ++k)
+    {
+      const V2 d = path[k + 1] - path[k];
+      const double l2 = d.squaredNorm();
+      const double x = l2 > 0 ? std::max(0., std::min(1., (q[i] - path[k]).dot(d) / l2)) : 0.;
+      const double e = (q[i] - (path[k] + x * d)).squaredNorm();
+      if(e < best)
+      {
+        best = e;
+        u[i] = cum[k] + x * std::sqrt(l2);
+      }
+    }
+  }
+  return u;
+}
+
+struct Tooth_interval
+{
+  double begin = 0, end = 0;           // arc lengths
+  double begin_angle = 0, end_angle = 0; // spoke angles at the two ends, degrees
+  double begin_prominence = 0, end_prominence = 0;
+  double top = 0;                      // highest profile value, mm above the plane
+};
+
+// the teeth between consecutive interstices (and the profile's ends) whose crown reaches high
+// enough
+inline std::vector<Tooth_interval> tooth_intervals(const Dental_arch& arch, const Detection_options& o)
+{
+  std::vector<Tooth_interval> result;
+  const std::vector<double>& D = arch.depth_profile;
+  std::size_t first = 0, last = D.size();
+  while(first < D.size() && std::isnan(D[first]))
+    ++first;
+  while(last > first && std::isnan(D[last - 1]))
+    --last;
+  if(first >= last)
+    return result;
+  struct Bound
+  {
+    double s, angle, prominence;
+  };
+  std::vector<Bound> bounds{{arch.spacing * double(first), 0., 0.}};
+  for(const Interstice& i : arch.interstices)
+    bounds.push_back({i.arch_position, i.spoke_angle, i.prominence});
+  bounds.push_back({arch.spacing * double(last - 1), 0., 0.});
+  for(std::size_t k = 0; k + 1 < bounds.size(); ++k)
+  {
+    Tooth_interval t;
+    t.begin = bounds[k].s;
+    t.end = bounds[k + 1].s;
+    t.begin_angle = bounds[k].angle;
+    t.end_angle = bounds[k + 1].angle;
+    t.begin_prominence = bounds[k].prominence;
+    t.end_prominence = bounds[k + 1].prominence;
+    t.top = -std::numeric_limits<double>::infinity();
+    for(std::size_t b = std::size_t(std::ceil(t.begin / arch.spacing)); b < D.size() && double(b) * arch.spacing <= t.end; ++b)
+      if(!std::isnan(D[b]))
+        t.top = std::max(t.top, D[b]);
+    if(t.end - t.begin >= o.minimum_tooth_width && t.top >= -o.feature_depth)
+      result.push_back(t);
+  }
+  return result;
+}
+
+// typical mesiodistal crown widths, mm, positions 1..8 (central incisor .. third molar)
+inline const double* typical_widths(Jaw jaw)
+{
+  static const double lower[8] = {5.4, 5.9, 6.9, 7.0, 7.1, 11.0, 10.5, 10.0};
+  static const double upper[8] = {8.5, 6.6, 7.6, 7.0, 6.6, 10.2, 9.2, 8.6};
+  return jaw == Jaw::UPPER ? upper : lower;
+}
+
+} // namespace detection
+
+CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arrays& in)
+{
+  using namespace detection;
+  Prepared_surface s;
+  s.p = in.points;
+  s.tri = in.triangles;
+  const std::size_t n = s.p.size();
+  if(s.tri.empty())
+    throw Input_error("tooth detection: the mesh has no faces");
+  for(const auto& p : s.p)
+    if(!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
+      throw Input_error("tooth detection: the mesh has a non-finite coordinate");
+  std::vector<std::pair<std::size_t, std::size_t> > edges;
+  edges.reserve(3 * s.tri.size());
+  s.face_area.resize(s.tri.size());
+  s.face_normal.resize(s.tri.size());
+  for(std::size_t f = 0; f < s.tri.size(); ++f)
+  {
+    const auto& t = s.tri[f];
+    for(int k = 0; k < 3; ++k)
+    {
+      if(t[k] >= n)
+        throw Input_error("tooth detection: a face refers to a vertex that does not exist");
+      const std::size_t a = t[k], b = t[(k + 1) % 3];
+      edges.push_back({std::min(a, b), std::max(a, b)});
+    }
+    const V3 c = (v3(s.p[t[1]]) - v3(s.p[t[0]])).cross(v3(s.p[t[2]]) - v3(s.p[t[0]]));
+    s.face_area[f] = 0.5 * c.norm();
+    s.total_area += s.face_area[f];
+    const V3 u = c.norm() > 0 ? V3(c.normalized()) : V3::Zero();
+    s.face_normal[f] = {{u[0], u[1], u[2]}};
+  }
+  std::sort(edges.begin(), edges.end());
+  s.neighbours.assign(n, {});
+  s.on_border.assign(n, 0);
+  double total_length = 0;
+  std::size_t unique = 0;
+  for(std::size_t i = 0; i < edges.size();)
+  {
+    std::size_t j = i;
+    while(j < edges.size() && edges[j] == edges[i])
+      ++j;
+    const std::size_t a = edges[i].first, b = edges[i].second;
+    const double l = (v3(s.p[a]) - v3(s.p[b])).norm();
+    s.neighbours[a].push_back(b);
+    s.neighbours[b].push_back(a);
+    total_length += l;
+    ++unique;
+    if(j - i == 1)
+    {
+      s.on_border[a] = s.on_border[b] = 1;
+      s.border_length += l;
+    }
+    i = j;
+  }
+  s.mean_edge_length = unique > 0 ? total_length / double(unique) : 0.;
+  // graph distance to the border, up to 10 mm
+  const double cap = 10.;
+  s.border_distance.assign(n, std::numeric_limits<double>::infinity());
+  typedef std::pair<double, std::size_t> Item;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
+  for(std::size_t v = 0; v < n; ++v)
+    if(s.on_border[v])
+    {
+      s.border_distance[v] = 0;
+      queue.push({0., v});
+    }
+  while(!queue.empty())
+  {
+    const Item it = queue.top();
+    queue.pop();
+    if(it.first > s.border_distance[it.second] || it.first > cap)
+      continue;
+    for(std::size_t w : s.neighbours[it.second])
+    {
+      const double d = it.first + (v3(s.p[w]) - v3(s.p[it.second])).norm();
+      if(d < s.border_distance[w])
+      {
+        s.border_distance[w] = d;
+        queue.push({d, w});
+      }
+    }
+  }
+  return s;
+}
+
+CGAL_DENTAL_SEGMENTATION_DECL Occlusal_frame compute_occlusal_frame(const Prepared_surface& s,
+                                                                    const Detection_options& o)
+{
+  using namespace detection;
+  Occlusal_frame frame;
+  if(s.total_area <= 0)
+    throw Input_error("occlusal frame: the mesh has no area");
+  // the vector area and the area-weighted covariance of the face centroids
+  V3 vector_area = V3::Zero(), centroid = V3::Zero();
+  for(std::size_t f = 0; f < s.tri.size(); ++f)
+  {
+    const auto& t = s.tri[f];
+    const V3 g = (v3(s.p[t[0]]) + v3(s.p[t[1]]) + v3(s.p[t[2]])) / 3.;
+    vector_area += s.face_area[f] * v3(s.face_normal[f]);
+    centroid += s.face_area[f] * g;
+  }
+  centroid /= s.total_area;
+  Eigen::Matrix3d C = Eigen::Matrix3d::Zero();
+  for(std::size_t f = 0; f < s.tri.size(); ++f)
+  {
+    const auto& t = s.tri[f];
+    const V3 d = (v3(s.p[t[0]]) + v3(s.p[t[1]]) + v3(s.p[t[2]])) / 3. - centroid;
+    C += s.face_area[f] * d * d.transpose();
+  }
+  Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> es(C);
+  V3 axis;
+  if(s.border_length > 0 && vector_area.norm() > 0.1 * s.total_area)
+  {
+    // an open scan: its boundary loop is roughly a plane across the gum, the vector area its normal
+    axis = vector_area.normalized();
+    frame.up_source = "vector area";
+  }
+  else
+  {
+    axis = es.eigenvectors().col(0);
+    frame.up_source = "principal axis";
+  }
+  if(o.has_up_hint)
+  {
+    const V3 hint = v3(o.up_hint);
+    if(hint.norm() == 0 || !std::isfinite(hint.norm()))
+      throw Parameter_error("occlusal frame: the up_direction hint is zero or not finite");
+    if(angle_between(axis, hint) > 45. && angle_between(-axis, hint) > 45.)
+    {
+      axis = hint.normalized();
+      frame.up_source = "hint";
+    }
+    else if(axis.dot(hint) < 0)
+      axis = -axis;
+    frame.sign_source = "hint";
+    frame.sign_confidence = 1;
+  }
+  else
+  {
+    std::vector<double> h(s.p.size());
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo, sum = 0, sum2 = 0;
+    for(std::size_t v = 0; v < s.p.size(); ++v)
+    {
+      h[v] = (v3(s.p[v]) - centroid).dot(axis);
+      lo = std::min(lo, h[v]);
+      hi = std::max(hi, h[v]);
+      sum += h[v];
+      sum2 += h[v] * h[v];
+    }
+    const double sd = std::sqrt(std::max(1e-12, sum2 / double(s.p.size()) - std::pow(sum / double(s.p.size()), 2)));
+    bool flip = false;
+    if(s.border_length > 0)
+    {
+      // the boundary of a scan (or the bottom rim of a cast's base) lies on the gum side
+      double hb = 0;
+      std::size_t nb = 0;
+      for(std::size_t v = 0; v < s.p.size(); ++v)
+        if(s.on_border[v])
+        {
+          hb += h[v];
+          ++nb;
+        }
+      hb /= double(std::max<std::size_t>(nb, 1));
+      flip = hb > 0;
+      frame.sign_source = "boundary below";
+      frame.sign_confidence = clamp01(std::abs(hb) / sd);
+    }
+    else
+    {
+      // a closed model: the large flat faces at one extreme are the base
+      double flat_lo = 0, flat_hi = 0;
+      for(std::size_t f = 0; f < s.tri.size(); ++f)
+      {
+        if(std::abs(v3(s.face_normal[f]).dot(axis)) < 0.9)
+          continue;
+        const auto& t = s.tri[f];
+        const double g = (h[t[0]] + h[t[1]] + h[t[2]]) / 3.;
+        if(g < lo + 1.5)
+          flat_lo += s.face_area[f];
+        if(g > hi - 1.5)
+          flat_hi += s.face_area[f];
+      }
+      flip = flat_hi > flat_lo;
+      frame.sign_source = "flat base below";
+      frame.sign_confidence = flat_lo + flat_hi > 0 ? std::abs(flat_lo - flat_hi) / (flat_lo + flat_hi) : 0.;
+    }
+    if(flip)
+      axis = -axis;
+  }
+  // refine from the cusp tips: twice, as the tips depend on the direction
+  V3 up = axis;
+  Plane_fit fit;
+  for(int pass = 0; pass < 2; ++pass)
+  {
+    const std::vector<std::size_t> maxima = local_maxima(s, up, o.feature_radius, 1.0);
+    fit = fit_occlusal_plane(s, maxima, up, o.feature_depth);
+    if(!fit.well_posed)
+      break;
+    up = fit.normal;
+  }
+  frame.refined_from_features = fit.well_posed;
+  frame.refinement_angle = angle_between(axis, up);
+  frame.number_of_features = fit.inliers.size();
+  up.normalize();
+  V3 origin = fit.inliers.empty() ? centroid : fit.origin;
+  V3 e1 = fit.axis - fit.axis.dot(up) * up;
+  if(e1.norm() < 1e-6)
+    e1 = es.eigenvectors().col(2) - es.eigenvectors().col(2).dot(up) * up;
+  if(e1.norm() < 1e-6)
+    e1 = std::abs(up[0]) < 0.9 ? V3::UnitX().cross(up) : V3::UnitY().cross(up);
+  e1.normalize();
+  const V3 e2 = up.cross(e1).normalized();
+  frame.origin = to_point(origin);
+  frame.up = to_vector(up);
+  frame.first_axis = to_vector(e1);
+  frame.second_axis = to_vector(e2);
+  if(o.verbose)
+    std::cerr << "occlusal frame: up " << up.transpose() << " (" << frame.up_source << ", sign " << frame.sign_source
+              << " " << frame.sign_confidence << "), refined " << frame.refined_from_features << " by "
+              << frame.refinement_angle << " deg from " << frame.number_of_features << " tips\n";
+  return frame;
+}
+
+CGAL_DENTAL_SEGMENTATION_DECL std::vector<Tooth_feature<std::size_t> >
+detect_tooth_features(const Prepared_surface& s, const Occlusal_frame& frame, const Detection_options& o)
+{
+  using namespace detection;
+  if(!(o.feature_radius > 0) || !(o.feature_depth > 0))
+    throw Parameter_error("tooth features: feature_radius and feature_depth must be positive");
+  const V3 up = v3(frame.up), origin = v3(frame.origin);
+  std::vector<Tooth_feature<std::size_t> > features;
+  for(std::size_t v : local_maxima(s, up, o.feature_radius, 1.0))
+  {
+    const double h = (v3(s.p[v]) - origin).dot(up);
+    if(h < -o.feature_depth)
+      continue;
+    Tooth_feature<std::size_t> f;
+    f.vertex = v;
+    f.point = to_point(v3(s.p[v]));
+    f.height = h;
+    features.push_back(f);
+  }
+  if(o.verbose)
+    std::cerr << "tooth features: " << features.size() << " tips\n";
+  return features;
+}
+
+CGAL_DENTAL_SEGMENTATION_DECL Dental_arch
+fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
+                const std::vector<Tooth_feature<std::size_t> >& features, const Detection_options& o)
+{
+  using namespace detection;
+  if(!(o.spoke_spacing > 0) || o.spoke_rotations < 1 || !(o.spoke_half_length > 0) ||
+     !(o.minimum_tooth_width > 0) || !(o.maximum_tooth_width > o.minimum_tooth_width))
+    throw Parameter_error("dental arch: spoke_spacing, spoke_rotations, spoke_half_length must be positive "
+                          "and maximum_tooth_width larger than minimum_tooth_width");
+  if(features.size() < 2)
+    throw Input_error("dental arch: only " + std::to_string(features.size()) +
+                      " tooth feature point(s) found; this does not look like a dental arch");
+  const V3 o3 = v3(frame.origin), up = v3(frame.up), e1 = v3(frame.first_axis), e2 = v3(frame.second_axis);
+  Dental_arch arch;
+  arch.spacing = o.spoke_spacing;
+
+  // --- 1. the curve through the feature points: ordered along their spanning tree, then a
+  // robust parametric polynomial, reparametrised by projection a few times ---
+  std::vector<V2> q;
+  for(const auto& f : features)
+    q.push_back(plane_xy(v3(f.point), o3, e1, e2));
+  std::vector<double> u = mst_diameter_parameter(q);
+  double umax = *std::max_element(u.begin(), u.end());
+  const int degree = umax >= 35. ? 4 : umax >= 15. ? 2 : 1;
+  std::vector<double> w(q.size(), 1.);
+  std::array<Eigen::VectorXd, 2> coef;
+  std::vector<V2> dense;
+  double u_lo = 0, u_hi = 0;
+  for(int it = 0; it < 5; ++it)
+  {
+    const double lo = *std::min_element(u.begin(), u.end()), hi = *std::max_element(u.begin(), u.end());
+    const double mid = 0.5 * (lo + hi), half = std::max(1e-9, 0.5 * (hi - lo));
+    std::vector<double> x(u.size());
+    for(std::size_t i = 0; i < u.size(); ++i)
+      x[i] = (u[i] - mid) / half;
+    coef = fit_polynomial_curve(q, x, w, degree);
+    dense.clear();
+    const int m = 2000;
+    for(int k = 0; k <= m; ++k)
+      dense.push_back(eval_polynomial_curve(coef, -1. + 2. * double(k) / m));
+    std::vector<double> cum(dense.size(), 0.);
+    for(std::size_t k = 1; k < dense.size(); ++k)
+      cum[k] = cum[k - 1] + (dense[k] - dense[k - 1]).norm();
+    u_lo = 0;
+    u_hi = cum.back();
+    for(std::size_t i = 0; i < q.size(); ++i)
+    {
+      std::size_t best = 0;
+      double bd = std::numeric_limits<double>::infinity();
+      for(std::size_t k = 0; k < dense.size(); k += 4)
+      {
+        const double d = (dense[k] - q[i]).squaredNorm();
+        if(d < bd)
+        {
+          bd = d;
+          best = k;
+        }
+      }
+      u[i] = cum[best];
+      const double r = std::sqrt(bd);
+      w[i] = 1. / (1. + (r / 2.5) * (r / 2.5));
+    }
+  }
+  // resample by arc length, extended along the end tangents
+  {
+    std::vector<double> cum(dense.size(), 0.);
+    for(std::size_t k = 1; k < dense.size(); ++k)
+      cum[k] = cum[k - 1] + (dense[k] - dense[k - 1]).norm();
+    const double L = cum.back();
+    const double extension = 6.;
+    const V2 t0 = (dense[std::min<std::size_t>(20, dense.size() - 1)] - dense[0]).normalized();
+    const V2 t1 = (dense.back() - dense[dense.size() - 1 - std::min<std::size_t>(20, dense.size() - 1)]).normalized();
+    std::vector<V2> samples;
+    std::size_t k = 0;
+    for(double a = -extension; a <= L + extension + 1e-9; a += arch.spacing)
+    {
+      V2 c;
+      if(a < 0)
+        c = dense.front() + a * t0;
+      else if(a > L)
+        c = dense.back() + (a - L) * t1;
+      else
+      {
+        while(k + 1 < cum.size() && cum[k + 1] < a)
+          ++k;
+        const double seg = k + 1 < cum.size() ? cum[k + 1] - cum[k] : 0.;
+        const double x = seg > 0 ? (a - cum[k]) / seg : 0.;
+        c = k + 1 < dense.size() ? V2(dense[k] + x * (dense[k + 1] - dense[k])) : dense.back();
+      }
+      samples.push_back(c);
+    }
+    for(const V2& c : samples)
+      arch.curve.push_back(to_point(o3 + c[0] * e1 + c[1] * e2));
+  }
+  (void)u_lo;
+  (void)u_hi;
+  const Plane_curve pc = plane_curve(arch, frame);
+  const std::size_t nb = pc.c.size();
+
+  // --- 2. Kondo's depth graph: per spoke position, the highest surface point on the spoke, at
+  // the rotation where it is lowest ---
+  const Arch_coordinates ac = arch_coordinates(s, frame, pc, std::max(8., o.spoke_half_length + 2.));
+  const double T = o.spoke_half_length;
+  std::vector<std::array<double, 3> > samples; // (s, t, h) on the surface near the arch
+  for(const auto& t : s.tri)
+  {
+    if(!ac.valid[t[0]] || !ac.valid[t[1]] || !ac.valid[t[2]])
+      continue;
+    if(std::min({std::abs(ac.t[t[0]]), std::abs(ac.t[t[1]]), std::abs(ac.t[t[2]])}) > T)
+      continue;
+    double longest = 0;
+    for(int k = 0; k < 3; ++k)
+      longest = std::max(longest, (v3(s.p[t[k]]) - v3(s.p[t[(k + 1) % 3]])).norm());
+    const int m = std::max(1, std::min(12, int(std::ceil(longest / 0.3))));
+    for(int i = 0; i <= m; ++i)
+      for(int j = 0; i + j <= m; ++j)
+      {
+        const double a = double(i) / m, b = double(j) / m, c = 1. - a - b;
+        const double ts = a * ac.t[t[0]] + b * ac.t[t[1]] + c * ac.t[t[2]];
+        if(std::abs(ts) > T)
+          continue;
+        samples.push_back({{a * ac.s[t[0]] + b * ac.s[t[1]] + c * ac.s[t[2]], ts,
+                            a * ac.h[t[0]] + b * ac.h[t[1]] + c * ac.h[t[2]]}});
+      }
+  }
+  // per rotation, two indicators: the spoke's highest point (height), and the crown's width
+  // along the spoke within 3 mm of that point (the plan-view outline narrows at every contact,
+  // which is what shows the tight contacts of incisors whose edges are level)
+  std::vector<double> D(nb, nan()), H(nb, nan()), angle(nb, 0.);
+  const double width_weight = o.spoke_width_weight;
+  for(int r = 0; r < o.spoke_rotations; ++r)
+  {
+    const double deg = (double(r) - 0.5 * double(o.spoke_rotations - 1)) * o.spoke_angle_step;
+    const double tn = std::tan(deg * CGAL_PI / 180.), cs = std::cos(deg * CGAL_PI / 180.);
+    std::vector<double> P(nb, -std::numeric_limits<double>::infinity());
+    std::vector<long> bin(samples.size());
+    for(std::size_t k = 0; k < samples.size(); ++k)
+    {
+      const auto& x = samples[k];
+      const long b = std::lround((x[0] - x[1] * tn) / arch.spacing);
+      bin[k] = b;
+      if(b >= 0 && b < long(nb))
+        P[b] = std::max(P[b], x[2]);
+    }
+    std::vector<double> tmin(nb, std::numeric_limits<double>::infinity()), tmax(nb, -std::numeric_limits<double>::infinity());
+    if(width_weight > 0)
+      for(std::size_t k = 0; k < samples.size(); ++k)
+      {
+        const long b = bin[k];
+        if(b < 0 || b >= long(nb) || samples[k][2] < P[b] - 3.)
+          continue;
+        tmin[b] = std::min(tmin[b], samples[k][1]);
+        tmax[b] = std::max(tmax[b], samples[k][1]);
+      }
+    for(std::size_t b = 0; b < nb; ++b)
+    {
+      if(!std::isfinite(P[b]))
+        continue;
+      const double c = P[b] + (width_weight > 0 ? width_weight * (tmax[b] - tmin[b]) / cs : 0.);
+      if(std::isnan(D[b]) || c < D[b])
+      {
+        D[b] = c;
+        H[b] = P[b];
+        angle[b] = deg;
+      }
+    }
+  }
+  // light smoothing (Gaussian, sigma one spoke spacing)
+  auto smooth = [nb](std::vector<double>& X) {
+    std::vector<double> S(nb, nan());
+    for(std::size_t b = 0; b < nb; ++b)
+    {
+      if(std::isnan(X[b]))
+        continue;
+      double sum = 0, wsum = 0;
+      for(int d = -3; d <= 3; ++d)
+      {
+        const long k = long(b) + d;
+        if(k < 0 || k >= long(nb) || std::isnan(X[k]))
+          continue;
+        const double wk = std::exp(-0.5 * d * d);
+        sum += wk * X[k];
+        wsum += wk;
+      }
+      S[b] = sum / wsum;
+    }
+    X.swap(S);
+  };
+  smooth(D);
+  smooth(H);
+  arch.depth_profile = H;
+  arch.spoke_angle = angle;
+
+  // --- 3. interstices: minima of the depth graph lower than the crowns on both sides ---
+  const long W = long(std::lround(6. / arch.spacing));
+  auto prominence = [&](long b, long lo_limit, long hi_limit) {
+    double left = -std::numeric_limits<double>::infinity(), right = left;
+    for(long k = std::max(lo_limit, b - W); k <= b; ++k)
+      if(!std::isnan(D[k]))
+        left = std::max(left, D[k]);
+    for(long k = b; k <= std::min(hi_limit, b + W); ++k)
+      if(!std::isnan(D[k]))
+        right = std::max(right, D[k]);
+    return std::min(left, right) - D[b];
+  };
+  struct Candidate
+  {
+    long bin;
+    double prominence;
+  };
+  std::vector<Candidate> candidates;
+  for(long b = 1; b + 1 < long(nb); ++b)
+  {
+    if(std::isnan(D[b]) || std::isnan(D[b - 1]) || std::isnan(D[b + 1]))
+      continue;
+    if(D[b] <= D[b - 1] && D[b] < D[b + 1])
+    {
+      const double p = prominence(b, 0, long(nb) - 1);
+      if(p >= o.interstice_prominence)
+        candidates.push_back({b, p});
+    }
+  }
+  std::sort(candidates.begin(), candidates.end(),
+            [](const Candidate& a, const Candidate& b) { return a.prominence > b.prominence || (a.prominence == b.prominence && a.bin < b.bin); });
+  std::vector<Candidate> accepted;
+  const double min_bins = o.minimum_tooth_width / arch.spacing;
+  for(const Candidate& c : candidates)
+  {
+    bool free = true;
+    for(const Candidate& a : accepted)
+      if(double(std::labs(a.bin - c.bin)) < min_bins)
+        free = false;
+    if(free)
+      accepted.push_back(c);
+  }
+  // groups wider than the widest tooth: split at their most prominent inner minimum
+  for(int pass = 0; pass < 4; ++pass)
+  {
+    std::sort(accepted.begin(), accepted.end(), [](const Candidate& a, const Candidate& b) { return a.bin < b.bin; });
+    std::vector<long> bounds;
+    long first = 0, last = long(nb) - 1;
+    while(first < long(nb) && std::isnan(D[first]))
+      ++first;
+    while(last > first && std::isnan(D[last]))
+      --last;
+    bounds.push_back(first);
+    for(const Candidate& a : accepted)
+      bounds.push_back(a.bin);
+    bounds.push_back(last);
+    bool changed = false;
+    for(std::size_t k = 0; k + 1 < bounds.size(); ++k)
+    {
+      const long a = bounds[k], b = bounds[k + 1];
+      if(double(b - a) * arch.spacing <= o.maximum_tooth_width)
+        continue;
+      double top = -std::numeric_limits<double>::infinity();
+      for(long x = a; x <= b; ++x)
+        if(!std::isnan(H[x]))
+          top = std::max(top, H[x]);
+      if(top < -o.feature_depth)
+        continue; // a gap, not a tooth
+      Candidate best{-1, 0.15};
+      for(long x = a + long(min_bins); x <= b - long(min_bins); ++x)
+      {
+        if(std::isnan(D[x]) || std::isnan(D[x - 1]) || std::isnan(D[x + 1]) || !(D[x] <= D[x - 1] && D[x] < D[x + 1]))
+          continue;
+        const double p = prominence(x, a, b);
+        if(p > best.prominence)
+          best = {x, p};
+      }
+      if(best.bin >= 0)
+      {
+        accepted.push_back(best);
+        changed = true;
+      }
+    }
+    if(!changed)
+      break;
+  }
+  std::sort(accepted.begin(), accepted.end(), [](const Candidate& a, const Candidate& b) { return a.bin < b.bin; });
+  for(const Candidate& c : accepted)
+  {
+    Interstice i;
+    i.arch_position = arch.spacing * double(c.bin);
+    i.point = arch.curve[c.bin];
+    const double a = angle[c.bin] * CGAL_PI / 180.;
+    // the spoke: the normal rotated by the angle towards the tangent (s = s0 + t tan a)
+    const V2 dir = std::cos(a) * pc.N[c.bin] + std::sin(a) * pc.T[c.bin];
+    i.direction = to_vector(dir[0] * e1 + dir[1] * e2);
+    i.spoke_angle = angle[c.bin];
+    i.depth = H[c.bin];
+    i.prominence = c.prominence;
+    arch.interstices.push_back(i);
+  }
+
+  // --- 4. orientation: the midline at the arch's apex, anterior, jaw, patient's left ---
+  const std::vector<Tooth_interval> teeth = tooth_intervals(arch, o);
+  double span_lo = teeth.empty() ? 0. : teeth.front().begin, span_hi = teeth.empty() ? arch.length() : teeth.back().end;
+  const std::size_t b_lo = std::size_t(std::lround(span_lo / arch.spacing)),
+                    b_hi = std::min(nb - 1, std::size_t(std::lround(span_hi / arch.spacing)));
+  const V2 chord_a = pc.c[b_lo], chord_b = pc.c[b_hi];
+  const V2 chord = chord_b - chord_a;
+  std::size_t apex = (b_lo + b_hi) / 2;
+  double far = -1;
+  if(chord.norm() > 0)
+  {
+    const V2 cn = V2(-chord[1], chord[0]).normalized();
+    for(std::size_t b = b_lo; b <= b_hi; ++b)
+    {
+      const double d = std::abs((pc.c[b] - chord_a).dot(cn));
+      if(d > far)
+      {
+        far = d;
+        apex = b;
+      }
+    }
+  }
+  double s_mid = arch.spacing * double(apex);
+  double snap = 3.5;
+  for(const Interstice& i : arch.interstices)
+    if(std::abs(i.arch_position - arch.spacing * double(apex)) < snap)
+    {
+      snap = std::abs(i.arch_position - arch.spacing * double(apex));
+      s_mid = i.arch_position;
+    }
+  arch.midline_position = s_mid;
+  arch.midline_point = arch.point_at(s_mid);
+  const std::size_t mb = std::min(nb - 1, std::size_t(std::lround(s_mid / arch.spacing)));
+  V2 anterior2 = pc.c[mb] - 0.5 * (chord_a + chord_b);
+  if(anterior2.norm() < 1e-9)
+    anterior2 = pc.N[mb];
+  anterior2.normalize();
+  const V3 anterior = anterior2[0] * e1 + anterior2[1] * e2;
+  arch.anterior = to_vector(anterior);
+  std::size_t left_count = 0, right_count = 0;
+  for(const Tooth_interval& t : teeth)
+    (0.5 * (t.begin + t.end) < s_mid ? left_count : right_count) += 1;
+  arch.symmetric = left_count >= 2 && right_count >= 2;
+
+  // jaw cue 1: the width of the teeth next to the midline (upper central incisors about 8.5 mm,
+  // lower about 5.4 mm)
+  double width_sum = 0;
+  int width_count = 0;
+  for(const Tooth_interval& t : teeth)
+    if(std::abs(t.begin - s_mid) < 1.5 || std::abs(t.end - s_mid) < 1.5)
+    {
+      width_sum += t.end - t.begin;
+      ++width_count;
+    }
+  arch.central_incisor_width = width_count > 0 ? width_sum / width_count : 0.;
+  // jaw cue 2: a palate, i.e. surface in the plan area inside the arch away from the teeth
+  {
+    std::vector<V2> poly(pc.c.begin() + b_lo, pc.c.begin() + b_hi + 1);
+    double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+    for(const V2& c : poly)
+    {
+      xmin = std::min(xmin, c[0]);
+      xmax = std::max(xmax, c[0]);
+      ymin = std::min(ymin, c[1]);
+      ymax = std::max(ymax, c[1]);
+    }
+    const double cell = 2.;
+    const int nx = std::max(1, int(std::ceil((xmax - xmin) / cell))), ny = std::max(1, int(std::ceil((ymax - ymin) / cell)));
+    std::vector<char> inner(std::size_t(nx) * ny, 0), hit(std::size_t(nx) * ny, 0);
+    std::size_t inner_count = 0;
+    if(poly.size() >= 3 && nx * ny < 200000)
+    {
+      for(int ix = 0; ix < nx; ++ix)
+        for(int iy = 0; iy < ny; ++iy)
+        {
+          const V2 c(xmin + (ix + 0.5) * cell, ymin + (iy + 0.5) * cell);
+          bool in = false;
+          double dmin = std::numeric_limits<double>::infinity();
+          for(std::size_t k = 0, j = poly.size() - 1; k < poly.size(); j = k++)
+          {
+            if(((poly[k][1] > c[1]) != (poly[j][1] > c[1])) &&
+               (c[0] < (poly[j][0] - poly[k][0]) * (c[1] - poly[k][1]) / (poly[j][1] - poly[k][1]) + poly[k][0]))
+              in = !in;
+            dmin = std::min(dmin, (poly[k] - c).squaredNorm());
+          }
+          if(in && dmin > 64.)
+          {
+            inner[std::size_t(ix) * ny + iy] = 1;
+            ++inner_count;
+          }
+        }
+      for(std::size_t v = 0; v < s.p.size(); ++v)
+      {
+        const V2 c = plane_xy(v3(s.p[v]), o3, e1, e2);
+        const int ix = int(std::floor((c[0] - xmin) / cell)), iy = int(std::floor((c[1] - ymin) / cell));
+        if(ix >= 0 && ix < nx && iy >= 0 && iy < ny)
+          hit[std::size_t(ix) * ny + iy] = 1;
+      }
+    }
+    std::size_t covered = 0;
+    for(std::size_t k = 0; k < inner.size(); ++k)
+      covered += inner[k] && hit[k] ? 1 : 0;
+    arch.palate_coverage = inner_count > 0 ? double(covered) / double(inner_count) : 0.;
+    if(inner_count < 10)
+      arch.palate_coverage = -1; // too small an inner area to tell
+  }
+  if(o.has_jaw_hint)
+  {
+    arch.jaw = o.jaw_hint;
+    arch.jaw_confidence = 1;
+    arch.jaw_source = "hint";
+  }
+  else
+  {
+    double vote = 0;
+    std::string source;
+    if(arch.central_incisor_width > 0)
+    {
+      vote += (arch.central_incisor_width >= 7.0 ? 1. : -1.) * clamp01(std::abs(arch.central_incisor_width - 7.0) / 1.2);
+      source = "incisor width";
+    }
+    if(arch.palate_coverage >= 0)
+    {
+      vote += 0.7 * (arch.palate_coverage >= 0.35 ? 1. : -1.) * clamp01(std::abs(arch.palate_coverage - 0.35) / 0.25);
+      source = source.empty() ? "palate" : source + " and palate";
+    }
+    arch.jaw = vote > 0 ? Jaw::UPPER : Jaw::LOWER;
+    arch.jaw_confidence = clamp01(std::abs(vote));
+    arch.jaw_source = source.empty() ? "none" : source;
+  }
+  // the patient's superior direction is `up` for a lower jaw, `-up` for an upper one
+  const V3 superior = arch.jaw == Jaw::LOWER ? up : V3(-up);
+  arch.patient_left = to_vector(superior.cross(anterior).normalized());
+  if(o.verbose)
+    std::cerr << "dental arch: " << arch.length() << " mm, " << arch.interstices.size() << " interstices, "
+              << teeth.size() << " teeth, midline at " << s_mid << " mm, incisor width "
+              << arch.central_incisor_width << ", palate " << arch.palate_coverage << " -> " << to_string(arch.jaw)
+              << " (" << arch.jaw_source << ", " << arch.jaw_confidence << ")\n";
+  return arch;
+}
+
+CGAL_DENTAL_SEGMENTATION_DECL std::vector<Tooth_seed<std::size_t> >
+compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
+                    const std::vector<Tooth_feature<std::size_t> >& features, const Dental_arch& arch,
+                    const Detection_options& o)
+{
+  using namespace detection;
+  if(!(o.seed_depth > 0))
+    throw Parameter_error("tooth seeds: seed_depth must be positive");
+  std::vector<Tooth_seed<std::size_t> > seeds;
+  if(arch.curve.size() < 2)
+    return seeds;
+  const Plane_curve pc = plane_curve(arch, frame);
+  const Arch_coordinates ac = arch_coordinates(s, frame, pc, std::max(8., o.spoke_half_length + 2.));
+  const std::vector<Tooth_interval> teeth = tooth_intervals(arch, o);
+  const double T = o.spoke_half_length;
+  const V3 left = v3(arch.patient_left);
+  const V3 midpoint = v3(arch.midline_point);
+  // which interval a vertex is in, through the rotated spokes at both ends
+  std::vector<int> owner(s.p.size(), -1);
+  std::vector<double> margin(teeth.size());
+  for(std::size_t k = 0; k < teeth.size(); ++k)
+    margin[k] = std::max(0.6, 0.12 * (teeth[k].end - teeth[k].begin));
+  for(std::size_t v = 0; v < s.p.size(); ++v)
+  {
+    if(!ac.valid[v] || std::abs(ac.t[v]) > T)
+      continue;
+    for(std::size_t k = 0; k < teeth.size(); ++k)
+    {
+      const double ub = ac.s[v] - ac.t[v] * std::tan(teeth[k].begin_angle * CGAL_PI / 180.);
+      const double ue = ac.s[v] - ac.t[v] * std::tan(teeth[k].end_angle * CGAL_PI / 180.);
+      if(ub >= teeth[k].begin + margin[k] && ue <= teeth[k].end - margin[k])
+      {
+        owner[v] = int(k);
+        break;
+      }
+    }
+  }
+  for(std::size_t k = 0; k < teeth.size(); ++k)
+  {
+    std::vector<std::size_t> members;
+    double top = -std::numeric_limits<double>::infinity();
+    std::size_t tip = 0;
+    for(std::size_t v = 0; v < s.p.size(); ++v)
+      if(owner[v] == int(k))
+      {
+        members.push_back(v);
+        if(ac.h[v] > top)
+        {
+          top = ac.h[v];
+          tip = v;
+        }
+      }
+    if(members.empty())
+      continue;
+    // the crown top: connected parts of {h >= top - seed_depth} in the interval; all parts at
+    // least a fifth the size of the largest
+    std::vector<int> comp(s.p.size(), -1);
+    std::vector<std::size_t> sizes;
+    for(std::size_t v : members)
+    {
+      if(comp[v] >= 0 || ac.h[v] < top - o.seed_depth)
+        continue;
+      const int id = int(sizes.size());
+      std::vector<std::size_t> stack{v};
+      comp[v] = id;
+      std::size_t count = 0;
+      while(!stack.empty())
+      {
+        const std::size_t x = stack.back();
+        stack.pop_back();
+        ++count;
+        for(std::size_t y : s.neighbours[x])
+          if(comp[y] < 0 && owner[y] == int(k) && ac.h[y] >= top - o.seed_depth)
+          {
+            comp[y] = id;
+            stack.push_back(y);
+          }
+      }
+      sizes.push_back(count);
+    }
+    const std::size_t largest = *std::max_element(sizes.begin(), sizes.end());
+    Tooth_seed<std::size_t> seed;
+    for(std::size_t v : members)
+      if(comp[v] >= 0 && (5 * sizes[comp[v]] >= largest || comp[v] == comp[tip]))
+        seed.vertices.push_back(v);
+    if(seed.vertices.empty())
+      continue;
+    for(const auto& f : features)
+      if(owner[f.vertex] == int(k))
+        seed.features.push_back(f);
+    seed.arch_begin = teeth[k].begin;
+    seed.arch_end = teeth[k].end;
+    double sc = 0;
+    for(std::size_t v : seed.vertices)
+      sc += ac.s[v];
+    seed.arch_position = sc / double(seed.vertices.size());
+    seed.tip = to_point(v3(s.p[tip]));
+    const double pb = teeth[k].begin_prominence > 0 ? teeth[k].begin_prominence : 1.;
+    const double pe = teeth[k].end_prominence > 0 ? teeth[k].end_prominence : 1.;
+    seed.confidence = clamp01(std::min(pb, pe) / 1.0);
+    seeds.push_back(seed);
+  }
+  // alternate values along the arch
+  for(std::size_t k = 0; k < seeds.size(); ++k)
+  {
+    seeds[k].order = k;
+    seeds[k].value = k % 2 == 0 ? 1. : 0.;
+  }
+  // FDI numbering: per side, the teeth in order from the midline matched to positions 1..8 by
+  // their distance from the midline and their width (a dynamic programme that may skip
+  // positions, so that a missing tooth leaves a gap in the numbers instead of shifting them)
+  const double* widths = typical_widths(arch.jaw);
+  double expected[9] = {0};
+  {
+    double acc = 0;
+    for(int p = 1; p <= 8; ++p)
+    {
+      expected[p] = acc + 0.5 * widths[p - 1];
+      acc += widths[p - 1] + 0.2;
+    }
+  }
+  for(int side = 0; side < 2; ++side)
+  {
+    // side 0: the patient's right
+    std::vector<std::size_t> idx;
+    std::vector<double> dist, width;
+    for(std::size_t k = 0; k < seeds.size(); ++k)
+    {
+      const double d = seeds[k].arch_position - arch.midline_position;
+      const V3 c = v3(arch.point_at(seeds[k].arch_position));
+      const bool is_left = (c - midpoint).dot(left) > 0 || (std::abs(d) < 1e-9 && false);
+      if((side == 1) == is_left)
+      {
+        idx.push_back(k);
+        dist.push_back(std::abs(d));
+        width.push_back(seeds[k].arch_end - seeds[k].arch_begin);
+      }
+    }
+    std::vector<std::size_t> order(idx.size());
+    std::iota(order.begin(), order.end(), 0);
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return dist[a] < dist[b]; });
+    const std::size_t m = order.size();
+    if(m == 0)
+      continue;
+    const double inf = std::numeric_limits<double>::infinity();
+    // cost[i][p]: the first i+1 teeth numbered, the (i+1)-th at position p
+    std::vector<std::array<double, 9> > cost(m), best_cost(m);
+    std::vector<std::array<int, 9> > from(m);
+    auto unit = [&](std::size_t i, int p) {
+      const double sd = 2.0 + 0.08 * expected[p];
+      const double a = (dist[order[i]] - expected[p]) / sd, b = (width[order[i]] - widths[p - 1]) / 1.8;
+      return a * a + b * b;
+    };
+    for(std::size_t i = 0; i < m; ++i)
+      for(int p = 1; p <= 8; ++p)
+      {
+        cost[i][p] = inf;
+        from[i][p] = 0;
+        if(i == 0)
+        {
+          cost[i][p] = unit(i, p);
+          continue;
+        }
+        for(int q = 1; q < p; ++q)
+          if(cost[i - 1][q] + unit(i, p) < cost[i][p])
+          {
+            cost[i][p] = cost[i - 1][q] + unit(i, p);
+            from[i][p] = q;
+          }
+      }
+    int p_end = 1;
+    for(int p = 1; p <= 8; ++p)
+      if(cost[m - 1][p] < cost[m - 1][p_end])
+        p_end = p;
+    if(!std::isfinite(cost[m - 1][p_end]))
+    {
+      // more than 8 teeth on a side: number the first 8 in order, leave the rest at 0
+      for(std::size_t i = 0; i < m; ++i)
+        seeds[idx[order[i]]].fdi = i < 8 ? fdi_number(arch.jaw, side == 0, int(i) + 1) : 0;
+      continue;
+    }
+    for(std::size_t i = m; i-- > 0;)
+    {
+      Tooth_seed<std::size_t>& seed = seeds[idx[order[i]]];
+      seed.fdi = fdi_number(arch.jaw, side == 0, p_end);
+      seed.numbering_confidence = clamp01(std::exp(-0.5 * unit(i, p_end)) * arch.jaw_confidence);
+      p_end = from[i][p_end];
+    }
+  }
+  for(auto& seed : seeds)
+    seed.tooth_class = seed.fdi > 0 ? tooth_class_of_fdi(seed.fdi) : Tooth_class::MOLAR;
+  if(o.verbose)
+  {
+    std::cerr << "tooth seeds:";
+    for(const auto& seed : seeds)
+      std::cerr << " " << seed.fdi << "(" << seed.vertices.size() << ")";
+    std::cerr << "\n";
+  }
+  return seeds;
+}
+
+} // namespace internal
+} // namespace Dental_segmentation
+} // namespace CGAL
+
+#endif // CGAL_DENTAL_SEGMENTATION_INTERNAL_TOOTH_DETECTION_CORE_IMPL_H

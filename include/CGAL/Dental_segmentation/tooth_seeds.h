@@ -1,0 +1,128 @@
+// Copyright (c) 2026 The Dental_segmentation authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Dental_segmentation package.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Dental_segmentation authors
+
+#ifndef CGAL_DENTAL_SEGMENTATION_TOOTH_SEEDS_H
+#define CGAL_DENTAL_SEGMENTATION_TOOTH_SEEDS_H
+
+/// \file tooth_seeds.h
+/// Step 2b: one constraint patch per tooth, with alternating values and FDI numbers; and
+/// `detect_teeth()`, which runs steps 1 and 2 in one call.
+
+#include <CGAL/Dental_segmentation/dental_arch.h>
+#include <CGAL/Dental_segmentation/occlusal_frame.h>
+#include <CGAL/Dental_segmentation/tooth_features.h>
+
+#include <CGAL/Real_timer.h>
+
+namespace CGAL {
+namespace Dental_segmentation {
+
+/*!
+  \ingroup PkgDentalSegmentationTeeth
+  \brief splits the arch into teeth at its interstices and makes one constraint patch per tooth.
+
+  Each tooth is the stretch of the arch between two interstices (bounded by their rotated
+  spokes, shrunk by 12 % of its width and at least 0.6 mm on both ends, and `spoke_half_length`
+  across). Its patch is the top of its crown: the vertices down to `seed_depth` below its highest
+  vertex there, in connected parts, keeping the part of the tip and every part at least a fifth
+  of the largest; so a molar's cusps form one patch or a few large ones, never isolated points.
+  Values alternate along the arch: 1 for the first, third, ... tooth (Liao's Omega_1),
+  0 for the others (Omega_2).
+
+  FDI numbers: on each side of the midline the teeth, in order from it, are matched to positions
+  1 (central incisor) to 8 (third molar) by a dynamic programme on their distance from the midline
+  and their width, against typical crown widths of the jaw; positions may be skipped, so a missing
+  tooth leaves a gap in the numbers instead of shifting them. The class follows from the position.
+
+  \tparam TriangleMesh a model of `FaceListGraph` with triangle faces
+  \param mesh the scan, in mm
+  \param frame its occlusal frame
+  \param features its feature points (each is attached to the tooth it lies on)
+  \param arch its arch, from `fit_dental_arch()`
+  \param np optional named parameters: `vertex_point_map`, `seed_depth` (mm, default 2.0), and the
+         spoke parameters of `fit_dental_arch()`, which must be the same as there
+  \returns the teeth in arch order
+*/
+template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
+std::vector<Tooth_seed<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> > compute_tooth_seeds(
+    const TriangleMesh& mesh, const Occlusal_frame& frame,
+    const std::vector<Tooth_feature<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> >& features,
+    const Dental_arch& arch, const NamedParameters& np = parameters::default_values())
+{
+  const auto m = internal::mesh_arrays(mesh, np);
+  const auto seeds = internal::compute_tooth_seeds(internal::prepare_surface(m.arrays), frame,
+                                                   internal::to_indices(mesh, features), arch,
+                                                   internal::detection_options(np));
+  std::vector<Tooth_seed<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> > out;
+  for(const auto& s : seeds)
+    out.push_back(internal::to_descriptor(s, m.vertex_of));
+  return out;
+}
+
+/*!
+  \ingroup PkgDentalSegmentationTeeth
+  \brief The result of `detect_teeth()`: everything steps 1 and 2 found, and their times.
+*/
+template <typename TriangleMesh>
+struct Teeth_detection
+{
+  /// the mesh's vertex descriptor
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  Occlusal_frame frame;                                ///< step 1a
+  std::vector<Tooth_feature<vertex_descriptor> > features; ///< step 1b
+  Dental_arch arch;                                    ///< step 2a
+  std::vector<Tooth_seed<vertex_descriptor> > teeth;   ///< step 2b, in arch order
+  double time_prepare = 0;  ///< seconds to convert and prepare the mesh
+  double time_frame = 0;    ///< seconds of `compute_occlusal_frame()`
+  double time_features = 0; ///< seconds of `detect_tooth_features()`
+  double time_arch = 0;     ///< seconds of `fit_dental_arch()`
+  double time_seeds = 0;    ///< seconds of `compute_tooth_seeds()`
+};
+
+/*!
+  \ingroup PkgDentalSegmentationTeeth
+  \brief runs steps 1 and 2 on a scan: `compute_occlusal_frame()`, `detect_tooth_features()`,
+  `fit_dental_arch()`, `compute_tooth_seeds()`, preparing the mesh once.
+
+  \param mesh the scan, in mm, in any pose
+  \param np the named parameters of the four functions
+  \throws Input_error when the mesh is not a usable triangle mesh or shows no dental arch.
+*/
+template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
+Teeth_detection<TriangleMesh> detect_teeth(const TriangleMesh& mesh,
+                                           const NamedParameters& np = parameters::default_values())
+{
+  Teeth_detection<TriangleMesh> r;
+  CGAL::Real_timer timer;
+  timer.start();
+  const auto m = internal::mesh_arrays(mesh, np);
+  const internal::Detection_options o = internal::detection_options(np);
+  const internal::Prepared_surface s = internal::prepare_surface(m.arrays);
+  r.time_prepare = timer.time();
+  timer.reset();
+  r.frame = internal::compute_occlusal_frame(s, o);
+  r.time_frame = timer.time();
+  timer.reset();
+  const auto features = internal::detect_tooth_features(s, r.frame, o);
+  r.features = internal::to_descriptors(features, m.vertex_of);
+  r.time_features = timer.time();
+  timer.reset();
+  r.arch = internal::fit_dental_arch(s, r.frame, features, o);
+  r.time_arch = timer.time();
+  timer.reset();
+  for(const auto& t : internal::compute_tooth_seeds(s, r.frame, features, r.arch, o))
+    r.teeth.push_back(internal::to_descriptor(t, m.vertex_of));
+  r.time_seeds = timer.time();
+  return r;
+}
+
+} // namespace Dental_segmentation
+} // namespace CGAL
+
+#endif // CGAL_DENTAL_SEGMENTATION_TOOTH_SEEDS_H
