@@ -145,7 +145,7 @@ int main(int argc, char** argv)
     o.synthetic = synthetic;
     o.synthetic_faces = synthetic_faces;
     o.verbose = verbose;
-    static const std::set<std::string> known{"feature_radius", "feature_depth", "seed_depth", "spoke_half_length",
+    static const std::set<std::string> known{"feature_radius", "feature_depth", "feature_sharpness", "seed_depth", "seed_radius", "spoke_half_length", "arch_smoothing",
                                              "spoke_spacing", "spoke_rotations", "spoke_angle_step", "spoke_width_weight",
                                              "interstice_prominence", "minimum_tooth_width", "maximum_tooth_width"};
     for(const std::string& kv : settings)

@@ -15,6 +15,7 @@
 
 #include <algorithm>
 #include <cctype>
+#include <cstdlib>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -93,7 +94,10 @@ auto detect(const M& mesh, bool verbose)
   return DS::detect_teeth(
       mesh, P::feature_radius(get("feature_radius", d.feature_radius),
             P::feature_depth(get("feature_depth", d.feature_depth),
+            P::feature_sharpness(get("feature_sharpness", d.feature_sharpness),
+            P::seed_radius(get("seed_radius", d.seed_radius),
             P::seed_depth(get("seed_depth", d.seed_depth),
+            P::arch_smoothing(get("arch_smoothing", d.arch_smoothing),
             P::spoke_half_length(get("spoke_half_length", d.spoke_half_length),
             P::spoke_spacing(get("spoke_spacing", d.spoke_spacing),
             P::spoke_rotations(int(get("spoke_rotations", d.spoke_rotations)),
@@ -102,7 +106,7 @@ auto detect(const M& mesh, bool verbose)
             P::interstice_prominence(get("interstice_prominence", d.interstice_prominence),
             P::minimum_tooth_width(get("minimum_tooth_width", d.minimum_tooth_width),
             P::maximum_tooth_width(get("maximum_tooth_width", d.maximum_tooth_width),
-            P::verbose(verbose)))))))))))));
+            P::verbose(verbose))))))))))))))));
 }
 
 template <typename Teeth>
@@ -135,6 +139,15 @@ Seed_row evaluate_file(const fs::path& file, const std::string& name, bool verbo
     const auto d = detect(scan.mesh, verbose);
     row.seconds = timer.time();
     score_detection(row, scan.mesh, labels, d, {});
+    if(std::getenv("DS_DUMP_FEATURES"))
+      for(const auto& f : d.features)
+      {
+        bool gum = true;
+        for(auto fd : CGAL::faces_around_target(halfedge(f.vertex, scan.mesh), scan.mesh))
+          if(fd != Mesh::null_face() && labels[fd] > 0)
+            gum = false;
+        std::printf("FEATURE %d %.3f %.3f\n", gum ? 0 : 1, f.sharpness, f.height);
+      }
     const std::set<int> expected = expected_fdi_from_name(file.string(), row.expected_jaw);
     std::set<int> gt_teeth(labels.begin(), labels.end());
     gt_teeth.erase(0);

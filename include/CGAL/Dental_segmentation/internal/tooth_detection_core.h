@@ -69,6 +69,9 @@ struct Tooth_feature
   VertexDescriptor vertex{};            ///< the vertex
   Epick::Point_3 point;                 ///< its position
   double height = 0;                    ///< mm above the occlusal plane
+  /// mm: its height above the mean height of the surface within `feature_radius` of it (a cusp
+  /// tip stands out, a bulge of the gum barely)
+  double sharpness = 0;
 };
 
 /*!
@@ -163,7 +166,11 @@ struct Detection_options
   Jaw jaw_hint = Jaw::LOWER;
   double feature_radius = 2.0;        // a feature is the highest vertex within this distance
   double feature_depth = 4.0;         // features lie at most this far below the occlusal plane
-  double seed_depth = 2.0;            // a seed patch is the crown top down to this depth below the tooth's tip
+  double feature_sharpness = 0.25;    // and stand at least this much above their surroundings
+  bool seed_erosion = true;           // drop the rim of each patch (one ring)
+  double seed_radius = 3.0;           // and within this geodesic distance of the tooth's feature points
+  double seed_depth = 1.5;            // a seed patch is the crown top down to this depth below the tooth's tip
+  double arch_smoothing = 6.0;        // the arch curve's kernel width along the arch
   double spoke_half_length = 7.0;     // spokes reach this far on both sides of the arch
   double spoke_spacing = 0.5;         // spokes every this much along the arch
   int spoke_rotations = 7;            // spokes tried at each position
@@ -172,6 +179,7 @@ struct Detection_options
   double interstice_prominence = 0.5; // an interstice is this much lower than the crowns on both sides
   double minimum_tooth_width = 3.5;   // interstices at least this far apart along the arch
   double maximum_tooth_width = 13.0;  // wider groups are split at their deepest inner minimum
+  double maximum_incisor_width = 9.8; // the same near the arch's apex
   bool verbose = false;
 };
 

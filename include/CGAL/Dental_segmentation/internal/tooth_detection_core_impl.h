@@ -436,10 +436,11 @@ inline std::vector<Tooth_interval> tooth_intervals(const Dental_arch& arch, cons
 {
   std::vector<Tooth_interval> result;
   const std::vector<double>& D = arch.depth_profile;
+  // the crowns' extent: where the spokes reach within feature_depth of the occlusal plane
   std::size_t first = 0, last = D.size();
-  while(first < D.size() && std::isnan(D[first]))
+  while(first < D.size() && !(D[first] >= -o.feature_depth))
     ++first;
-  while(last > first && std::isnan(D[last - 1]))
+  while(last > first && !(D[last - 1] >= -o.feature_depth))
     --last;
   if(first >= last)
     return result;
@@ -712,15 +713,33 @@ detect_tooth_features(const Prepared_surface& s, const Occlusal_frame& frame, co
     throw Parameter_error("tooth features: feature_radius and feature_depth must be positive");
   const V3 up = v3(frame.up), origin = v3(frame.origin);
   std::vector<Tooth_feature<std::size_t> > features;
+  const Point_grid grid(s.p, o.feature_radius);
+  const double r2 = o.feature_radius * o.feature_radius;
   for(std::size_t v : local_maxima(s, up, o.feature_radius, 1.0))
   {
     const double h = (v3(s.p[v]) - origin).dot(up);
     if(h < -o.feature_depth)
       continue;
+    // sharpness: the tip's height above the mean of its surroundings
+    const V3 pv = v3(s.p[v]);
+    double sum = 0;
+    std::size_t count = 0;
+    grid.for_each_near(s.p[v], [&](std::size_t w) {
+      const V3 d = v3(s.p[w]) - pv;
+      if(d.squaredNorm() < r2)
+      {
+        sum += d.dot(up);
+        ++count;
+      }
+      return true;
+    });
     Tooth_feature<std::size_t> f;
     f.vertex = v;
-    f.point = to_point(v3(s.p[v]));
+    f.point = to_point(pv);
     f.height = h;
+    f.sharpness = count > 0 ? -sum / double(count) : 0.;
+    if(f.sharpness < o.feature_sharpness)
+      continue;
     features.push_back(f);
   }
   if(o.verbose)
@@ -751,7 +770,7 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
     q.push_back(plane_xy(v3(f.point), o3, e1, e2));
   std::vector<double> u = mst_diameter_parameter(q);
   double umax = *std::max_element(u.begin(), u.end());
-  const int degree = umax >= 35. ? 4 : umax >= 15. ? 2 : 1;
+  const int degree = umax >= 30. ? 3 : umax >= 15. ? 2 : 1; // 3: the kernel smoother
   std::vector<double> w(q.size(), 1.);
   std::array<Eigen::VectorXd, 2> coef;
   std::vector<V2> dense;
@@ -763,11 +782,49 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
     std::vector<double> x(u.size());
     for(std::size_t i = 0; i < u.size(); ++i)
       x[i] = (u[i] - mid) / half;
-    coef = fit_polynomial_curve(q, x, w, degree);
     dense.clear();
     const int m = 2000;
-    for(int k = 0; k <= m; ++k)
-      dense.push_back(eval_polynomial_curve(coef, -1. + 2. * double(k) / m));
+    if(degree <= 2)
+    {
+      coef = fit_polynomial_curve(q, x, w, degree);
+      for(int k = 0; k <= m; ++k)
+        dense.push_back(eval_polynomial_curve(coef, -1. + 2. * double(k) / m));
+    }
+    else
+    {
+      // a local-linear kernel smoother along the parameter (Gaussian, sigma arch_smoothing mm):
+      // it follows a U-shaped arch's apex and its straight sides alike
+      const double sigma = o.arch_smoothing;
+      for(int k = 0; k <= m; k += 4)
+      {
+        const double u0 = lo + (hi - lo) * double(k) / m;
+        double S0 = 0, S1 = 0, S2 = 0;
+        V2 T0(0, 0), T1(0, 0);
+        for(std::size_t i = 0; i < q.size(); ++i)
+        {
+          const double d = u[i] - u0;
+          if(std::abs(d) > 4. * sigma)
+            continue;
+          const double kw = w[i] * std::exp(-0.5 * d * d / (sigma * sigma));
+          S0 += kw;
+          S1 += kw * d;
+          S2 += kw * d * d;
+          T0 += kw * q[i];
+          T1 += kw * d * q[i];
+        }
+        const double det = S0 * S2 - S1 * S1;
+        if(S0 <= 0)
+          continue;
+        dense.push_back(std::abs(det) > 1e-12 * S0 * S0 ? V2((S2 * T0 - S1 * T1) / det) : V2(T0 / S0));
+      }
+      if(dense.size() < 2)
+      {
+        coef = fit_polynomial_curve(q, x, w, 2);
+        dense.clear();
+        for(int k = 0; k <= m; ++k)
+          dense.push_back(eval_polynomial_curve(coef, -1. + 2. * double(k) / m));
+      }
+    }
     std::vector<double> cum(dense.size(), 0.);
     for(std::size_t k = 1; k < dense.size(); ++k)
       cum[k] = cum[k - 1] + (dense[k] - dense[k - 1]).norm();
@@ -777,7 +834,7 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
     {
       std::size_t best = 0;
       double bd = std::numeric_limits<double>::infinity();
-      for(std::size_t k = 0; k < dense.size(); k += 4)
+      for(std::size_t k = 0; k < dense.size(); ++k)
       {
         const double d = (dense[k] - q[i]).squaredNorm();
         if(d < bd)
@@ -963,15 +1020,32 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
     if(free)
       accepted.push_back(c);
   }
-  // groups wider than the widest tooth: split at their most prominent inner minimum
+  // groups wider than the widest tooth: split at their most prominent inner minimum. Near the
+  // apex of the arch (the incisors) the widest tooth is an upper central incisor.
+  long apex_bin = long(nb) / 2;
+  {
+    const V2 ca = pc.c.front(), cb = pc.c.back(), ch = cb - ca;
+    double far = -1;
+    if(ch.norm() > 0)
+    {
+      const V2 cn = V2(-ch[1], ch[0]).normalized();
+      for(std::size_t b = 0; b < nb; ++b)
+        if(std::abs((pc.c[b] - ca).dot(cn)) > far)
+        {
+          far = std::abs((pc.c[b] - ca).dot(cn));
+          apex_bin = long(b);
+        }
+    }
+  }
   for(int pass = 0; pass < 4; ++pass)
   {
     std::sort(accepted.begin(), accepted.end(), [](const Candidate& a, const Candidate& b) { return a.bin < b.bin; });
     std::vector<long> bounds;
+    // the crowns' extent: where the spokes reach within feature_depth of the occlusal plane
     long first = 0, last = long(nb) - 1;
-    while(first < long(nb) && std::isnan(D[first]))
+    while(first < long(nb) && !(H[first] >= -o.feature_depth))
       ++first;
-    while(last > first && std::isnan(D[last]))
+    while(last > first && !(H[last] >= -o.feature_depth))
       --last;
     bounds.push_back(first);
     for(const Candidate& a : accepted)
@@ -981,7 +1055,10 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
     for(std::size_t k = 0; k + 1 < bounds.size(); ++k)
     {
       const long a = bounds[k], b = bounds[k + 1];
-      if(double(b - a) * arch.spacing <= o.maximum_tooth_width)
+      const bool anterior = std::min(std::labs(a - apex_bin), std::labs(b - apex_bin)) * arch.spacing < 12. ||
+                            (a < apex_bin && apex_bin < b);
+      const double widest = anterior ? std::min(o.maximum_tooth_width, o.maximum_incisor_width) : o.maximum_tooth_width;
+      if(double(b - a) * arch.spacing <= widest)
         continue;
       double top = -std::numeric_limits<double>::infinity();
       for(long x = a; x <= b; ++x)
@@ -989,7 +1066,7 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
           top = std::max(top, H[x]);
       if(top < -o.feature_depth)
         continue; // a gap, not a tooth
-      Candidate best{-1, 0.15};
+      Candidate best{-1, 0.05};
       for(long x = a + long(min_bins); x <= b - long(min_bins); ++x)
       {
         if(std::isnan(D[x]) || std::isnan(D[x - 1]) || std::isnan(D[x + 1]) || !(D[x] <= D[x - 1] && D[x] < D[x + 1]))
@@ -1146,7 +1223,9 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
     }
     if(arch.palate_coverage >= 0)
     {
-      vote += 0.7 * (arch.palate_coverage >= 0.35 ? 1. : -1.) * clamp01(std::abs(arch.palate_coverage - 0.35) / 0.25);
+      // a palate says "upper" clearly; its absence says little (upper scans are often trimmed)
+      vote += arch.palate_coverage >= 0.35 ? 0.8 * clamp01((arch.palate_coverage - 0.35) / 0.25)
+                                           : -0.3 * clamp01((0.35 - arch.palate_coverage) / 0.25);
       source = source.empty() ? "palate" : source + " and palate";
     }
     arch.jaw = vote > 0 ? Jaw::UPPER : Jaw::LOWER;
@@ -1201,16 +1280,40 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
       }
     }
   }
+  // the feature points of each interval
+  std::vector<std::vector<std::size_t> > features_of(teeth.size());
+  for(std::size_t i = 0; i < features.size(); ++i)
+    if(owner[features[i].vertex] >= 0)
+      features_of[owner[features[i].vertex]].push_back(i);
   for(std::size_t k = 0; k < teeth.size(); ++k)
   {
-    std::vector<std::size_t> members;
+    // the patch stays within 1.5 mm (along the arch) of the interval's feature points: past the
+    // last tooth, the lower jaw's retromolar gum rises as high as the crowns
+    double f_lo = -std::numeric_limits<double>::infinity(), f_hi = -f_lo;
     double top = -std::numeric_limits<double>::infinity();
     std::size_t tip = 0;
+    if(!features_of[k].empty())
+    {
+      f_lo = -f_lo;
+      f_hi = -f_hi;
+      for(std::size_t i : features_of[k])
+      {
+        const std::size_t v = features[i].vertex;
+        f_lo = std::min(f_lo, ac.s[v] - 1.5);
+        f_hi = std::max(f_hi, ac.s[v] + 1.5);
+        if(ac.h[v] > top)
+        {
+          top = ac.h[v];
+          tip = v;
+        }
+      }
+    }
+    std::vector<std::size_t> members;
     for(std::size_t v = 0; v < s.p.size(); ++v)
-      if(owner[v] == int(k))
+      if(owner[v] == int(k) && ac.s[v] >= f_lo && ac.s[v] <= f_hi)
       {
         members.push_back(v);
-        if(ac.h[v] > top)
+        if(features_of[k].empty() && ac.h[v] > top)
         {
           top = ac.h[v];
           tip = v;
@@ -1218,6 +1321,48 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
       }
     if(members.empty())
       continue;
+    std::vector<char> member(s.p.size(), 0);
+    for(std::size_t v : members)
+      member[v] = 1;
+    // and within `seed_radius` (geodesic, over the interval) of its feature points
+    if(!features_of[k].empty())
+    {
+      typedef std::pair<double, std::size_t> Item;
+      std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
+      std::unordered_map<std::size_t, double> dist;
+      for(std::size_t i : features_of[k])
+      {
+        dist[features[i].vertex] = 0;
+        queue.push({0., features[i].vertex});
+      }
+      while(!queue.empty())
+      {
+        const Item it = queue.top();
+        queue.pop();
+        if(it.first > dist[it.second])
+          continue;
+        for(std::size_t w : s.neighbours[it.second])
+        {
+          if(!member[w])
+            continue;
+          const double d = it.first + (v3(s.p[w]) - v3(s.p[it.second])).norm();
+          if(d <= o.seed_radius && (!dist.count(w) || d < dist[w]))
+          {
+            dist[w] = d;
+            queue.push({d, w});
+          }
+        }
+      }
+      std::vector<std::size_t> kept;
+      for(std::size_t v : members)
+        if(dist.count(v))
+          kept.push_back(v);
+        else
+          member[v] = 0;
+      members.swap(kept);
+      if(members.empty())
+        continue;
+    }
     // the crown top: connected parts of {h >= top - seed_depth} in the interval; all parts at
     // least a fifth the size of the largest
     std::vector<int> comp(s.p.size(), -1);
@@ -1236,7 +1381,7 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
         stack.pop_back();
         ++count;
         for(std::size_t y : s.neighbours[x])
-          if(comp[y] < 0 && owner[y] == int(k) && ac.h[y] >= top - o.seed_depth)
+          if(comp[y] < 0 && member[y] && ac.h[y] >= top - o.seed_depth)
           {
             comp[y] = id;
             stack.push_back(y);
@@ -1244,11 +1389,36 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
       }
       sizes.push_back(count);
     }
+    if(sizes.empty())
+      continue;
     const std::size_t largest = *std::max_element(sizes.begin(), sizes.end());
+    // parts with a feature point (all parts when the interval has none)
+    std::vector<char> with_feature(sizes.size(), features_of[k].empty() ? 1 : 0);
+    for(std::size_t i : features_of[k])
+      if(comp[features[i].vertex] >= 0)
+        with_feature[comp[features[i].vertex]] = 1;
     Tooth_seed<std::size_t> seed;
     for(std::size_t v : members)
-      if(comp[v] >= 0 && (5 * sizes[comp[v]] >= largest || comp[v] == comp[tip]))
+      if(comp[v] >= 0 && (comp[v] == comp[tip] || (5 * sizes[comp[v]] >= largest && with_feature[comp[v]])))
         seed.vertices.push_back(v);
+    // one ring of erosion: a patch's rim is where it meets the tooth's sides or a neighbour
+    if(o.seed_erosion && seed.vertices.size() > 20)
+    {
+      std::vector<char> in(s.p.size(), 0);
+      for(std::size_t v : seed.vertices)
+        in[v] = 1;
+      std::vector<std::size_t> inner;
+      for(std::size_t v : seed.vertices)
+      {
+        bool rim = s.on_border[v] != 0;
+        for(std::size_t w : s.neighbours[v])
+          rim = rim || !in[w];
+        if(!rim)
+          inner.push_back(v);
+      }
+      if(inner.size() * 4 >= seed.vertices.size())
+        seed.vertices.swap(inner);
+    }
     if(seed.vertices.empty())
       continue;
     for(const auto& f : features)

@@ -91,7 +91,10 @@ Detection_options detection_options(const NamedParameters& np)
   }
   o.feature_radius = choose_parameter(get_parameter(np, internal_np::feature_radius), o.feature_radius);
   o.feature_depth = choose_parameter(get_parameter(np, internal_np::feature_depth), o.feature_depth);
+  o.feature_sharpness = choose_parameter(get_parameter(np, internal_np::feature_sharpness), o.feature_sharpness);
+  o.seed_radius = choose_parameter(get_parameter(np, internal_np::seed_radius), o.seed_radius);
   o.seed_depth = choose_parameter(get_parameter(np, internal_np::seed_depth), o.seed_depth);
+  o.arch_smoothing = choose_parameter(get_parameter(np, internal_np::arch_smoothing), o.arch_smoothing);
   o.spoke_half_length = choose_parameter(get_parameter(np, internal_np::spoke_half_length), o.spoke_half_length);
   o.spoke_spacing = choose_parameter(get_parameter(np, internal_np::spoke_spacing), o.spoke_spacing);
   o.spoke_rotations = choose_parameter(get_parameter(np, internal_np::spoke_rotations), o.spoke_rotations);
@@ -112,6 +115,7 @@ Tooth_feature<Descriptor> to_descriptor(const Tooth_feature<std::size_t>& f, con
   r.vertex = vertex_of[f.vertex];
   r.point = f.point;
   r.height = f.height;
+  r.sharpness = f.sharpness;
   return r;
 }
 
@@ -137,6 +141,7 @@ std::vector<Tooth_feature<std::size_t> > to_indices(const TriangleMesh& mesh,
     r.vertex = get(vim, f.vertex);
     r.point = f.point;
     r.height = f.height;
+    r.sharpness = f.sharpness;
     out.push_back(r);
   }
   return out;
