@@ -3,6 +3,8 @@
 // name, default ../shared/data/eval next to the source tree); without it the tests are skipped.
 #include <CGAL/Dental_segmentation/Harmonic_field.h>
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
+#include <CGAL/Dental_segmentation/evaluation.h>
+#include <CGAL/Dental_segmentation/tooth_seeds.h>
 
 #include <gtest/gtest.h>
 
@@ -141,4 +143,39 @@ TEST(RealScans, HarmonicFieldKeepsTheMaximumPrinciple)
       EXPECT_LE(hi, 1. + tolerance);
     }
   }
+}
+
+// Steps 1 and 2 on every real scan: floors under the measured scores (94 % of teeth with exactly
+// one group, 1.6 % spurious groups, 97.8 % of seed vertices in their own tooth; see the manual),
+// so that a change that loses teeth fails here.
+TEST(RealScans, ToothSeedsFindTheTeeth)
+{
+  const auto files = eval_files();
+  if(files.empty())
+    GTEST_SKIP() << "no real scans: set DENTAL_SEGMENTATION_EVAL_DIR; skipped";
+  DS::Seed_scores total;
+  for(const auto& f : files)
+  {
+    SCOPED_TRACE(f.string());
+    DS::IO::Scan<Mesh> scan;
+    DS::IO::read_scan(f.string(), scan);
+    std::vector<int> face_label(scan.mesh.number_of_faces());
+    std::size_t i = 0;
+    for(auto fd : faces(scan.mesh))
+      face_label[fd] = scan.input.face_labels[scan.input_face[i++]];
+    const auto d = DS::detect_teeth(scan.mesh);
+    const DS::Seed_scores s = DS::evaluate_seeds(scan.mesh, CGAL::make_property_map(face_label), d.teeth);
+    EXPECT_GE(s.correct, s.ground_truth_teeth / 2) << "fewer than half the teeth found";
+    total.ground_truth_teeth += s.ground_truth_teeth;
+    total.correct += s.correct;
+    total.groups += s.groups;
+    total.spurious += s.spurious;
+    total.seed_vertices += s.seed_vertices;
+    total.in_own_tooth += s.in_own_tooth;
+  }
+  std::cout << total.correct << " of " << total.ground_truth_teeth << " teeth with one group, " << total.spurious
+            << " spurious of " << total.groups << " groups, seed precision " << total.precision() << "\n";
+  EXPECT_GE(double(total.correct), 0.92 * double(total.ground_truth_teeth));
+  EXPECT_LE(double(total.spurious), 0.025 * double(total.groups));
+  EXPECT_GE(total.precision(), 0.97);
 }

@@ -1,0 +1,228 @@
+// Steps 1 and 2 (occlusal frame, features, arch, seeds) against the generator's ground truth, in
+// random poses, and their errors; the seed scores of evaluation.h on known configurations.
+#include <CGAL/Dental_segmentation/evaluation.h>
+#include <CGAL/Dental_segmentation/tooth_seeds.h>
+
+#include "test_helpers.h"
+
+#include <CGAL/Polygon_mesh_processing/transform.h>
+#include <CGAL/boost/graph/generators.h>
+
+#include <cmath>
+#include <map>
+#include <set>
+
+namespace DS = CGAL::Dental_segmentation;
+typedef DS::Synthetic_jaw::Mesh Mesh;
+typedef CGAL::Epick::Vector_3 Vector;
+typedef CGAL::Epick::Point_3 Point;
+
+namespace {
+
+DS::Synthetic_jaw make_jaw(DS::Jaw jaw, DS::Scan_style style, std::uint64_t seed, std::vector<int> missing = {},
+                           double crowding = 0.)
+{
+  DS::Synthetic_jaw_options o;
+  o.jaw = jaw;
+  o.style = style;
+  o.number_of_faces = 12000;
+  o.seed = seed;
+  o.missing_teeth = missing;
+  o.crowding = crowding;
+  o.has_pose = true;
+  o.pose = DS::random_rigid_transformation(seed);
+  return DS::make_synthetic_jaw(o);
+}
+
+double angle_degrees(const Vector& a, const Vector& b)
+{
+  const double c = (a * b) / std::sqrt((a * a) * (b * b));
+  return std::acos(std::max(-1., std::min(1., c))) * 180. / CGAL_PI;
+}
+
+std::map<int, int> fdi_of(const DS::Synthetic_jaw& jaw)
+{
+  std::map<int, int> m;
+  for(const auto& t : jaw.teeth)
+    m[t.label] = t.fdi;
+  return m;
+}
+
+} // namespace
+
+// upper and lower, intraoral and plaster, in random poses: the occlusal direction within 10
+// degrees, every seed vertex inside its own tooth, every tooth found once (the end molars of a
+// generated arch may be split or missed at most once per jaw), values alternating
+TEST(ToothDetection, GeneratedJawsInRandomPoses)
+{
+  const struct
+  {
+    DS::Jaw jaw;
+    DS::Scan_style style;
+    std::uint64_t seed;
+  } cases[] = {{DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 11},
+               {DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 12},
+               {DS::Jaw::LOWER, DS::Scan_style::PLASTER, 13},
+               {DS::Jaw::UPPER, DS::Scan_style::PLASTER, 14}};
+  for(const auto& c : cases)
+  {
+    SCOPED_TRACE(DS::to_string(c.jaw) + " " + DS::to_string(c.style) + " seed " + std::to_string(c.seed));
+    const DS::Synthetic_jaw jaw = make_jaw(c.jaw, c.style, c.seed);
+    const auto d = DS::detect_teeth(jaw.mesh);
+    EXPECT_LT(angle_degrees(d.frame.up, jaw.occlusal_up), 10.);
+    EXPECT_TRUE(d.frame.refined_from_features);
+    const DS::Seed_scores s = DS::evaluate_seeds(jaw.mesh, CGAL::make_property_map(jaw.face_labels), d.teeth, fdi_of(jaw));
+    EXPECT_EQ(s.on_gingiva, 0u);
+    EXPECT_GE(s.precision(), 0.99);
+    EXPECT_EQ(s.merged, 0u);
+    EXPECT_LE(s.spurious, 1u);
+    EXPECT_GE(s.correct + 1, s.ground_truth_teeth);
+    for(std::size_t k = 0; k < d.teeth.size(); ++k)
+    {
+      EXPECT_EQ(d.teeth[k].order, k);
+      EXPECT_EQ(d.teeth[k].value, k % 2 == 0 ? 1. : 0.);
+      EXPECT_FALSE(d.teeth[k].vertices.empty());
+      if(k > 0)
+      {
+        EXPECT_GT(d.teeth[k].arch_position, d.teeth[k - 1].arch_position);
+      }
+    }
+    // the frame is orthonormal and right-handed
+    const auto& f = d.frame;
+    EXPECT_NEAR(f.up * f.up, 1., 1e-9);
+    EXPECT_NEAR(f.first_axis * f.up, 0., 1e-9);
+    EXPECT_NEAR(CGAL::cross_product(f.first_axis, f.second_axis) * f.up, 1., 1e-9);
+  }
+}
+
+// the same jaw in two poses gives the same teeth (count, order of FDI numbers up to the arch's
+// direction) and a frame that moves with it
+TEST(ToothDetection, PoseDoesNotChangeTheTeeth)
+{
+  const DS::Synthetic_jaw jaw = make_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 21);
+  Mesh moved = jaw.mesh;
+  const auto motion = DS::random_rigid_transformation(99);
+  CGAL::Polygon_mesh_processing::transform(motion, moved);
+  const auto a = DS::detect_teeth(jaw.mesh, DS::parameters::jaw(DS::Jaw::LOWER));
+  const auto b = DS::detect_teeth(moved, DS::parameters::jaw(DS::Jaw::LOWER));
+  ASSERT_EQ(a.teeth.size(), b.teeth.size());
+  std::multiset<int> fa, fb;
+  for(const auto& t : a.teeth)
+    fa.insert(t.fdi);
+  for(const auto& t : b.teeth)
+    fb.insert(t.fdi);
+  EXPECT_EQ(fa, fb);
+  EXPECT_LT(angle_degrees(motion(a.frame.up), b.frame.up), 1.);
+}
+
+// missing teeth leave gaps: no group on them, and the numbering does not shift the others on a
+// lower jaw (its tooth widths are what the numbering expects)
+TEST(ToothDetection, MissingTeethAreSkippedInTheNumbering)
+{
+  const DS::Synthetic_jaw jaw = make_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 31, {35, 44});
+  const auto d = DS::detect_teeth(jaw.mesh, DS::parameters::jaw(DS::Jaw::LOWER));
+  const DS::Seed_scores s = DS::evaluate_seeds(jaw.mesh, CGAL::make_property_map(jaw.face_labels), d.teeth, fdi_of(jaw));
+  EXPECT_EQ(s.ground_truth_teeth, 12u);
+  EXPECT_GE(s.correct, 11u);
+  EXPECT_GE(s.fdi_correct + 2, s.fdi_checked);
+  for(const auto& t : d.teeth)
+  {
+    EXPECT_NE(t.fdi, 35);
+    EXPECT_NE(t.fdi, 44);
+    EXPECT_TRUE(t.fdi / 10 == 3 || t.fdi / 10 == 4) << t.fdi;
+  }
+}
+
+// hints: an up direction hint sets the sign, a jaw hint the FDI quadrants
+TEST(ToothDetection, HintsAreFollowed)
+{
+  const DS::Synthetic_jaw jaw = make_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 41);
+  const auto d = DS::detect_teeth(jaw.mesh, DS::parameters::jaw(DS::Jaw::UPPER));
+  EXPECT_EQ(d.arch.jaw, DS::Jaw::UPPER);
+  EXPECT_EQ(d.arch.jaw_source, "hint");
+  for(const auto& t : d.teeth)
+    EXPECT_TRUE(t.fdi / 10 == 1 || t.fdi / 10 == 2) << t.fdi;
+  const DS::Occlusal_frame f = DS::compute_occlusal_frame(jaw.mesh, DS::parameters::up_direction(jaw.occlusal_up));
+  EXPECT_EQ(f.sign_source, "hint");
+  EXPECT_LT(angle_degrees(f.up, jaw.occlusal_up), 10.);
+  // the stages one by one give what detect_teeth gives
+  const auto features = DS::detect_tooth_features(jaw.mesh, d.frame);
+  EXPECT_EQ(features.size(), d.features.size());
+  const DS::Dental_arch arch = DS::fit_dental_arch(jaw.mesh, d.frame, features, DS::parameters::jaw(DS::Jaw::UPPER));
+  EXPECT_EQ(arch.interstices.size(), d.arch.interstices.size());
+  const auto teeth = DS::compute_tooth_seeds(jaw.mesh, d.frame, features, arch);
+  ASSERT_EQ(teeth.size(), d.teeth.size());
+  for(std::size_t k = 0; k < teeth.size(); ++k)
+    EXPECT_EQ(teeth[k].vertices, d.teeth[k].vertices);
+}
+
+// no teeth: a clear Input_error, not a crash
+TEST(ToothDetection, MeshesWithoutTeethAreRejected)
+{
+  Mesh empty;
+  EXPECT_THROW(DS::detect_teeth(empty), DS::Input_error);
+  Mesh plate;
+  CGAL::make_grid(40, 30, plate, [](int i, int j) { return Point(i, j, 0.); }, true);
+  EXPECT_THROW(DS::detect_teeth(plate), DS::Input_error);
+  Mesh sphere;
+  CGAL::make_icosahedron(sphere, Point(0, 0, 0), 20.);
+  EXPECT_THROW(DS::detect_teeth(sphere), DS::Input_error);
+  // a bad threshold is a Parameter_error
+  const DS::Synthetic_jaw& jaw = test_helpers::small_jaw();
+  EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::spoke_spacing(0.)), DS::Parameter_error);
+  EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::seed_depth(-1.)), DS::Parameter_error);
+}
+
+// evaluate_seeds on configurations whose answer is known
+TEST(SeedScores, KnownConfigurations)
+{
+  const DS::Synthetic_jaw& jaw = test_helpers::small_jaw();
+  const Mesh& m = jaw.mesh;
+  typedef Mesh::Vertex_index V;
+  // one group per tooth: its vertices all of whose faces are that tooth
+  std::map<int, DS::Tooth_seed<V> > by_tooth;
+  std::vector<V> gum;
+  for(V v : vertices(m))
+  {
+    std::set<int> l;
+    for(auto f : CGAL::faces_around_target(halfedge(v, m), m))
+      if(f != Mesh::null_face())
+        l.insert(jaw.face_labels[f]);
+    if(l.size() == 1 && *l.begin() > 0)
+      by_tooth[*l.begin()].vertices.push_back(v);
+    if(l.size() == 1 && *l.begin() == 0 && gum.size() < 10)
+      gum.push_back(v);
+  }
+  std::vector<DS::Tooth_seed<V> > seeds;
+  for(auto& t : by_tooth)
+  {
+    t.second.fdi = jaw.teeth[t.first - 1].fdi;
+    seeds.push_back(t.second);
+  }
+  const auto labels = CGAL::make_property_map(jaw.face_labels);
+  DS::Seed_scores s = DS::evaluate_seeds(m, labels, seeds, fdi_of(jaw));
+  EXPECT_EQ(s.correct, jaw.teeth.size());
+  EXPECT_EQ(s.lost + s.split + s.merged + s.spurious + s.on_gingiva, 0u);
+  EXPECT_EQ(s.precision(), 1.);
+  EXPECT_EQ(s.fdi_correct, jaw.teeth.size());
+  // two teeth in one group: one merged group, one lost tooth
+  std::vector<DS::Tooth_seed<V> > merged(seeds.begin() + 2, seeds.end());
+  DS::Tooth_seed<V> two = seeds[0];
+  two.vertices.insert(two.vertices.end(), seeds[1].vertices.begin(), seeds[1].vertices.end());
+  merged.push_back(two);
+  s = DS::evaluate_seeds(m, labels, merged);
+  EXPECT_EQ(s.merged, 1u);
+  EXPECT_EQ(s.lost, 1u);
+  EXPECT_EQ(s.correct, jaw.teeth.size() - 2);
+  // a tooth in two groups: split; a group on the gingiva: spurious
+  std::vector<DS::Tooth_seed<V> > split = seeds;
+  split.push_back(seeds[0]);
+  DS::Tooth_seed<V> on_gum;
+  on_gum.vertices = gum;
+  split.push_back(on_gum);
+  s = DS::evaluate_seeds(m, labels, split);
+  EXPECT_EQ(s.split, 1u);
+  EXPECT_EQ(s.spurious, 1u);
+  EXPECT_EQ(s.on_gingiva, gum.size());
+  EXPECT_LT(s.precision(), 1.);
+}
