@@ -26,5 +26,10 @@ render "$tmp/plaster.ply" "$fig/synthetic_upper_plaster_jaw.png" --camera-elevat
 render "$tmp/field.ply" "$fig/harmonic_field_concavity_aware.png" --camera-elevation-angle=50
 "$build"/examples/Dental_segmentation/harmonic_field_with_own_seeds "$tmp/field_plain.ply" --plain >/dev/null
 render "$tmp/field_plain.ply" "$fig/harmonic_field_cotangent.png" --camera-elevation-angle=50
+"$build"/examples/Dental_segmentation/make_synthetic_jaw -o "$tmp/seeded.ply" --faces 40000 --seed 5 \
+  --crowding 0.8 --missing 35 --random-pose >/dev/null
+"$build"/examples/Dental_segmentation/detect_teeth "$tmp/seeded.ply" "$tmp/seeds.ply" --aligned >/dev/null
+LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a f3d "$tmp/seeds.ply" --output "$fig/tooth_seeds_synthetic.png" --resolution 900,600 \
+  --up=+Y --scalars=RGB --comp=-2 >/dev/null 2>&1
 rm -rf "$tmp"
 echo "render_figures: wrote $(ls "$fig" | tr '\n' ' ')"

@@ -111,7 +111,7 @@ struct Dental_arch
   /// in [0, 1]; 1 when given as a hint
   double jaw_confidence = 0;
   std::string jaw_source;               ///< `"hint"`, `"incisor width"`, `"palate"`, `"incisor width and palate"`, `"none"`
-  double central_incisor_width = 0;     ///< mm along the arch of the teeth next to the midline (0 when none)
+  double central_incisor_width = 0;     ///< mm: the median width along the arch of the four teeth nearest the midline (0 when fewer than two)
   double palate_coverage = 0;           ///< share of the plan area inside the arch covered by the surface
   bool symmetric = true;                ///< whether both sides of the midline have teeth (a full arch)
 

@@ -428,6 +428,8 @@ struct Tooth_interval
   double begin_angle = 0, end_angle = 0; // spoke angles at the two ends, degrees
   double begin_prominence = 0, end_prominence = 0;
   double top = 0;                      // highest profile value, mm above the plane
+  double crown_begin = 0, crown_end = 0; // where the profile stays within 2.5 mm of the top (a gap next to a tooth is not its width)
+  double width() const { return crown_end - crown_begin; }
 };
 
 // the teeth between consecutive interstices (and the profile's ends) whose crown reaches high
@@ -466,7 +468,21 @@ inline std::vector<Tooth_interval> tooth_intervals(const Dental_arch& arch, cons
       if(!std::isnan(D[b]))
         t.top = std::max(t.top, D[b]);
     if(t.end - t.begin >= o.minimum_tooth_width && t.top >= -o.feature_depth)
+    {
+      const long b0 = long(std::ceil(t.begin / arch.spacing)), b1 = std::min(long(D.size()) - 1, long(std::floor(t.end / arch.spacing)));
+      long top_bin = b0;
+      for(long b = b0; b <= b1; ++b)
+        if(!std::isnan(D[b]) && D[b] >= D[top_bin])
+          top_bin = b;
+      long lo = top_bin, hi = top_bin;
+      while(lo > b0 && D[lo - 1] >= t.top - 2.5)
+        --lo;
+      while(hi < b1 && D[hi + 1] >= t.top - 2.5)
+        ++hi;
+      t.crown_begin = lo == b0 ? t.begin : arch.spacing * double(lo);
+      t.crown_end = hi == b1 ? t.end : arch.spacing * double(hi);
       result.push_back(t);
+    }
   }
   return result;
 }
@@ -1144,17 +1160,32 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
     (0.5 * (t.begin + t.end) < s_mid ? left_count : right_count) += 1;
   arch.symmetric = left_count >= 2 && right_count >= 2;
 
-  // jaw cue 1: the width of the teeth next to the midline (upper central incisors about 8.5 mm,
-  // lower about 5.4 mm)
-  double width_sum = 0;
-  int width_count = 0;
-  for(const Tooth_interval& t : teeth)
-    if(std::abs(t.begin - s_mid) < 1.5 || std::abs(t.end - s_mid) < 1.5)
+  // jaw cue 1: the width of the incisors, the four teeth nearest the midline (median, which a
+  // merged or split incisor does not move much): upper 6.6-8.5 mm, lower 5.4-5.9 mm; and, free of
+  // the scan's scale, that width over the molars' (the teeth more than 28 mm from the midline)
+  double molar_width = 0;
+  {
+    std::vector<std::pair<double, double> > by_distance; // (distance of the centre, width)
+    for(const Tooth_interval& t : teeth)
+      by_distance.push_back({std::abs(0.5 * (t.crown_begin + t.crown_end) - s_mid), t.width()});
+    std::sort(by_distance.begin(), by_distance.end());
+    std::vector<double> front, back;
+    for(std::size_t k = 0; k < by_distance.size(); ++k)
     {
-      width_sum += t.end - t.begin;
-      ++width_count;
+      if(k < 4 && by_distance[k].first < 16.)
+        front.push_back(by_distance[k].second);
+      if(by_distance[k].first > 28.)
+        back.push_back(by_distance[k].second);
     }
-  arch.central_incisor_width = width_count > 0 ? width_sum / width_count : 0.;
+    auto median = [](std::vector<double> x) {
+      if(x.empty())
+        return 0.;
+      std::sort(x.begin(), x.end());
+      return x.size() % 2 ? x[x.size() / 2] : 0.5 * (x[x.size() / 2 - 1] + x[x.size() / 2]);
+    };
+    arch.central_incisor_width = front.size() >= 2 ? median(front) : 0.;
+    molar_width = back.size() >= 2 ? median(back) : 0.;
+  }
   // jaw cue 2: a palate, i.e. surface in the plan area inside the arch away from the teeth
   {
     std::vector<V2> poly(pc.c.begin() + b_lo, pc.c.begin() + b_hi + 1);
@@ -1216,16 +1247,23 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
   {
     double vote = 0;
     std::string source;
+    // thresholds between the two jaws' ranges measured on 62 real scans (incisors: upper 6.0-9.0
+    // mm, lower mostly 5.0-6.25; over the molars: upper 0.60-1.18, lower mostly 0.40-0.62;
+    // palate coverage: upper mostly above 0.25, lower mostly below 0.2)
     if(arch.central_incisor_width > 0)
     {
-      vote += (arch.central_incisor_width >= 7.0 ? 1. : -1.) * clamp01(std::abs(arch.central_incisor_width - 7.0) / 1.2);
+      double cue = (arch.central_incisor_width - 6.5) / 0.8;
+      if(molar_width > 0)
+        cue = 0.5 * cue + 0.5 * (arch.central_incisor_width / molar_width - 0.64) / 0.1;
+      vote += std::max(-1., std::min(1., cue));
       source = "incisor width";
     }
     if(arch.palate_coverage >= 0)
     {
-      // a palate says "upper" clearly; its absence says little (upper scans are often trimmed)
-      vote += arch.palate_coverage >= 0.35 ? 0.8 * clamp01((arch.palate_coverage - 0.35) / 0.25)
-                                           : -0.3 * clamp01((0.35 - arch.palate_coverage) / 0.25);
+      // a palate says "upper" more surely than its absence says "lower" (upper scans are
+      // sometimes trimmed)
+      const double cue = std::max(-1., std::min(1., (arch.palate_coverage - 0.25) / 0.1));
+      vote += cue > 0 ? cue : 0.5 * cue;
       source = source.empty() ? "palate" : source + " and palate";
     }
     arch.jaw = vote > 0 ? Jaw::UPPER : Jaw::LOWER;
@@ -1238,7 +1276,7 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
   if(o.verbose)
     std::cerr << "dental arch: " << arch.length() << " mm, " << arch.interstices.size() << " interstices, "
               << teeth.size() << " teeth, midline at " << s_mid << " mm, incisor width "
-              << arch.central_incisor_width << ", palate " << arch.palate_coverage << " -> " << to_string(arch.jaw)
+              << arch.central_incisor_width << " (molars " << molar_width << "), palate " << arch.palate_coverage << " -> " << to_string(arch.jaw)
               << " (" << arch.jaw_source << ", " << arch.jaw_confidence << ")\n";
   return arch;
 }
@@ -1280,6 +1318,7 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
       }
     }
   }
+  std::vector<double> seed_width; // the crown width of each seed's tooth
   // the feature points of each interval
   std::vector<std::vector<std::size_t> > features_of(teeth.size());
   for(std::size_t i = 0; i < features.size(); ++i)
@@ -1435,6 +1474,7 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
     const double pe = teeth[k].end_prominence > 0 ? teeth[k].end_prominence : 1.;
     seed.confidence = clamp01(std::min(pb, pe) / 1.0);
     seeds.push_back(seed);
+    seed_width.push_back(teeth[k].width());
   }
   // alternate values along the arch
   for(std::size_t k = 0; k < seeds.size(); ++k)
@@ -1469,7 +1509,7 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
       {
         idx.push_back(k);
         dist.push_back(std::abs(d));
-        width.push_back(seeds[k].arch_end - seeds[k].arch_begin);
+        width.push_back(seed_width[k]);
       }
     }
     std::vector<std::size_t> order(idx.size());
