@@ -120,6 +120,8 @@ int main(int argc, char** argv)
   app.add_option("--synthetic", synthetic, "with --seeds: score N generated jaws instead of files")->check(CLI::Range(1, 100000));
   app.add_option("--faces", synthetic_faces, "with --synthetic: faces per generated jaw")->check(CLI::Range(5000, 5000000));
   app.add_flag("--verbose", verbose, "with --seeds: print what each stage found");
+  bool jaw_hint = false;
+  app.add_flag("--jaw-hint", jaw_hint, "with --synthetic: give the detection the generated jaw (scores the numbering alone)");
   std::vector<std::string> settings;
   app.add_option("--set", settings, "with --seeds: a detection threshold NAME=VALUE (a named parameter of "
                                     "detect_teeth(), e.g. interstice_prominence=0.4); repeatable");
@@ -145,6 +147,7 @@ int main(int argc, char** argv)
     o.synthetic = synthetic;
     o.synthetic_faces = synthetic_faces;
     o.verbose = verbose;
+    o.jaw_hint = jaw_hint;
     static const std::set<std::string> known{"feature_radius", "feature_depth", "feature_sharpness", "seed_depth", "seed_radius", "spoke_half_length", "arch_smoothing",
                                              "spoke_spacing", "spoke_rotations", "spoke_angle_step", "spoke_width_weight",
                                              "interstice_prominence", "minimum_tooth_width", "maximum_tooth_width"};

@@ -83,7 +83,7 @@ std::set<int> expected_fdi_from_name(const std::string& file, const std::string&
 Seed_evaluation_options current;
 
 template <typename M>
-auto detect(const M& mesh, bool verbose)
+auto detect(const M& mesh, bool verbose, const DS::Jaw* jaw_hint = nullptr)
 {
   const DS::internal::Detection_options d;
   auto get = [&](const char* name, double def) {
@@ -91,6 +91,23 @@ auto detect(const M& mesh, bool verbose)
     return it == current.parameters.end() ? def : it->second;
   };
   namespace P = DS::parameters;
+  if(jaw_hint == nullptr)
+    return DS::detect_teeth(
+        mesh, P::feature_radius(get("feature_radius", d.feature_radius),
+              P::feature_depth(get("feature_depth", d.feature_depth),
+              P::feature_sharpness(get("feature_sharpness", d.feature_sharpness),
+              P::seed_radius(get("seed_radius", d.seed_radius),
+              P::seed_depth(get("seed_depth", d.seed_depth),
+              P::arch_smoothing(get("arch_smoothing", d.arch_smoothing),
+              P::spoke_half_length(get("spoke_half_length", d.spoke_half_length),
+              P::spoke_spacing(get("spoke_spacing", d.spoke_spacing),
+              P::spoke_rotations(int(get("spoke_rotations", d.spoke_rotations)),
+              P::spoke_angle_step(get("spoke_angle_step", d.spoke_angle_step),
+              P::spoke_width_weight(get("spoke_width_weight", d.spoke_width_weight),
+              P::interstice_prominence(get("interstice_prominence", d.interstice_prominence),
+              P::minimum_tooth_width(get("minimum_tooth_width", d.minimum_tooth_width),
+              P::maximum_tooth_width(get("maximum_tooth_width", d.maximum_tooth_width),
+              P::verbose(verbose))))))))))))))));
   return DS::detect_teeth(
       mesh, P::feature_radius(get("feature_radius", d.feature_radius),
             P::feature_depth(get("feature_depth", d.feature_depth),
@@ -106,7 +123,7 @@ auto detect(const M& mesh, bool verbose)
             P::interstice_prominence(get("interstice_prominence", d.interstice_prominence),
             P::minimum_tooth_width(get("minimum_tooth_width", d.minimum_tooth_width),
             P::maximum_tooth_width(get("maximum_tooth_width", d.maximum_tooth_width),
-            P::verbose(verbose))))))))))))))));
+            P::verbose(verbose, P::jaw(*jaw_hint)))))))))))))))));
 }
 
 template <typename Teeth>
@@ -201,7 +218,7 @@ Seed_row evaluate_synthetic(int k, std::size_t faces, bool verbose)
   o.pose = DS::random_rigid_transformation(o.seed);
   const DS::Synthetic_jaw jaw = DS::make_synthetic_jaw(o);
   Seed_row row;
-  row.name = "synthetic-" + std::to_string(k) + "-" + DS::to_string(o.jaw) + "-" + DS::to_string(o.style) +
+  row.name = std::string(current.jaw_hint ? "hint-" : "") + "synthetic-" + std::to_string(k) + "-" + DS::to_string(o.jaw) + "-" + DS::to_string(o.style) +
              "-crowding" + std::to_string(int(10 * o.crowding)) + (o.third_molars ? "-m3" : "");
   for(int m : o.missing_teeth)
     row.name += "-no" + std::to_string(m);
@@ -212,7 +229,7 @@ Seed_row evaluate_synthetic(int k, std::size_t faces, bool verbose)
     fdi[t.label] = t.fdi;
   CGAL::Real_timer timer;
   timer.start();
-  const auto d = detect(jaw.mesh, verbose);
+  const auto d = detect(jaw.mesh, verbose, current.jaw_hint ? &o.jaw : nullptr);
   row.seconds = timer.time();
   score_detection(row, jaw.mesh, jaw.face_labels, d, fdi);
   const auto& u = d.frame.up;

@@ -495,6 +495,82 @@ inline const double* typical_widths(Jaw jaw)
   return jaw == Jaw::UPPER ? upper : lower;
 }
 
+// FDI positions 1..8 of the teeth on one side of the midline, from their distances to it and
+// their widths: a dynamic programme over increasing positions that may skip some (a missing tooth
+// leaves a gap in the numbers instead of shifting them). `position[i]` is 0 past the eighth.
+struct Side_numbering
+{
+  double cost = 0;
+  std::vector<int> position;
+  std::vector<double> unit_cost;
+};
+
+inline Side_numbering number_side(const std::vector<double>& dist, const std::vector<double>& width, Jaw jaw)
+{
+  const double* widths = typical_widths(jaw);
+  double expected[9] = {0};
+  double acc = 0;
+  for(int p = 1; p <= 8; ++p)
+  {
+    expected[p] = acc + 0.5 * widths[p - 1];
+    acc += widths[p - 1] + 0.2;
+  }
+  Side_numbering r;
+  const std::size_t m = dist.size();
+  r.position.assign(m, 0);
+  r.unit_cost.assign(m, 0.);
+  if(m == 0)
+    return r;
+  std::vector<std::size_t> order(m);
+  std::iota(order.begin(), order.end(), 0);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return dist[a] < dist[b]; });
+  auto unit = [&](std::size_t i, int p) {
+    const double sd = 2.0 + 0.08 * expected[p];
+    const double a = (dist[order[i]] - expected[p]) / sd, b = (width[order[i]] - widths[p - 1]) / 1.8;
+    return a * a + b * b;
+  };
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<std::array<double, 9> > cost(m);
+  std::vector<std::array<int, 9> > from(m);
+  for(std::size_t i = 0; i < m; ++i)
+    for(int p = 1; p <= 8; ++p)
+    {
+      cost[i][p] = inf;
+      from[i][p] = 0;
+      if(i == 0)
+      {
+        cost[i][p] = unit(i, p);
+        continue;
+      }
+      for(int q = 1; q < p; ++q)
+        if(cost[i - 1][q] + unit(i, p) < cost[i][p])
+        {
+          cost[i][p] = cost[i - 1][q] + unit(i, p);
+          from[i][p] = q;
+        }
+    }
+  int p_end = 1;
+  for(int p = 1; p <= 8; ++p)
+    if(cost[m - 1][p] < cost[m - 1][p_end])
+      p_end = p;
+  if(!std::isfinite(cost[m - 1][p_end]))
+  {
+    // more than 8 teeth on a side: number the first 8 in order, the others 0, at a high cost
+    for(std::size_t i = 0; i < m; ++i)
+      r.position[order[i]] = i < 8 ? int(i) + 1 : 0;
+    r.cost = 100. * double(m);
+    return r;
+  }
+  r.cost = cost[m - 1][p_end];
+  for(std::size_t i = m; i-- > 0;)
+  {
+    r.position[order[i]] = p_end;
+    r.unit_cost[order[i]] = unit(i, p_end);
+    p_end = from[i][p_end];
+  }
+  return r;
+}
+
 } // namespace detection
 
 CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arrays& in)
@@ -1273,6 +1349,41 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
   // the patient's superior direction is `up` for a lower jaw, `-up` for an upper one
   const V3 superior = arch.jaw == Jaw::LOWER ? up : V3(-up);
   arch.patient_left = to_vector(superior.cross(anterior).normalized());
+  // the midline among the apex, the interstices and the gaps within 9 mm of it: the one whose
+  // numbering of both sides costs least (a missing central incisor moves the apex off the midline)
+  if(!teeth.empty())
+  {
+    const double s_apex = arch.midline_position;
+    std::vector<double> candidates{s_apex};
+    for(const Interstice& i : arch.interstices)
+      if(std::abs(i.arch_position - s_apex) < 9.)
+        candidates.push_back(i.arch_position);
+    for(std::size_t k = 0; k + 1 < teeth.size(); ++k)
+    {
+      const double g = 0.5 * (teeth[k].crown_end + teeth[k + 1].crown_begin);
+      if(teeth[k + 1].crown_begin - teeth[k].crown_end > 3. && std::abs(g - s_apex) < 9.)
+        candidates.push_back(g);
+    }
+    double best_cost = std::numeric_limits<double>::infinity();
+    for(double c : candidates)
+    {
+      std::vector<double> dl, wl, dr, wr;
+      for(const Tooth_interval& t : teeth)
+      {
+        const double centre = 0.5 * (t.crown_begin + t.crown_end);
+        (centre > c ? dl : dr).push_back(std::abs(centre - c));
+        (centre > c ? wl : wr).push_back(t.width());
+      }
+      const double cost = number_side(dl, wl, arch.jaw).cost + number_side(dr, wr, arch.jaw).cost +
+                          std::pow((c - s_apex) / 4., 2);
+      if(cost < best_cost)
+      {
+        best_cost = cost;
+        arch.midline_position = c;
+      }
+    }
+    arch.midline_point = arch.point_at(arch.midline_position);
+  }
   if(o.verbose)
     std::cerr << "dental arch: " << arch.length() << " mm, " << arch.interstices.size() << " interstices, "
               << teeth.size() << " teeth, midline at " << s_mid << " mm, incisor width "
@@ -1297,7 +1408,6 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
   const std::vector<Tooth_interval> teeth = tooth_intervals(arch, o);
   const double T = o.spoke_half_length;
   const V3 left = v3(arch.patient_left);
-  const V3 midpoint = v3(arch.midline_point);
   // which interval a vertex is in, through the rotated spokes at both ends
   std::vector<int> owner(s.p.size(), -1);
   std::vector<double> margin(teeth.size());
@@ -1318,7 +1428,7 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
       }
     }
   }
-  std::vector<double> seed_width; // the crown width of each seed's tooth
+  std::vector<double> seed_width, seed_centre; // the crown width and centre of each seed's tooth
   // the feature points of each interval
   std::vector<std::vector<std::size_t> > features_of(teeth.size());
   for(std::size_t i = 0; i < features.size(); ++i)
@@ -1475,6 +1585,7 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
     seed.confidence = clamp01(std::min(pb, pe) / 1.0);
     seeds.push_back(seed);
     seed_width.push_back(teeth[k].width());
+    seed_centre.push_back(0.5 * (teeth[k].crown_begin + teeth[k].crown_end));
   }
   // alternate values along the arch
   for(std::size_t k = 0; k < seeds.size(); ++k)
@@ -1482,85 +1593,39 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
     seeds[k].order = k;
     seeds[k].value = k % 2 == 0 ? 1. : 0.;
   }
-  // FDI numbering: per side, the teeth in order from the midline matched to positions 1..8 by
-  // their distance from the midline and their width (a dynamic programme that may skip
-  // positions, so that a missing tooth leaves a gap in the numbers instead of shifting them)
-  const double* widths = typical_widths(arch.jaw);
-  double expected[9] = {0};
+  // FDI numbering: on each side of the midline (along the arch), positions 1..8 from
+  // number_side(); the side from the patient's left
   {
-    double acc = 0;
-    for(int p = 1; p <= 8; ++p)
-    {
-      expected[p] = acc + 0.5 * widths[p - 1];
-      acc += widths[p - 1] + 0.2;
-    }
-  }
-  for(int side = 0; side < 2; ++side)
-  {
-    // side 0: the patient's right
-    std::vector<std::size_t> idx;
-    std::vector<double> dist, width;
+    const double sm = arch.midline_position;
+    const V3 step = v3(arch.point_at(sm + 2.)) - v3(arch.point_at(sm - 2.));
+    const bool increasing_is_left = step.dot(left) > 0;
+    std::vector<std::size_t> il, ir;
+    std::vector<double> dl, wl, dr, wr;
     for(std::size_t k = 0; k < seeds.size(); ++k)
     {
-      const double d = seeds[k].arch_position - arch.midline_position;
-      const V3 c = v3(arch.point_at(seeds[k].arch_position));
-      const bool is_left = (c - midpoint).dot(left) > 0 || (std::abs(d) < 1e-9 && false);
-      if((side == 1) == is_left)
+      const bool after = seed_centre[k] > sm;
+      if(after == increasing_is_left)
       {
-        idx.push_back(k);
-        dist.push_back(std::abs(d));
-        width.push_back(seed_width[k]);
+        il.push_back(k);
+        dl.push_back(std::abs(seed_centre[k] - sm));
+        wl.push_back(seed_width[k]);
+      }
+      else
+      {
+        ir.push_back(k);
+        dr.push_back(std::abs(seed_centre[k] - sm));
+        wr.push_back(seed_width[k]);
       }
     }
-    std::vector<std::size_t> order(idx.size());
-    std::iota(order.begin(), order.end(), 0);
-    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return dist[a] < dist[b]; });
-    const std::size_t m = order.size();
-    if(m == 0)
-      continue;
-    const double inf = std::numeric_limits<double>::infinity();
-    // cost[i][p]: the first i+1 teeth numbered, the (i+1)-th at position p
-    std::vector<std::array<double, 9> > cost(m), best_cost(m);
-    std::vector<std::array<int, 9> > from(m);
-    auto unit = [&](std::size_t i, int p) {
-      const double sd = 2.0 + 0.08 * expected[p];
-      const double a = (dist[order[i]] - expected[p]) / sd, b = (width[order[i]] - widths[p - 1]) / 1.8;
-      return a * a + b * b;
-    };
-    for(std::size_t i = 0; i < m; ++i)
-      for(int p = 1; p <= 8; ++p)
+    for(int side = 0; side < 2; ++side)
+    {
+      const std::vector<std::size_t>& idx = side == 0 ? ir : il;
+      const Side_numbering n = number_side(side == 0 ? dr : dl, side == 0 ? wr : wl, arch.jaw);
+      for(std::size_t i = 0; i < idx.size(); ++i)
       {
-        cost[i][p] = inf;
-        from[i][p] = 0;
-        if(i == 0)
-        {
-          cost[i][p] = unit(i, p);
-          continue;
-        }
-        for(int q = 1; q < p; ++q)
-          if(cost[i - 1][q] + unit(i, p) < cost[i][p])
-          {
-            cost[i][p] = cost[i - 1][q] + unit(i, p);
-            from[i][p] = q;
-          }
+        seeds[idx[i]].fdi = n.position[i] > 0 ? fdi_number(arch.jaw, side == 0, n.position[i]) : 0;
+        seeds[idx[i]].numbering_confidence = clamp01(std::exp(-0.5 * n.unit_cost[i]) * arch.jaw_confidence);
       }
-    int p_end = 1;
-    for(int p = 1; p <= 8; ++p)
-      if(cost[m - 1][p] < cost[m - 1][p_end])
-        p_end = p;
-    if(!std::isfinite(cost[m - 1][p_end]))
-    {
-      // more than 8 teeth on a side: number the first 8 in order, leave the rest at 0
-      for(std::size_t i = 0; i < m; ++i)
-        seeds[idx[order[i]]].fdi = i < 8 ? fdi_number(arch.jaw, side == 0, int(i) + 1) : 0;
-      continue;
-    }
-    for(std::size_t i = m; i-- > 0;)
-    {
-      Tooth_seed<std::size_t>& seed = seeds[idx[order[i]]];
-      seed.fdi = fdi_number(arch.jaw, side == 0, p_end);
-      seed.numbering_confidence = clamp01(std::exp(-0.5 * unit(i, p_end)) * arch.jaw_confidence);
-      p_end = from[i][p_end];
     }
   }
   for(auto& seed : seeds)
