@@ -7,8 +7,8 @@
 //
 // --profile FILE writes the arch's depth graph as CSV (arc length mm, height of the best spoke's
 // highest point above the occlusal plane mm, that spoke's angle, 1 at interstices).
-// --aligned writes OUT.ply in the occlusal frame: x along the arch's left, y anterior, z up (the
-// occlusal direction), origin on the occlusal plane at the midline.
+// --aligned writes OUT.ply in the occlusal frame: z up (the occlusal direction), y anterior,
+// x = y cross z, origin on the occlusal plane at the midline (a rigid motion: nothing is mirrored).
 //
 // Exit codes: 0 success, 1 bad command line, 2 file error, 3 no dental arch found.
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
