@@ -82,8 +82,8 @@ std::set<int> expected_fdi_from_name(const std::string& file, const std::string&
 // steps 1 and 2 with the thresholds of `opt.parameters` (name=value, defaults otherwise)
 Seed_evaluation_options current;
 
-template <typename M>
-auto detect(const M& mesh, bool verbose, const DS::Jaw* jaw_hint = nullptr)
+template <typename M, typename Base>
+auto detect_with(const M& mesh, const Base& base)
 {
   const DS::internal::Detection_options d;
   auto get = [&](const char* name, double def) {
@@ -91,23 +91,6 @@ auto detect(const M& mesh, bool verbose, const DS::Jaw* jaw_hint = nullptr)
     return it == current.parameters.end() ? def : it->second;
   };
   namespace P = DS::parameters;
-  if(jaw_hint == nullptr)
-    return DS::detect_teeth(
-        mesh, P::feature_radius(get("feature_radius", d.feature_radius),
-              P::feature_depth(get("feature_depth", d.feature_depth),
-              P::feature_sharpness(get("feature_sharpness", d.feature_sharpness),
-              P::seed_radius(get("seed_radius", d.seed_radius),
-              P::seed_depth(get("seed_depth", d.seed_depth),
-              P::arch_smoothing(get("arch_smoothing", d.arch_smoothing),
-              P::spoke_half_length(get("spoke_half_length", d.spoke_half_length),
-              P::spoke_spacing(get("spoke_spacing", d.spoke_spacing),
-              P::spoke_rotations(int(get("spoke_rotations", d.spoke_rotations)),
-              P::spoke_angle_step(get("spoke_angle_step", d.spoke_angle_step),
-              P::spoke_width_weight(get("spoke_width_weight", d.spoke_width_weight),
-              P::interstice_prominence(get("interstice_prominence", d.interstice_prominence),
-              P::minimum_tooth_width(get("minimum_tooth_width", d.minimum_tooth_width),
-              P::maximum_tooth_width(get("maximum_tooth_width", d.maximum_tooth_width),
-              P::verbose(verbose))))))))))))))));
   return DS::detect_teeth(
       mesh, P::feature_radius(get("feature_radius", d.feature_radius),
             P::feature_depth(get("feature_depth", d.feature_depth),
@@ -122,8 +105,17 @@ auto detect(const M& mesh, bool verbose, const DS::Jaw* jaw_hint = nullptr)
             P::spoke_width_weight(get("spoke_width_weight", d.spoke_width_weight),
             P::interstice_prominence(get("interstice_prominence", d.interstice_prominence),
             P::minimum_tooth_width(get("minimum_tooth_width", d.minimum_tooth_width),
-            P::maximum_tooth_width(get("maximum_tooth_width", d.maximum_tooth_width),
-            P::verbose(verbose, P::jaw(*jaw_hint)))))))))))))))));
+            P::maximum_tooth_width(get("maximum_tooth_width", d.maximum_tooth_width), base)))))))))))))));
+}
+
+template <typename M>
+auto detect(const M& mesh, bool verbose, const DS::Jaw* jaw_hint = nullptr)
+{
+  namespace P = DS::parameters;
+  if(jaw_hint == nullptr)
+    return detect_with(mesh, P::verbose(verbose));
+  // the same result type: the hint is read by value, its absence by type
+  return detect_with(mesh, P::verbose(verbose, P::jaw(*jaw_hint)));
 }
 
 template <typename Teeth>
@@ -297,18 +289,7 @@ int run_seed_evaluation(const Seed_evaluation_options& opt)
                 r.faces, s.ground_truth_teeth, s.groups, s.correct, s.lost, s.split, s.merged, s.spurious,
                 fmt(100. * s.precision(), 2).c_str(), s.on_gingiva, jaw.c_str(), fdi.c_str(), fmt(r.up_error, 1).c_str(),
                 1000. * r.seconds, r.error.empty() ? "" : ("  " + r.error).c_str());
-    total.ground_truth_teeth += s.ground_truth_teeth;
-    total.groups += s.groups;
-    total.correct += s.correct;
-    total.lost += s.lost;
-    total.split += s.split;
-    total.merged += s.merged;
-    total.spurious += s.spurious;
-    total.seed_vertices += s.seed_vertices;
-    total.in_own_tooth += s.in_own_tooth;
-    total.on_gingiva += s.on_gingiva;
-    total.fdi_checked += s.fdi_checked;
-    total.fdi_correct += s.fdi_correct;
+    total += s;
     if(!r.expected_jaw.empty() && !r.jaw.empty())
     {
       ++jaw_known;

@@ -35,6 +35,15 @@ std::vector<fs::path> eval_files()
   std::sort(files.begin(), files.end());
   return files;
 }
+// the ground-truth label of each face of the repaired mesh, by Surface_mesh face index
+std::vector<int> mesh_face_labels(const DS::IO::Scan<Mesh>& scan)
+{
+  std::vector<int> face_label(scan.mesh.number_of_faces());
+  std::size_t i = 0;
+  for(auto fd : faces(scan.mesh))
+    face_label[fd] = scan.input.face_labels[scan.input_face[i++]];
+  return face_label;
+}
 } // namespace
 
 TEST(RealScans, EveryScanLoadsWithAllFacesAndLabels)
@@ -107,10 +116,7 @@ TEST(RealScans, HarmonicFieldKeepsTheMaximumPrinciple)
     SCOPED_TRACE(f.string());
     DS::IO::Scan<Mesh> scan;
     DS::IO::read_scan(f.string(), scan);
-    std::vector<int> face_label(scan.mesh.number_of_faces());
-    std::size_t i = 0;
-    for(auto fd : faces(scan.mesh))
-      face_label[fd] = scan.input.face_labels[scan.input_face[i++]];
+    const std::vector<int> face_label = mesh_face_labels(scan);
     for(DS::Constraint_form form : {DS::Constraint_form::HARD, DS::Constraint_form::PENALTY})
     {
       DS::Harmonic_field<Mesh> h(scan.mesh, DS::Concavity_aware_cotangent_weights<>(),
@@ -159,19 +165,11 @@ TEST(RealScans, ToothSeedsFindTheTeeth)
     SCOPED_TRACE(f.string());
     DS::IO::Scan<Mesh> scan;
     DS::IO::read_scan(f.string(), scan);
-    std::vector<int> face_label(scan.mesh.number_of_faces());
-    std::size_t i = 0;
-    for(auto fd : faces(scan.mesh))
-      face_label[fd] = scan.input.face_labels[scan.input_face[i++]];
+    const std::vector<int> face_label = mesh_face_labels(scan);
     const auto d = DS::detect_teeth(scan.mesh);
     const DS::Seed_scores s = DS::evaluate_seeds(scan.mesh, CGAL::make_property_map(face_label), d.teeth);
     EXPECT_GE(s.correct, s.ground_truth_teeth / 2) << "fewer than half the teeth found";
-    total.ground_truth_teeth += s.ground_truth_teeth;
-    total.correct += s.correct;
-    total.groups += s.groups;
-    total.spurious += s.spurious;
-    total.seed_vertices += s.seed_vertices;
-    total.in_own_tooth += s.in_own_tooth;
+    total += s;
   }
   std::cout << total.correct << " of " << total.ground_truth_teeth << " teeth with one group, " << total.spurious
             << " spurious of " << total.groups << " groups, seed precision " << total.precision() << "\n";

@@ -389,6 +389,23 @@ struct Seed_scores
   std::vector<int> group_label;
   /// the share of seed vertices inside their own tooth (1 when there are none)
   double precision() const { return seed_vertices == 0 ? 1. : double(in_own_tooth) / double(seed_vertices); }
+  /// adds the counts of `other` (the scores of another scan) to these; `group_label` is left as is
+  Seed_scores& operator+=(const Seed_scores& other)
+  {
+    ground_truth_teeth += other.ground_truth_teeth;
+    groups += other.groups;
+    correct += other.correct;
+    lost += other.lost;
+    split += other.split;
+    merged += other.merged;
+    spurious += other.spurious;
+    seed_vertices += other.seed_vertices;
+    in_own_tooth += other.in_own_tooth;
+    on_gingiva += other.on_gingiva;
+    fdi_checked += other.fdi_checked;
+    fdi_correct += other.fdi_correct;
+    return *this;
+  }
 };
 
 /*!

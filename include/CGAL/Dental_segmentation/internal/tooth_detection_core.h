@@ -195,7 +195,7 @@ struct Prepared_surface
   std::vector<std::array<double, 3> > p;
   std::vector<std::array<std::size_t, 3> > tri;
   std::vector<std::vector<std::size_t> > neighbours;
-  std::vector<double> border_distance;  // graph distance to the border, mm (capped; +inf when far or closed)
+  std::vector<double> border_distance;  // graph distance to the scan's rim (its border loops of 30 mm or more), mm (capped; +inf when far or closed)
   std::vector<char> on_border;
   std::vector<double> face_area;
   std::vector<std::array<double, 3> > face_normal; // unit, by the triangles' orientation

@@ -629,13 +629,61 @@ CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arr
     i = j;
   }
   s.mean_edge_length = unique > 0 ? total_length / double(unique) : 0.;
-  // graph distance to the border, up to 10 mm
+  // the border's loops (connected parts of its edges) and their lengths: the distance below is
+  // to the long ones only (the scan's rim), not to the small holes a scan has on its teeth
+  std::vector<std::vector<std::size_t> > border_adjacency(n);
+  for(std::size_t i = 0; i < edges.size();)
+  {
+    std::size_t j = i;
+    while(j < edges.size() && edges[j] == edges[i])
+      ++j;
+    if(j - i == 1)
+    {
+      border_adjacency[edges[i].first].push_back(edges[i].second);
+      border_adjacency[edges[i].second].push_back(edges[i].first);
+    }
+    i = j;
+  }
+  std::vector<char> rim(n, 0);
+  {
+    std::vector<int> loop(n, -1);
+    std::vector<double> loop_length;
+    for(std::size_t v = 0; v < n; ++v)
+    {
+      if(!s.on_border[v] || loop[v] >= 0)
+        continue;
+      const int id = int(loop_length.size());
+      double length = 0;
+      std::vector<std::size_t> stack{v};
+      loop[v] = id;
+      while(!stack.empty())
+      {
+        const std::size_t x = stack.back();
+        stack.pop_back();
+        for(std::size_t y : border_adjacency[x])
+        {
+          if(x < y)
+            length += (v3(s.p[x]) - v3(s.p[y])).norm();
+          if(loop[y] < 0)
+          {
+            loop[y] = id;
+            stack.push_back(y);
+          }
+        }
+      }
+      loop_length.push_back(length);
+    }
+    const double longest = loop_length.empty() ? 0. : *std::max_element(loop_length.begin(), loop_length.end());
+    for(std::size_t v = 0; v < n; ++v)
+      rim[v] = loop[v] >= 0 && (loop_length[loop[v]] >= 30. || loop_length[loop[v]] >= 0.3 * longest);
+  }
+  // graph distance to the rim, up to 10 mm
   const double cap = 10.;
   s.border_distance.assign(n, std::numeric_limits<double>::infinity());
   typedef std::pair<double, std::size_t> Item;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
   for(std::size_t v = 0; v < n; ++v)
-    if(s.on_border[v])
+    if(rim[v])
     {
       s.border_distance[v] = 0;
       queue.push({0., v});
