@@ -151,8 +151,8 @@ TEST(RealScans, HarmonicFieldKeepsTheMaximumPrinciple)
   }
 }
 
-// Steps 1 and 2 on every real scan: floors under the measured scores (94 % of teeth with exactly
-// one group, 1.6 % spurious groups, 97.8 % of seed vertices in their own tooth; see the manual),
+// Steps 1 and 2 on every real scan: floors under the measured scores (93.9 % of teeth with exactly
+// one group, 0.5 % spurious groups, 98.6 % of seed vertices in their own tooth; see the manual),
 // so that a change that loses teeth fails here.
 TEST(RealScans, ToothSeedsFindTheTeeth)
 {
@@ -174,6 +174,6 @@ TEST(RealScans, ToothSeedsFindTheTeeth)
   std::cout << total.correct << " of " << total.ground_truth_teeth << " teeth with one group, " << total.spurious
             << " spurious of " << total.groups << " groups, seed precision " << total.precision() << "\n";
   EXPECT_GE(double(total.correct), 0.92 * double(total.ground_truth_teeth));
-  EXPECT_LE(double(total.spurious), 0.025 * double(total.groups));
-  EXPECT_GE(total.precision(), 0.97);
+  EXPECT_LE(double(total.spurious), 0.015 * double(total.groups));
+  EXPECT_GE(total.precision(), 0.98);
 }

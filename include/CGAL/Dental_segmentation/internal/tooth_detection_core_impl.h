@@ -1635,6 +1635,26 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
     seed_width.push_back(teeth[k].width());
     seed_centre.push_back(0.5 * (teeth[k].crown_begin + teeth[k].crown_end));
   }
+  // the outermost groups are the last molars, with several cusps and as high as their
+  // neighbours; a group there with a single feature point that is narrow or lower than its
+  // neighbour is a fold of gum or cheek past the arch's end
+  const V3 up3 = v3(frame.up);
+  auto gum_fold = [&](std::size_t k, std::size_t neighbour) {
+    return seeds[k].features.size() < 2 &&
+           (seed_width[k] < 6. || (v3(seeds[k].tip) - v3(seeds[neighbour].tip)).dot(up3) < -1.);
+  };
+  while(seeds.size() > 2 && gum_fold(0, 1))
+  {
+    seeds.erase(seeds.begin());
+    seed_width.erase(seed_width.begin());
+    seed_centre.erase(seed_centre.begin());
+  }
+  while(seeds.size() > 2 && gum_fold(seeds.size() - 1, seeds.size() - 2))
+  {
+    seeds.pop_back();
+    seed_width.pop_back();
+    seed_centre.pop_back();
+  }
   // alternate values along the arch
   for(std::size_t k = 0; k < seeds.size(); ++k)
   {
