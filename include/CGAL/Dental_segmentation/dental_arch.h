@@ -57,6 +57,15 @@ namespace Dental_segmentation {
       \cgalParamDescription{a `Jaw`: the jaw, when known}
       \cgalParamDefault{none: detected}
     \cgalParamNEnd
+    \cgalParamNBegin{arch_smoothing}
+      \cgalParamDescription{mm: the width (sigma) of the Gaussian kernel of the arch curve's local-linear fit}
+      \cgalParamDefault{6.0}
+    \cgalParamNEnd
+    \cgalParamNBegin{spoke_width_weight}
+      \cgalParamDescription{the weight of the crown's width along a spoke (within 3 mm of its highest
+        point) added to that point's height in the depth graph; 0 gives Kondo's height-only graph}
+      \cgalParamDefault{0.25}
+    \cgalParamNEnd
     \cgalParamNBegin{spoke_spacing}
       \cgalParamDescription{mm between spokes along the arch}
       \cgalParamDefault{0.5}

@@ -33,7 +33,9 @@ namespace Dental_segmentation {
   \param mesh the scan, in mm
   \param frame its occlusal frame, from `compute_occlusal_frame()`
   \param np optional named parameters: `vertex_point_map`, `feature_radius` (default 2.0 mm),
-         `feature_depth` (default 4.0 mm), `verbose`, as in `compute_occlusal_frame()`
+         `feature_depth` (default 4.0 mm), `verbose`, as in `compute_occlusal_frame()`, and
+         `feature_sharpness` (default 0.25 mm): a feature stands at least this much above the mean
+         height of the surface within `feature_radius` of it (`Tooth_feature::sharpness`)
   \returns the features, in no particular order
 */
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>

@@ -29,9 +29,13 @@ namespace Dental_segmentation {
 
   Each tooth is the stretch of the arch between two interstices (bounded by their rotated
   spokes, shrunk by 12 % of its width and at least 0.6 mm on both ends, and `spoke_half_length`
-  across). Its patch is the top of its crown: the vertices down to `seed_depth` below its highest
-  vertex there, in connected parts, keeping the part of the tip and every part at least a fifth
-  of the largest; so a molar's cusps form one patch or a few large ones, never isolated points.
+  across). Its patch is the top of its crown: the vertices within 1.5 mm (along the arch) of its
+  feature points, down to `seed_depth` below its highest feature point, within `seed_radius`
+  (geodesic) of its feature points, in connected parts, keeping the part of the tip and every part
+  with a feature point at least a fifth of the largest, minus the patch's rim (one ring); so a
+  molar's cusps form one patch or a few large ones, never isolated points. An outermost group with
+  a single feature point that is narrower than 6 mm or more than 1 mm lower than its neighbour is
+  dropped as a fold of gum or cheek past the arch's end.
   Values alternate along the arch: 1 for the first, third, ... tooth (Liao's Omega_1),
   0 for the others (Omega_2).
 
@@ -45,8 +49,9 @@ namespace Dental_segmentation {
   \param frame its occlusal frame
   \param features its feature points (each is attached to the tooth it lies on)
   \param arch its arch, from `fit_dental_arch()`
-  \param np optional named parameters: `vertex_point_map`, `seed_depth` (mm, default 2.0), and the
-         spoke parameters of `fit_dental_arch()`, which must be the same as there
+  \param np optional named parameters: `vertex_point_map`, `seed_depth` (mm below the tooth's
+         highest feature point, default 1.5), `seed_radius` (mm, geodesic from its feature points,
+         default 3.0), and the spoke parameters of `fit_dental_arch()`, which must be the same as there
   \returns the teeth in arch order
 */
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>
