@@ -439,6 +439,7 @@ Seed_scores evaluate_seeds(const TriangleMesh& mesh, const FaceLabelMap& face_la
     return l;
   };
   std::map<int, std::size_t> groups_of_tooth;
+  std::vector<bool> merged_group; // per group: it covers two or more teeth
   for(const auto& seed : seeds)
   {
     std::map<int, std::size_t> touch, inside;
@@ -476,6 +477,7 @@ Seed_scores evaluate_seeds(const TriangleMesh& mesh, const FaceLabelMap& face_la
     for(const auto& t : inside)
       if(t.first > 0 && t.second >= 3 && 10 * t.second >= seed.vertices.size())
         ++covered;
+    merged_group.push_back(covered >= 2);
     if(covered >= 2)
       ++s.merged;
     if(label == 0)
@@ -495,22 +497,8 @@ Seed_scores evaluate_seeds(const TriangleMesh& mesh, const FaceLabelMap& face_la
   // a tooth is correct when exactly one group is assigned to it and that group is not merged
   std::map<int, bool> merged_group_of;
   for(std::size_t k = 0; k < seeds.size(); ++k)
-  {
-    if(s.group_label[k] == 0)
-      continue;
-    std::map<int, std::size_t> inside;
-    for(auto v : seeds[k].vertices)
-    {
-      const auto l = labels_around(v);
-      if(l.size() == 1 && l[0] > 0)
-        ++inside[l[0]];
-    }
-    std::size_t covered = 0;
-    for(const auto& t : inside)
-      if(t.second >= 3 && 10 * t.second >= seeds[k].vertices.size())
-        ++covered;
-    merged_group_of[s.group_label[k]] = merged_group_of[s.group_label[k]] || covered >= 2;
-  }
+    if(s.group_label[k] > 0)
+      merged_group_of[s.group_label[k]] = merged_group_of[s.group_label[k]] || merged_group[k];
   for(const auto& t : teeth_faces)
   {
     const std::size_t g = groups_of_tooth.count(t.first) ? groups_of_tooth[t.first] : 0;
