@@ -201,12 +201,6 @@ struct Prepared_surface
   std::vector<std::array<double, 3> > face_normal; // unit, by the triangles' orientation
   double total_area = 0;
   double border_length = 0;
-  double mean_edge_length = 0;
-};
-
-struct Detection_times
-{
-  double prepare = 0, frame = 0, features = 0, arch = 0, seeds = 0;
 };
 
 CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arrays& s);

@@ -312,6 +312,28 @@ inline Plane_curve plane_curve(const Dental_arch& arch, const Occlusal_frame& fr
   return pc;
 }
 
+// the apex of the curve between samples lo and hi: the sample farthest from the chord between
+// them ((lo + hi) / 2 when the chord is degenerate)
+inline std::size_t apex_of(const Plane_curve& pc, std::size_t lo, std::size_t hi)
+{
+  const V2 chord = pc.c[hi] - pc.c[lo];
+  std::size_t apex = (lo + hi) / 2;
+  if(chord.norm() <= 0)
+    return apex;
+  const V2 cn = V2(-chord[1], chord[0]).normalized();
+  double far = -1;
+  for(std::size_t b = lo; b <= hi; ++b)
+  {
+    const double d = std::abs((pc.c[b] - pc.c[lo]).dot(cn));
+    if(d > far)
+    {
+      far = d;
+      apex = b;
+    }
+  }
+  return apex;
+}
+
 // a polynomial curve (x(u), y(u)) of degree `d` fitted to weighted points with parameters u in [-1, 1]
 inline std::array<Eigen::VectorXd, 2> fit_polynomial_curve(const std::vector<V2>& q, const std::vector<double>& u,
                                                           const std::vector<double>& w, int d)
@@ -608,8 +630,8 @@ CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arr
   std::sort(edges.begin(), edges.end());
   s.neighbours.assign(n, {});
   s.on_border.assign(n, 0);
-  double total_length = 0;
-  std::size_t unique = 0;
+  // the border edges as a graph: its connected parts are the border's loops
+  std::vector<std::vector<std::size_t> > border_adjacency(n);
   for(std::size_t i = 0; i < edges.size();)
   {
     std::size_t j = i;
@@ -619,31 +641,17 @@ CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arr
     const double l = (v3(s.p[a]) - v3(s.p[b])).norm();
     s.neighbours[a].push_back(b);
     s.neighbours[b].push_back(a);
-    total_length += l;
-    ++unique;
     if(j - i == 1)
     {
       s.on_border[a] = s.on_border[b] = 1;
       s.border_length += l;
+      border_adjacency[a].push_back(b);
+      border_adjacency[b].push_back(a);
     }
     i = j;
   }
-  s.mean_edge_length = unique > 0 ? total_length / double(unique) : 0.;
-  // the border's loops (connected parts of its edges) and their lengths: the distance below is
-  // to the long ones only (the scan's rim), not to the small holes a scan has on its teeth
-  std::vector<std::vector<std::size_t> > border_adjacency(n);
-  for(std::size_t i = 0; i < edges.size();)
-  {
-    std::size_t j = i;
-    while(j < edges.size() && edges[j] == edges[i])
-      ++j;
-    if(j - i == 1)
-    {
-      border_adjacency[edges[i].first].push_back(edges[i].second);
-      border_adjacency[edges[i].second].push_back(edges[i].first);
-    }
-    i = j;
-  }
+  // the border's loops and their lengths: the distance below is to the long ones only (the
+  // scan's rim), not to the small holes a scan has on its teeth
   std::vector<char> rim(n, 0);
   {
     std::vector<int> loop(n, -1);
@@ -904,36 +912,27 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
   arch.spacing = o.spoke_spacing;
 
   // --- 1. the curve through the feature points: ordered along their spanning tree, then a
-  // robust parametric polynomial, reparametrised by projection a few times ---
+  // robust local-linear kernel smoother along that order (a line or a parabola for short partial
+  // arches), reparametrised by projection a few times ---
   std::vector<V2> q;
   for(const auto& f : features)
     q.push_back(plane_xy(v3(f.point), o3, e1, e2));
   std::vector<double> u = mst_diameter_parameter(q);
-  double umax = *std::max_element(u.begin(), u.end());
-  const int degree = umax >= 30. ? 3 : umax >= 15. ? 2 : 1; // 3: the kernel smoother
+  const double umax = *std::max_element(u.begin(), u.end());
+  const bool smoother = umax >= 30.;
+  const int degree = umax >= 15. ? 2 : 1;
   std::vector<double> w(q.size(), 1.);
-  std::array<Eigen::VectorXd, 2> coef;
   std::vector<V2> dense;
-  double u_lo = 0, u_hi = 0;
+  std::vector<double> cum; // arc length along `dense`
+  const int m = 2000;
   for(int it = 0; it < 5; ++it)
   {
     const double lo = *std::min_element(u.begin(), u.end()), hi = *std::max_element(u.begin(), u.end());
-    const double mid = 0.5 * (lo + hi), half = std::max(1e-9, 0.5 * (hi - lo));
-    std::vector<double> x(u.size());
-    for(std::size_t i = 0; i < u.size(); ++i)
-      x[i] = (u[i] - mid) / half;
     dense.clear();
-    const int m = 2000;
-    if(degree <= 2)
+    if(smoother)
     {
-      coef = fit_polynomial_curve(q, x, w, degree);
-      for(int k = 0; k <= m; ++k)
-        dense.push_back(eval_polynomial_curve(coef, -1. + 2. * double(k) / m));
-    }
-    else
-    {
-      // a local-linear kernel smoother along the parameter (Gaussian, sigma arch_smoothing mm):
-      // it follows a U-shaped arch's apex and its straight sides alike
+      // Gaussian kernel, sigma arch_smoothing mm: it follows a U-shaped arch's apex and its
+      // straight sides alike
       const double sigma = o.arch_smoothing;
       for(int k = 0; k <= m; k += 4)
       {
@@ -957,19 +956,22 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
           continue;
         dense.push_back(std::abs(det) > 1e-12 * S0 * S0 ? V2((S2 * T0 - S1 * T1) / det) : V2(T0 / S0));
       }
-      if(dense.size() < 2)
-      {
-        coef = fit_polynomial_curve(q, x, w, 2);
-        dense.clear();
-        for(int k = 0; k <= m; ++k)
-          dense.push_back(eval_polynomial_curve(coef, -1. + 2. * double(k) / m));
-      }
     }
-    std::vector<double> cum(dense.size(), 0.);
+    if(dense.size() < 2)
+    {
+      // a polynomial in the parameter mapped to [-1, 1] (also when the smoother had no support)
+      const double mid = 0.5 * (lo + hi), half = std::max(1e-9, 0.5 * (hi - lo));
+      std::vector<double> x(u.size());
+      for(std::size_t i = 0; i < u.size(); ++i)
+        x[i] = (u[i] - mid) / half;
+      const auto coef = fit_polynomial_curve(q, x, w, smoother ? 2 : degree);
+      dense.clear();
+      for(int k = 0; k <= m; ++k)
+        dense.push_back(eval_polynomial_curve(coef, -1. + 2. * double(k) / m));
+    }
+    cum.assign(dense.size(), 0.);
     for(std::size_t k = 1; k < dense.size(); ++k)
       cum[k] = cum[k - 1] + (dense[k] - dense[k - 1]).norm();
-    u_lo = 0;
-    u_hi = cum.back();
     for(std::size_t i = 0; i < q.size(); ++i)
     {
       std::size_t best = 0;
@@ -990,14 +992,10 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
   }
   // resample by arc length, extended along the end tangents
   {
-    std::vector<double> cum(dense.size(), 0.);
-    for(std::size_t k = 1; k < dense.size(); ++k)
-      cum[k] = cum[k - 1] + (dense[k] - dense[k - 1]).norm();
     const double L = cum.back();
     const double extension = 6.;
     const V2 t0 = (dense[std::min<std::size_t>(20, dense.size() - 1)] - dense[0]).normalized();
     const V2 t1 = (dense.back() - dense[dense.size() - 1 - std::min<std::size_t>(20, dense.size() - 1)]).normalized();
-    std::vector<V2> samples;
     std::size_t k = 0;
     for(double a = -extension; a <= L + extension + 1e-9; a += arch.spacing)
     {
@@ -1014,13 +1012,9 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
         const double x = seg > 0 ? (a - cum[k]) / seg : 0.;
         c = k + 1 < dense.size() ? V2(dense[k] + x * (dense[k + 1] - dense[k])) : dense.back();
       }
-      samples.push_back(c);
-    }
-    for(const V2& c : samples)
       arch.curve.push_back(to_point(o3 + c[0] * e1 + c[1] * e2));
+    }
   }
-  (void)u_lo;
-  (void)u_hi;
   const Plane_curve pc = plane_curve(arch, frame);
   const std::size_t nb = pc.c.size();
 
@@ -1162,21 +1156,7 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
   }
   // groups wider than the widest tooth: split at their most prominent inner minimum. Near the
   // apex of the arch (the incisors) the widest tooth is an upper central incisor.
-  long apex_bin = long(nb) / 2;
-  {
-    const V2 ca = pc.c.front(), cb = pc.c.back(), ch = cb - ca;
-    double far = -1;
-    if(ch.norm() > 0)
-    {
-      const V2 cn = V2(-ch[1], ch[0]).normalized();
-      for(std::size_t b = 0; b < nb; ++b)
-        if(std::abs((pc.c[b] - ca).dot(cn)) > far)
-        {
-          far = std::abs((pc.c[b] - ca).dot(cn));
-          apex_bin = long(b);
-        }
-    }
-  }
+  const long apex_bin = long(apex_of(pc, 0, nb - 1));
   for(int pass = 0; pass < 4; ++pass)
   {
     std::sort(accepted.begin(), accepted.end(), [](const Candidate& a, const Candidate& b) { return a.bin < b.bin; });
@@ -1246,22 +1226,7 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
   const std::size_t b_lo = std::size_t(std::lround(span_lo / arch.spacing)),
                     b_hi = std::min(nb - 1, std::size_t(std::lround(span_hi / arch.spacing)));
   const V2 chord_a = pc.c[b_lo], chord_b = pc.c[b_hi];
-  const V2 chord = chord_b - chord_a;
-  std::size_t apex = (b_lo + b_hi) / 2;
-  double far = -1;
-  if(chord.norm() > 0)
-  {
-    const V2 cn = V2(-chord[1], chord[0]).normalized();
-    for(std::size_t b = b_lo; b <= b_hi; ++b)
-    {
-      const double d = std::abs((pc.c[b] - chord_a).dot(cn));
-      if(d > far)
-      {
-        far = d;
-        apex = b;
-      }
-    }
-  }
+  const std::size_t apex = apex_of(pc, b_lo, b_hi);
   double s_mid = arch.spacing * double(apex);
   double snap = 3.5;
   for(const Interstice& i : arch.interstices)
