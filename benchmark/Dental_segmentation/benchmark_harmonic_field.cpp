@@ -10,6 +10,7 @@
 // scan's boundary 0.5, as the segmentation will set them. Times are the minimum over the repeats.
 #include <CGAL/Dental_segmentation/Cotangent_weights.h>
 #include <CGAL/Dental_segmentation/Harmonic_field.h>
+#include <CGAL/Dental_segmentation/evaluation.h>
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/Synthetic_jaw.h>
 #include <CGAL/Dental_segmentation/Uniform_weights.h>
@@ -47,17 +48,9 @@ std::vector<std::pair<Vertex, double> > seeds(const Mesh& m, const std::vector<i
       c.emplace_back(v, 0.5);
       continue;
     }
-    int label = -1;
-    bool one = true;
-    for(auto f : CGAL::faces_around_target(halfedge(v, m), m))
-      if(f != Mesh::null_face())
-      {
-        if(label >= 0 && face_label[f] != label)
-          one = false;
-        label = face_label[f];
-      }
-    if(one && label > 0)
-      c.emplace_back(v, label % 2);
+    const std::vector<int> l = DS::labels_around_vertex(m, CGAL::make_property_map(face_label), v);
+    if(l.size() == 1 && l[0] > 0)
+      c.emplace_back(v, l[0] % 2);
   }
   return c;
 }

@@ -136,10 +136,7 @@ Seed_row evaluate_file(const fs::path& file, const std::string& name, bool verbo
   if(!scan.has_labels())
     throw DS::Input_error(file.string() + ": no face property 'label'");
   row.faces = scan.input.triangles.size();
-  std::vector<int> labels(scan.mesh.number_of_faces());
-  std::size_t i = 0;
-  for(auto f : faces(scan.mesh))
-    labels[f] = scan.input.face_labels[scan.input_face[i++]];
+  const std::vector<int> labels = scan.labels_on_mesh_faces();
   row.expected_jaw = jaw_from_name(file.string());
   CGAL::Real_timer timer;
   timer.start();

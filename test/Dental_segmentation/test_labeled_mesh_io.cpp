@@ -22,11 +22,7 @@ DS::IO::Triangle_soup square_soup()
 std::vector<int> labels_of_mesh(const DS::IO::Scan<Mesh>& scan)
 {
   // mesh face labels taken from the input labels through the map
-  std::vector<int> l(scan.mesh.number_of_faces());
-  std::size_t i = 0;
-  for(auto f : faces(scan.mesh))
-    l[f] = scan.input.face_labels[scan.input_face[i++]];
-  return l;
+  return scan.labels_on_mesh_faces();
 }
 
 } // namespace

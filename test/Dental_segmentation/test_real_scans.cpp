@@ -35,15 +35,6 @@ std::vector<fs::path> eval_files()
   std::sort(files.begin(), files.end());
   return files;
 }
-// the ground-truth label of each face of the repaired mesh, by Surface_mesh face index
-std::vector<int> mesh_face_labels(const DS::IO::Scan<Mesh>& scan)
-{
-  std::vector<int> face_label(scan.mesh.number_of_faces());
-  std::size_t i = 0;
-  for(auto fd : faces(scan.mesh))
-    face_label[fd] = scan.input.face_labels[scan.input_face[i++]];
-  return face_label;
-}
 } // namespace
 
 TEST(RealScans, EveryScanLoadsWithAllFacesAndLabels)
@@ -71,11 +62,9 @@ TEST(RealScans, EveryScanLoadsWithAllFacesAndLabels)
       ++i;
     }
     // labels written back on the input's faces are exactly the input's labels
-    auto map = scan.mesh.add_property_map<Mesh::Face_index, int>("f:test_label", 0).first;
-    i = 0;
-    for(auto fd : faces(scan.mesh))
-      map[fd] = scan.input.face_labels[scan.input_face[i++]];
-    const auto back = scan.labels_on_input_faces(map);
+    const std::vector<int> on_mesh = scan.labels_on_mesh_faces();
+    ASSERT_EQ(on_mesh.size(), scan.mesh.number_of_faces());
+    const auto back = scan.labels_on_input_faces(CGAL::make_property_map(on_mesh));
     for(std::size_t k = 0; k < back.size(); ++k)
     {
       if(scan.mesh_face[k] != Mesh::null_face())
@@ -116,7 +105,7 @@ TEST(RealScans, HarmonicFieldKeepsTheMaximumPrinciple)
     SCOPED_TRACE(f.string());
     DS::IO::Scan<Mesh> scan;
     DS::IO::read_scan(f.string(), scan);
-    const std::vector<int> face_label = mesh_face_labels(scan);
+    const std::vector<int> face_label = scan.labels_on_mesh_faces();
     for(DS::Constraint_form form : {DS::Constraint_form::HARD, DS::Constraint_form::PENALTY})
     {
       DS::Harmonic_field<Mesh> h(scan.mesh, DS::Concavity_aware_cotangent_weights<>(),
@@ -128,17 +117,9 @@ TEST(RealScans, HarmonicFieldKeepsTheMaximumPrinciple)
           h.add_constraint(v, 0.5);
           continue;
         }
-        int label = -1;
-        bool one = true;
-        for(auto fd : CGAL::faces_around_target(halfedge(v, scan.mesh), scan.mesh))
-          if(fd != Mesh::null_face())
-          {
-            if(label >= 0 && face_label[fd] != label)
-              one = false;
-            label = face_label[fd];
-          }
-        if(one && label > 0)
-          h.add_constraint(v, label % 2);
+        const std::vector<int> l = DS::labels_around_vertex(scan.mesh, CGAL::make_property_map(face_label), v);
+        if(l.size() == 1 && l[0] > 0)
+          h.add_constraint(v, l[0] % 2);
       }
       std::vector<double> field(scan.mesh.number_of_vertices());
       ASSERT_NO_THROW(h.update(CGAL::make_property_map(field)));
@@ -165,7 +146,7 @@ TEST(RealScans, ToothSeedsFindTheTeeth)
     SCOPED_TRACE(f.string());
     DS::IO::Scan<Mesh> scan;
     DS::IO::read_scan(f.string(), scan);
-    const std::vector<int> face_label = mesh_face_labels(scan);
+    const std::vector<int> face_label = scan.labels_on_mesh_faces();
     const auto d = DS::detect_teeth(scan.mesh);
     const DS::Seed_scores s = DS::evaluate_seeds(scan.mesh, CGAL::make_property_map(face_label), d.teeth);
     EXPECT_GE(s.correct, s.ground_truth_teeth / 2) << "fewer than half the teeth found";

@@ -184,13 +184,10 @@ TEST(SeedScores, KnownConfigurations)
   std::vector<V> gum;
   for(V v : vertices(m))
   {
-    std::set<int> l;
-    for(auto f : CGAL::faces_around_target(halfedge(v, m), m))
-      if(f != Mesh::null_face())
-        l.insert(jaw.face_labels[f]);
-    if(l.size() == 1 && *l.begin() > 0)
-      by_tooth[*l.begin()].vertices.push_back(v);
-    if(l.size() == 1 && *l.begin() == 0 && gum.size() < 10)
+    const std::vector<int> l = DS::labels_around_vertex(m, CGAL::make_property_map(jaw.face_labels), v);
+    if(l.size() == 1 && l[0] > 0)
+      by_tooth[l[0]].vertices.push_back(v);
+    if(l.size() == 1 && l[0] == 0 && gum.size() < 10)
       gum.push_back(v);
   }
   std::vector<DS::Tooth_seed<V> > seeds;

@@ -410,6 +410,24 @@ struct Seed_scores
 
 /*!
   \ingroup PkgDentalSegmentationEvaluation
+  \brief the distinct labels (a readable property map from faces to `int`) of the faces around
+  vertex `v`, in increasing order: one label when `v` is inside a region, several on a boundary.
+*/
+template <typename TriangleMesh, typename FaceLabelMap>
+std::vector<int> labels_around_vertex(const TriangleMesh& mesh, const FaceLabelMap& face_label,
+                                      typename boost::graph_traits<TriangleMesh>::vertex_descriptor v)
+{
+  std::vector<int> l;
+  for(auto f : CGAL::faces_around_target(halfedge(v, mesh), mesh))
+    if(f != boost::graph_traits<TriangleMesh>::null_face())
+      l.push_back(static_cast<int>(get(face_label, f)));
+  std::sort(l.begin(), l.end());
+  l.erase(std::unique(l.begin(), l.end()), l.end());
+  return l;
+}
+
+/*!
+  \ingroup PkgDentalSegmentationEvaluation
   \brief scores `seeds` (from `compute_tooth_seeds()` or `detect_teeth()`) against the
   ground-truth labels `face_label` of the same mesh (0 = gingiva).
 
@@ -428,16 +446,6 @@ Seed_scores evaluate_seeds(const TriangleMesh& mesh, const FaceLabelMap& face_la
       ++teeth_faces[get(face_label, f)];
   s.ground_truth_teeth = teeth_faces.size();
   s.groups = seeds.size();
-  // the labels around a vertex
-  auto labels_around = [&](VertexDescriptor v) {
-    std::vector<int> l;
-    for(auto f : CGAL::faces_around_target(halfedge(v, mesh), mesh))
-      if(f != boost::graph_traits<TriangleMesh>::null_face())
-        l.push_back(get(face_label, f));
-    std::sort(l.begin(), l.end());
-    l.erase(std::unique(l.begin(), l.end()), l.end());
-    return l;
-  };
   std::map<int, std::size_t> groups_of_tooth;
   std::vector<bool> merged_group; // per group: it covers two or more teeth
   for(const auto& seed : seeds)
@@ -447,7 +455,7 @@ Seed_scores evaluate_seeds(const TriangleMesh& mesh, const FaceLabelMap& face_la
     std::vector<std::vector<int> > around;
     for(auto v : seed.vertices)
     {
-      around.push_back(labels_around(v));
+      around.push_back(labels_around_vertex(mesh, face_label, v));
       const auto& l = around.back();
       if(l.size() == 1)
       {

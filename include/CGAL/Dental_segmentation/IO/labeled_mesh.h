@@ -218,6 +218,19 @@ struct Scan
   /// `true` when the file had per-face labels.
   bool has_labels() const { return !input.face_labels.empty(); }
 
+  /// the file's labels on the faces of `mesh`, in the order of `faces(mesh)` (empty when the
+  /// file had none).
+  std::vector<int> labels_on_mesh_faces() const
+  {
+    std::vector<int> labels;
+    if(!has_labels())
+      return labels;
+    labels.reserve(input_face.size());
+    for(std::size_t i : input_face)
+      labels.push_back(input.face_labels[i]);
+    return labels;
+  }
+
   /*!
     \brief the labels of the input's faces from labels of the mesh's faces.
 
