@@ -2,7 +2,7 @@
 //
 //   evaluate_segmentation GT.ply PRED.ply [--json OUT.json]
 //   evaluate_segmentation --gt-dir D --pred-dir D [--json OUT.json]
-//   evaluate_segmentation --seeds (GT.ply | --gt-dir D | --synthetic N [--faces F]) [--json OUT.json]
+//   evaluate_segmentation --seeds (GT.ply | --gt-dir D | --synthetic N [--faces F]) [--json OUT.json] [--dump DIR]
 //
 // --seeds runs steps 1 and 2 (occlusal frame, feature points, arch and spokes, one seed group per
 // tooth, FDI numbers) on each labelled scan, or on N generated jaws in random poses with missing
@@ -122,6 +122,9 @@ int main(int argc, char** argv)
   app.add_flag("--verbose", verbose, "with --seeds: print what each stage found");
   bool jaw_hint = false;
   app.add_flag("--jaw-hint", jaw_hint, "with --synthetic: give the detection the generated jaw (scores the numbering alone)");
+  std::string dump_dir;
+  app.add_option("--dump", dump_dir, "with --seeds: write per scan DIR/NAME.seeds.ply in the occlusal frame: "
+                                     "gingiva, teeth, seeds in their tooth, seeds on the gingiva or a neighbour");
   std::vector<std::string> settings;
   app.add_option("--set", settings, "with --seeds: a detection threshold NAME=VALUE (a named parameter of "
                                     "detect_teeth(), e.g. interstice_prominence=0.4); repeatable");
@@ -148,6 +151,7 @@ int main(int argc, char** argv)
     o.synthetic_faces = synthetic_faces;
     o.verbose = verbose;
     o.jaw_hint = jaw_hint;
+    o.dump_dir = dump_dir;
     static const std::set<std::string> known{"feature_radius", "feature_depth", "feature_sharpness", "seed_depth", "seed_radius", "spoke_half_length", "arch_smoothing",
                                              "spoke_spacing", "spoke_rotations", "spoke_angle_step", "spoke_width_weight",
                                              "interstice_prominence", "minimum_tooth_width", "maximum_tooth_width"};

@@ -118,6 +118,47 @@ auto detect(const M& mesh, bool verbose, const DS::Jaw* jaw_hint = nullptr)
   return detect_with(mesh, P::verbose(verbose, P::jaw(*jaw_hint)));
 }
 
+// --dump: the scan in the occlusal frame (z up, y anterior, origin on the midline) with face labels
+// 0 gingiva, 1 teeth, 2 seeds inside their own tooth, 3 seeds on the gingiva, 4 seeds on another tooth
+template <typename Teeth>
+void dump_seeds(const std::string& name, const Mesh& mesh, const std::vector<int>& labels, const Teeth& d,
+                const DS::Seed_scores& scores)
+{
+  if(current.dump_dir.empty())
+    return;
+  std::vector<int> out(mesh.number_of_faces(), 0);
+  for(auto f : faces(mesh))
+    out[f] = labels[f] > 0 ? 1 : 0;
+  for(std::size_t k = 0; k < d.teeth.size(); ++k)
+  {
+    const int own = k < scores.group_label.size() ? scores.group_label[k] : 0;
+    for(auto v : d.teeth[k].vertices)
+    {
+      const auto around = DS::labels_around_vertex(mesh, CGAL::make_property_map(labels), v);
+      const int code = std::find(around.begin(), around.end(), own) != around.end() && own > 0 ? 2
+                       : (around.size() == 1 && around[0] == 0) ? 3 : 4;
+      for(auto f : CGAL::faces_around_target(halfedge(v, mesh), mesh))
+        if(f != Mesh::null_face())
+          out[f] = std::max(out[f], code);
+    }
+  }
+  Mesh aligned = mesh;
+  const auto z = d.frame.up, y = d.arch.anterior, x = CGAL::cross_product(y, z);
+  const auto o = d.arch.midline_point;
+  for(auto v : vertices(aligned))
+  {
+    const auto p = aligned.point(v) - o;
+    aligned.point(v) = CGAL::Epick::Point_3(p * x, p * y, p * z);
+  }
+  std::string file = name;
+  std::replace(file.begin(), file.end(), '/', '_');
+  fs::create_directories(current.dump_dir);
+  const std::string path = (fs::path(current.dump_dir) / (fs::path(file).stem().string() + ".seeds.ply")).string();
+  DS::IO::write_labeled_PLY(path, aligned, CGAL::make_property_map(out),
+                            {"evaluate_segmentation --seeds --dump: 0 gingiva, 1 teeth, 2 seeds in their tooth, "
+                             "3 seeds on the gingiva, 4 seeds on another tooth; occlusal frame, z up"});
+}
+
 template <typename Teeth>
 void score_detection(Seed_row& row, const Mesh& mesh, const std::vector<int>& labels, const Teeth& d,
                      const std::map<int, int>& fdi_of_label)
@@ -145,6 +186,22 @@ Seed_row evaluate_file(const fs::path& file, const std::string& name, bool verbo
     const auto d = detect(scan.mesh, verbose);
     row.seconds = timer.time();
     score_detection(row, scan.mesh, labels, d, {});
+    dump_seeds(name, scan.mesh, labels, d, row.scores);
+    if(verbose)
+    {
+      std::set<int> lost(labels.begin(), labels.end());
+      lost.erase(0);
+      std::cerr << "  groups on labels";
+      for(int l : row.scores.group_label)
+      {
+        std::cerr << " " << l;
+        lost.erase(l);
+      }
+      std::cerr << "\n  lost labels     ";
+      for(int l : lost)
+        std::cerr << " " << l;
+      std::cerr << "\n";
+    }
     if(std::getenv("DS_DUMP_FEATURES"))
       for(const auto& f : d.features)
       {
@@ -221,6 +278,7 @@ Seed_row evaluate_synthetic(int k, std::size_t faces, bool verbose)
   const auto d = detect(jaw.mesh, verbose, current.jaw_hint ? &o.jaw : nullptr);
   row.seconds = timer.time();
   score_detection(row, jaw.mesh, jaw.face_labels, d, fdi);
+  dump_seeds(row.name, jaw.mesh, jaw.face_labels, d, row.scores);
   const auto& u = d.frame.up;
   const auto& g = jaw.occlusal_up;
   row.up_error = std::acos(std::max(-1., std::min(1., (u * g) / std::sqrt((u * u) * (g * g))))) * 180. / CGAL_PI;

@@ -9,6 +9,7 @@
 struct Seed_evaluation_options
 {
   std::string gt_file, gt_dir, json_file;
+  std::string dump_dir;               // when set: one picture-ready PLY of the seeds per scan
   int synthetic = 0;                  // generated jaws instead of files
   std::size_t synthetic_faces = 30000;
   bool verbose = false;
