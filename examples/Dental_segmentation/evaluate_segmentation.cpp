@@ -3,6 +3,7 @@
 //   evaluate_segmentation GT.ply PRED.ply [--json OUT.json]
 //   evaluate_segmentation --gt-dir D --pred-dir D [--json OUT.json]
 //   evaluate_segmentation --seeds (GT.ply | --gt-dir D | --synthetic N [--faces F]) [--json OUT.json] [--dump DIR]
+//   evaluate_segmentation --cut (SCAN | --gt-dir D | --synthetic N [--faces F]) [--json OUT.json] [--dump DIR]
 //
 // --seeds runs steps 1 and 2 (occlusal frame, feature points, arch and spokes, one seed group per
 // tooth, FDI numbers) on each labelled scan, or on N generated jaws in random poses with missing
@@ -10,6 +11,9 @@
 // several (split), groups covering two teeth (merged) or on the gingiva (spurious), the share of
 // seed vertices inside their own tooth, the jaw and FDI numbers where known (a file name saying
 // upper/up or lower/down/_L, and "missing_12_26"; the generator's ground truth).
+// --cut runs the occlusal frame and the gingiva cut (step 3) and reports the share of tooth area
+// kept above the cut, the share of gingiva area removed, the planes tried and admissible, the cut
+// height and the time; unlabelled scans (OBJ, STL, PLY) get the planes only.
 //
 // Both files are labelled meshes (face property `label`, 0 = gingiva) with the same faces in the
 // same order. In batch mode every .ply under --gt-dir is matched by its relative path under
@@ -117,16 +121,19 @@ int main(int argc, char** argv)
   int synthetic = 0;
   std::size_t synthetic_faces = 30000;
   app.add_flag("--seeds", seeds, "score the per-tooth seed groups of steps 1-2 instead of labels");
-  app.add_option("--synthetic", synthetic, "with --seeds: score N generated jaws instead of files")->check(CLI::Range(1, 100000));
+  bool cut = false;
+  app.add_flag("--cut", cut, "score the gingiva cut of step 3 (tooth area kept, gingiva area removed) instead of labels");
+  app.add_option("--synthetic", synthetic, "with --seeds or --cut: score N generated jaws instead of files")->check(CLI::Range(1, 100000));
   app.add_option("--faces", synthetic_faces, "with --synthetic: faces per generated jaw")->check(CLI::Range(5000, 5000000));
-  app.add_flag("--verbose", verbose, "with --seeds: print what each stage found");
+  app.add_flag("--verbose", verbose, "with --seeds or --cut: print what each stage found");
   bool jaw_hint = false;
   app.add_flag("--jaw-hint", jaw_hint, "with --synthetic: give the detection the generated jaw (scores the numbering alone)");
   std::string dump_dir;
-  app.add_option("--dump", dump_dir, "with --seeds: write per scan DIR/NAME.seeds.ply in the occlusal frame: "
-                                     "gingiva, teeth, seeds in their tooth, seeds on the gingiva or a neighbour");
+  app.add_option("--dump", dump_dir, "with --seeds: write per scan DIR/NAME.seeds.ply in the occlusal frame "
+                                     "(gingiva, teeth, seeds in their tooth, seeds on the gingiva or a neighbour); "
+                                     "with --cut: DIR/NAME.cut.ply (kept and removed teeth and gingiva)");
   std::vector<std::string> settings;
-  app.add_option("--set", settings, "with --seeds: a detection threshold NAME=VALUE (a named parameter of "
+  app.add_option("--set", settings, "with --seeds or --cut: a threshold NAME=VALUE (a named parameter of "
                                     "detect_teeth(), e.g. interstice_prominence=0.4); repeatable");
   try
   {
@@ -136,11 +143,16 @@ int main(int argc, char** argv)
   {
     return app.exit(e) == 0 ? 0 : 1;
   }
-  if(seeds)
+  if(seeds && cut)
+  {
+    std::cerr << "evaluate_segmentation: --seeds and --cut are exclusive\n";
+    return 1;
+  }
+  if(seeds || cut)
   {
     if(!pred_file.empty() || !pred_dir.empty() || (synthetic > 0) + !gt_file.empty() + !gt_dir.empty() != 1)
     {
-      std::cerr << "evaluate_segmentation: --seeds takes one of GT.ply, --gt-dir D, --synthetic N\n" << app.help();
+      std::cerr << "evaluate_segmentation: --seeds and --cut take one of GT.ply, --gt-dir D, --synthetic N\n" << app.help();
       return 1;
     }
     Seed_evaluation_options o;
@@ -152,9 +164,12 @@ int main(int argc, char** argv)
     o.verbose = verbose;
     o.jaw_hint = jaw_hint;
     o.dump_dir = dump_dir;
-    static const std::set<std::string> known{"feature_radius", "feature_depth", "feature_sharpness", "seed_depth", "seed_radius", "spoke_half_length", "arch_smoothing",
+    static const std::set<std::string> known_cut{"cut_step", "cut_energy_threshold", "cut_margin", "minimum_cut_depth", "curvature_rings",
+                                                 "minimum_loop_length"};
+    static const std::set<std::string> known_seeds{"feature_radius", "feature_depth", "feature_sharpness", "seed_depth", "seed_radius", "spoke_half_length", "arch_smoothing",
                                              "spoke_spacing", "spoke_rotations", "spoke_angle_step", "spoke_width_weight",
                                              "interstice_prominence", "minimum_tooth_width", "maximum_tooth_width"};
+    const std::set<std::string>& known = cut ? known_cut : known_seeds;
     for(const std::string& kv : settings)
     {
       const auto eq = kv.find('=');
@@ -171,7 +186,7 @@ int main(int argc, char** argv)
       }
       o.parameters[name] = value;
     }
-    return run_seed_evaluation(o);
+    return cut ? run_cut_evaluation(o) : run_seed_evaluation(o);
   }
   if(synthetic > 0 || verbose)
   {

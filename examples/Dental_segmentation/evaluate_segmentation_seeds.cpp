@@ -244,7 +244,9 @@ Seed_row evaluate_file(const fs::path& file, const std::string& name, bool verbo
   return row;
 }
 
-Seed_row evaluate_synthetic(int k, std::size_t faces, bool verbose)
+} // namespace
+
+DS::Synthetic_jaw_options synthetic_case(int k, std::size_t faces, std::string& name)
 {
   DS::Synthetic_jaw_options o;
   o.seed = 1000 + std::uint64_t(k);
@@ -262,12 +264,22 @@ Seed_row evaluate_synthetic(int k, std::size_t faces, bool verbose)
   o.missing_teeth.erase(std::unique(o.missing_teeth.begin(), o.missing_teeth.end()), o.missing_teeth.end());
   o.has_pose = true;
   o.pose = DS::random_rigid_transformation(o.seed);
+  name = "synthetic-" + std::to_string(k) + "-" + DS::to_string(o.jaw) + "-" + DS::to_string(o.style) +
+         "-crowding" + std::to_string(int(10 * o.crowding)) + (o.third_molars ? "-m3" : "");
+  for(int m : o.missing_teeth)
+    name += "-no" + std::to_string(m);
+  return o;
+}
+
+namespace {
+
+Seed_row evaluate_synthetic(int k, std::size_t faces, bool verbose)
+{
+  std::string case_name;
+  const DS::Synthetic_jaw_options o = synthetic_case(k, faces, case_name);
   const DS::Synthetic_jaw jaw = DS::make_synthetic_jaw(o);
   Seed_row row;
-  row.name = std::string(current.jaw_hint ? "hint-" : "") + "synthetic-" + std::to_string(k) + "-" + DS::to_string(o.jaw) + "-" + DS::to_string(o.style) +
-             "-crowding" + std::to_string(int(10 * o.crowding)) + (o.third_molars ? "-m3" : "");
-  for(int m : o.missing_teeth)
-    row.name += "-no" + std::to_string(m);
+  row.name = std::string(current.jaw_hint ? "hint-" : "") + case_name;
   row.faces = jaw.mesh.number_of_faces();
   row.expected_jaw = DS::to_string(o.jaw);
   std::map<int, int> fdi;

@@ -6,6 +6,8 @@
 #include <map>
 #include <string>
 
+#include <CGAL/Dental_segmentation/Synthetic_jaw.h>
+
 struct Seed_evaluation_options
 {
   std::string gt_file, gt_dir, json_file;
@@ -19,5 +21,13 @@ struct Seed_evaluation_options
 
 // prints the table; returns the exit code (0, or 2 on a file error)
 int run_seed_evaluation(const Seed_evaluation_options& options);
+
+// --cut: the gingiva cut on labelled scans (tooth area kept, gingiva area removed), on unlabelled
+// scans (planes only) or on generated jaws
+int run_cut_evaluation(const Seed_evaluation_options& options);
+
+// generated case k of the evaluation: jaw, style, crowding, third molars, missing teeth and pose
+// vary with k; `name` describes it
+CGAL::Dental_segmentation::Synthetic_jaw_options synthetic_case(int k, std::size_t faces, std::string& name);
 
 #endif

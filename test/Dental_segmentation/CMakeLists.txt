@@ -13,7 +13,8 @@ add_executable(test_dental_segmentation
   test_synthetic_jaw_geometry.cpp
   test_real_scans.cpp
   test_harmonic_field.cpp
-  test_tooth_detection.cpp)
+  test_tooth_detection.cpp
+  test_gingiva_cut.cpp)
 target_link_libraries(test_dental_segmentation PRIVATE dental_segmentation_compiled
                       nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_options(test_dental_segmentation PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})

@@ -15,7 +15,7 @@
 
 #include <CGAL/Dental_segmentation/Error.h>
 
-#include <CGAL/Monge_via_jet_fitting.h>
+#include <CGAL/Dental_segmentation/internal/curvature.h>
 #include <CGAL/Dental_segmentation/internal/edge_geometry.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -57,54 +57,15 @@ public:
   template <typename TriangleMesh, typename VertexPointMap>
   std::vector<double> minimum_curvatures(const TriangleMesh& mesh, const VertexPointMap& vpm) const
   {
-    typedef typename boost::property_traits<VertexPointMap>::value_type Point;
-    typedef typename CGAL::Kernel_traits<Point>::Kernel Kernel;
-    typedef typename Kernel::Vector_3 Vector;
-    typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
     const auto normals = internal::area_weighted_vertex_normals(mesh, vpm);
     auto mark = get(CGAL::dynamic_vertex_property_t<int>(), mesh);
-    for(vertex_descriptor v : vertices(mesh))
+    for(auto v : vertices(mesh))
       put(mark, v, -1);
     std::vector<double> out;
-    std::vector<vertex_descriptor> ring, next_ring;
-    std::vector<Point> points;
+    out.reserve(num_vertices(mesh));
     int stamp = 0;
-    for(vertex_descriptor v : vertices(mesh))
-    {
-      ++stamp;
-      points.assign(1, get(vpm, v));
-      ring.assign(1, v);
-      put(mark, v, stamp);
-      for(int r = 0; r < m_rings; ++r)
-      {
-        next_ring.clear();
-        for(vertex_descriptor u : ring)
-          if(halfedge(u, mesh) != boost::graph_traits<TriangleMesh>::null_halfedge())
-            for(auto h : CGAL::halfedges_around_target(halfedge(u, mesh), mesh))
-            {
-              const vertex_descriptor w = source(h, mesh);
-              if(get(mark, w) != stamp)
-              {
-                put(mark, w, stamp);
-                next_ring.push_back(w);
-                points.push_back(get(vpm, w));
-              }
-            }
-        ring.swap(next_ring);
-      }
-      if(points.size() < 6)
-      {
-        out.push_back(0.);
-        continue;
-      }
-      CGAL::Monge_via_jet_fitting<Kernel> fitter;
-      auto monge = fitter(points.begin(), points.end(), 2, 2);
-      const Vector n = get(normals, v);
-      if(n.squared_length() > 0)
-        monge.comply_wrt_given_normal(n);
-      // CGAL's curvatures are negative on a convex bump for an outward normal: flip the sign
-      out.push_back(-CGAL::to_double(monge.principal_curvatures(0)));
-    }
+    for(auto v : vertices(mesh))
+      out.push_back(internal::minimum_curvature_at(v, mesh, vpm, m_rings, get(normals, v), mark, ++stamp));
     return out;
   }
 

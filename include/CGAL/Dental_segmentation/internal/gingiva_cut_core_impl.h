@@ -1,0 +1,455 @@
+// Copyright (c) 2026 The Dental_segmentation authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Dental_segmentation package.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Dental_segmentation authors
+
+#ifndef CGAL_DENTAL_SEGMENTATION_INTERNAL_GINGIVA_CUT_CORE_IMPL_H
+#define CGAL_DENTAL_SEGMENTATION_INTERNAL_GINGIVA_CUT_CORE_IMPL_H
+
+#include <CGAL/Dental_segmentation/internal/gingiva_cut_core.h>
+#include <CGAL/Dental_segmentation/internal/curvature.h>
+#include <CGAL/Dental_segmentation/internal/level_sets.h>
+#include <CGAL/Dental_segmentation/Error.h>
+
+#include <CGAL/Polygon_mesh_processing/clip.h>
+#include <CGAL/Polygon_mesh_processing/connected_components.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Real_timer.h>
+
+#include <algorithm>
+#include <cmath>
+#include <iostream>
+#include <map>
+#include <unordered_map>
+
+namespace CGAL {
+namespace Dental_segmentation {
+
+CGAL_DENTAL_SEGMENTATION_DECL std::vector<int>
+Gingiva_cut::labels_on_input_faces(const std::vector<int>& labels_on_kept_faces) const
+{
+  if(labels_on_kept_faces.size() != mesh.number_of_faces())
+    throw Parameter_error("Gingiva_cut::labels_on_input_faces: one label per face of the kept mesh is needed");
+  // per input face: kept area by label
+  std::vector<int> out(number_of_input_faces, 0);
+  std::vector<double> best(number_of_input_faces, 0.);
+  std::unordered_map<std::size_t, std::map<int, double> > split; // input faces with several kept faces
+  std::vector<unsigned char> count(number_of_input_faces, 0);
+  for(Mesh::Face_index f : mesh.faces())
+    if(count[input_face[f]] < 2)
+      ++count[input_face[f]];
+  for(Mesh::Face_index f : mesh.faces())
+  {
+    const std::size_t i = input_face[f];
+    if(count[i] == 1)
+      out[i] = labels_on_kept_faces[f];
+    else
+      split[i][labels_on_kept_faces[f]] += CGAL::Polygon_mesh_processing::face_area(f, mesh);
+  }
+  for(const auto& s : split)
+    for(const auto& la : s.second)
+      if(la.second > best[s.first])
+      {
+        best[s.first] = la.second;
+        out[s.first] = la.first;
+      }
+  return out;
+}
+
+namespace internal {
+namespace gingiva {
+
+typedef Gingiva_cut::Mesh Mesh;
+typedef Mesh::Vertex_index vertex_descriptor;
+typedef Mesh::Face_index face_descriptor;
+typedef Mesh::Halfedge_index halfedge_descriptor;
+
+// keeps the input face of every face the clip creates (the clipper's own faces are ignored)
+struct Face_origin_visitor : public CGAL::Polygon_mesh_processing::Corefinement::Default_visitor<Mesh>
+{
+  const Mesh* target = nullptr;
+  Mesh::Property_map<face_descriptor, std::size_t> origin;
+  std::size_t current = 0;
+  void before_subface_creations(face_descriptor f, Mesh& m)
+  {
+    if(&m == target)
+      current = origin[f];
+  }
+  void after_subface_created(face_descriptor f, Mesh& m)
+  {
+    if(&m == target)
+      origin[f] = current;
+  }
+};
+
+// border cycles: each as its halfedges
+inline std::vector<std::vector<halfedge_descriptor> > border_cycles(const Mesh& m)
+{
+  std::vector<std::vector<halfedge_descriptor> > cycles;
+  std::vector<char> seen(m.number_of_halfedges(), 0);
+  for(halfedge_descriptor h : m.halfedges())
+  {
+    if(seen[h] || !m.is_border(h))
+      continue;
+    std::vector<halfedge_descriptor> cycle;
+    halfedge_descriptor g = h;
+    do
+    {
+      seen[g] = 1;
+      cycle.push_back(g);
+      g = m.next(g);
+    } while(g != h && !seen[g]);
+    cycles.push_back(cycle);
+  }
+  return cycles;
+}
+
+inline double cycle_length(const Mesh& m, const std::vector<halfedge_descriptor>& cycle)
+{
+  double l = 0;
+  for(halfedge_descriptor h : cycle)
+    l += std::sqrt(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h))));
+  return l;
+}
+
+} // namespace gingiva
+
+CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occlusal_frame& frame,
+                                                    const Gingiva_cut_options& o)
+{
+  using namespace gingiva;
+  namespace PMP = CGAL::Polygon_mesh_processing;
+  if(!(o.step > 0) || !(o.energy_threshold > 0 && o.energy_threshold <= 1) || !(o.margin >= 0) ||
+     !(o.minimum_loop_length >= 0) || o.curvature_rings < 1 || o.curvature_rings > 4)
+    throw Parameter_error("cut_gingiva: need cut_step > 0, 0 < cut_energy_threshold <= 1, cut_margin >= 0, "
+                          "minimum_loop_length >= 0 and 1 <= curvature_rings <= 4");
+  Mesh& m = cut.mesh;
+  if(m.number_of_faces() == 0)
+    throw Input_error("cut_gingiva: the mesh has no faces");
+  CGAL::Real_timer timer;
+  timer.start();
+  const Epick::Vector_3 up = frame.up;
+  // heights above the occlusal plane, and each face's range
+  std::vector<double> h(m.number_of_vertices());
+  double hmin = std::numeric_limits<double>::infinity(), hmax = -hmin;
+  for(vertex_descriptor v : m.vertices())
+  {
+    h[v] = frame.height(m.point(v));
+    hmin = std::min(hmin, h[v]);
+    hmax = std::max(hmax, h[v]);
+  }
+  const auto height = CGAL::make_property_map(h);
+  // faces sorted by their lowest height: the faces a level c crosses are among those whose lowest
+  // corner is below c and whose highest is at or above it
+  std::vector<std::pair<double, face_descriptor> > by_low;
+  std::vector<double> face_high(m.number_of_faces());
+  by_low.reserve(m.number_of_faces());
+  for(face_descriptor f : m.faces())
+  {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo;
+    for(vertex_descriptor v : CGAL::vertices_around_face(m.halfedge(f), m))
+    {
+      lo = std::min(lo, h[v]);
+      hi = std::max(hi, h[v]);
+    }
+    by_low.push_back({lo, f});
+    face_high[f] = hi;
+  }
+  std::sort(by_low.begin(), by_low.end());
+  // outward normals: the side the occlusal direction points to, over the whole scan
+  Epick::Vector_3 area_vector(0, 0, 0);
+  for(face_descriptor f : m.faces())
+  {
+    const halfedge_descriptor hd = m.halfedge(f);
+    const auto& a = m.point(m.source(hd));
+    area_vector = area_vector + CGAL::cross_product(m.point(m.target(hd)) - a, m.point(m.target(m.next(hd))) - a);
+  }
+  const double orientation = area_vector * up >= 0 ? 1. : -1.;
+  auto mark = m.add_property_map<vertex_descriptor, int>("v:ds_curvature_mark", -1).first;
+  std::vector<double> kmin(m.number_of_vertices(), std::numeric_limits<double>::quiet_NaN());
+  int stamp = 0;
+  double curvature_seconds = 0;
+  auto curvature = [&](vertex_descriptor v) {
+    if(std::isnan(kmin[v]))
+    {
+      CGAL::Real_timer t;
+      t.start();
+      Epick::Vector_3 n(0, 0, 0);
+      for(face_descriptor f : CGAL::faces_around_target(m.halfedge(v), m))
+        if(f != Mesh::null_face())
+        {
+          const halfedge_descriptor hd = m.halfedge(f);
+          const auto& a = m.point(m.source(hd));
+          n = n + CGAL::cross_product(m.point(m.target(hd)) - a, m.point(m.target(m.next(hd))) - a);
+        }
+      kmin[v] = minimum_curvature_at(v, m, m.points(), o.curvature_rings, orientation * n, mark, ++stamp);
+      curvature_seconds += t.time();
+    }
+    return kmin[v];
+  };
+
+  // the sweep
+  std::vector<face_descriptor> candidates;
+  for(int k = 0;; ++k)
+  {
+    const double c = -k * o.step;
+    if(c <= hmin)
+      break;
+    candidates.clear();
+    for(std::size_t i = 0; i < by_low.size() && by_low[i].first < c; ++i)
+      if(face_high[by_low[i].second] >= c)
+        candidates.push_back(by_low[i].second);
+    const auto curves = trace_level_set(m, height, c, candidates);
+    Sweep_plane plane;
+    plane.height = c;
+    std::vector<std::size_t> kept;
+    for(std::size_t i = 0; i < curves.size(); ++i)
+    {
+      const auto points = level_curve_points(curves[i], m, m.points(), height, c);
+      double length = 0;
+      for(std::size_t j = 1; j < points.size(); ++j)
+        length += std::sqrt(CGAL::squared_distance(points[j - 1], points[j]));
+      if(curves[i].closed && points.size() > 1)
+        length += std::sqrt(CGAL::squared_distance(points.back(), points.front()));
+      if(length < o.minimum_loop_length)
+        continue;
+      kept.push_back(i);
+      ++(curves[i].closed ? plane.closed_loops : plane.open_curves);
+    }
+    plane.admissible = (plane.closed_loops == 1 && plane.open_curves == 0) ||
+                       (plane.closed_loops == 0 && plane.open_curves > 0);
+    if(plane.admissible)
+    {
+      // the section's points, one every `sample_spacing` mm of arc length (the energy then does not
+      // depend on the mesh's resolution, and costs a few jet fits per mm of section)
+      double s1 = 0, s2 = 0, n = 0;
+      for(std::size_t i : kept)
+      {
+        double since = o.sample_spacing;
+        Epick::Point_3 previous;
+        bool first = true;
+        for(halfedge_descriptor hd : curves[i].crossings)
+        {
+          const double t = crossing_parameter(hd, m, height, c);
+          const Epick::Point_3 p = m.point(m.source(hd)) + t * (m.point(m.target(hd)) - m.point(m.source(hd)));
+          if(!first)
+            since += std::sqrt(CGAL::squared_distance(p, previous));
+          previous = p;
+          first = false;
+          if(since < o.sample_spacing)
+            continue;
+          since = 0;
+          const double kv = (1 - t) * curvature(m.source(hd)) + t * curvature(m.target(hd));
+          s1 += kv;
+          s2 += kv * kv;
+          n += 1;
+        }
+      }
+      plane.energy = n > 1 ? std::max(0., (s2 - s1 * s1 / n) / (n - 1)) : 0.;
+    }
+    cut.planes.push_back(plane);
+  }
+  m.remove_property_map(mark);
+  // normalise over the admissible planes and choose
+  double emin = std::numeric_limits<double>::infinity(), emax = -emin;
+  std::vector<std::size_t> admissible;
+  std::size_t closed_style = 0;
+  for(std::size_t i = 0; i < cut.planes.size(); ++i)
+    if(cut.planes[i].admissible)
+    {
+      admissible.push_back(i);
+      emin = std::min(emin, cut.planes[i].energy);
+      emax = std::max(emax, cut.planes[i].energy);
+      closed_style += cut.planes[i].closed_loops;
+    }
+  for(std::size_t i : admissible)
+    cut.planes[i].normalised_energy = emax > emin ? (cut.planes[i].energy - emin) / (emax - emin) : 0.;
+  cut.open_scan = closed_style * 2 < admissible.size();
+  cut.time_curvature = curvature_seconds;
+  cut.time_sweep = timer.time() - curvature_seconds;
+  timer.reset();
+
+  // the scan's rim on the input: border loops of minimum_rim_length or more
+  auto collect_rim = [&](const std::vector<char>* exclude) {
+    std::vector<vertex_descriptor> rim;
+    for(const auto& cycle : border_cycles(m))
+    {
+      bool touches_cut = false;
+      if(exclude)
+        for(halfedge_descriptor hd : cycle)
+          touches_cut = touches_cut || (*exclude)[m.target(hd)];
+      if(!touches_cut && cycle_length(m, cycle) < o.minimum_rim_length)
+        continue;
+      for(halfedge_descriptor hd : cycle)
+        if(!exclude || !(*exclude)[m.target(hd)])
+          rim.push_back(m.target(hd));
+    }
+    std::sort(rim.begin(), rim.end());
+    rim.erase(std::unique(rim.begin(), rim.end()), rim.end());
+    return rim;
+  };
+
+  if(admissible.empty())
+  {
+    cut.clipped = false;
+    cut.method = "none";
+    cut.message = "no plane of the sweep cuts the scan in one loop: nothing is clipped, and the scan's rim is "
+                  "the 0.5 set";
+    cut.rim_vertices = collect_rim(nullptr);
+    cut.time_clip = timer.time();
+    if(o.verbose)
+      std::cerr << "gingiva cut: " << cut.message << "\n";
+    return;
+  }
+  std::size_t chosen = admissible.back();
+  cut.method = "last plane";
+  for(std::size_t a = 0; a < admissible.size(); ++a)
+  {
+    const double e = cut.planes[admissible[a]].normalised_energy;
+    const bool stops = a + 1 == admissible.size() || cut.planes[admissible[a + 1]].normalised_energy >= e;
+    if(e < o.energy_threshold && stops)
+    {
+      chosen = admissible[a];
+      cut.method = "energy";
+      break;
+    }
+  }
+  cut.chosen_plane = chosen;
+  cut.cut_height = std::min(cut.planes[chosen].height - o.margin, -o.minimum_depth);
+  if(cut.cut_height <= hmin + o.step)
+  {
+    cut.clipped = false;
+    cut.method = "none";
+    cut.message = "the scan ends less than cut_step below the cut plane (" + std::to_string(cut.cut_height) +
+                  " mm): nothing is clipped, and the scan's rim is the 0.5 set";
+    cut.rim_vertices = collect_rim(nullptr);
+    cut.time_clip = timer.time();
+    if(o.verbose)
+      std::cerr << "gingiva cut: " << cut.message << "\n";
+    return;
+  }
+
+  // clip with PMP, on a copy without the faces wholly below the plane (they cannot be kept, and
+  // PMP's cost grows with the faces it is given). PMP keeps the side opposite the plane's normal.
+  // A clip that fails (self-intersections on the plane) is tried again half a step lower, twice.
+  if(cut.input_face.size() != m.number_of_faces() || cut.input_vertex.size() != m.number_of_vertices())
+    throw Parameter_error("cut_gingiva: one input face and vertex per face and vertex of the copy are needed");
+  std::string failure;
+  bool done = false;
+  for(int attempt = 0; attempt < 3 && !done; ++attempt)
+  {
+    const double c = cut.cut_height - 0.5 * o.step * attempt;
+    Mesh band = m;
+    auto origin = band.add_property_map<face_descriptor, std::size_t>("f:ds_input_face", 0).first;
+    for(face_descriptor f : band.faces())
+      origin[f] = cut.input_face[f];
+    auto vertex_origin =
+        band.add_property_map<vertex_descriptor, std::size_t>("v:ds_input_vertex", Gingiva_cut::no_input_vertex).first;
+    for(vertex_descriptor v : band.vertices())
+      vertex_origin[v] = cut.input_vertex[v];
+    std::vector<face_descriptor> below;
+    for(face_descriptor f : band.faces())
+    {
+      bool above = false;
+      for(vertex_descriptor v : CGAL::vertices_around_face(band.halfedge(f), band))
+        above = above || h[v] >= c - 1e-6;
+      if(!above)
+        below.push_back(f);
+    }
+    for(face_descriptor f : below)
+      CGAL::Euler::remove_face(band.halfedge(f), band);
+    band.collect_garbage();
+    Face_origin_visitor visitor;
+    visitor.target = &band;
+    visitor.origin = origin;
+    const Epick::Point_3 on_plane = frame.origin + c * up;
+    try
+    {
+      PMP::clip(band, Epick::Plane_3(on_plane, -up), CGAL::parameters::visitor(visitor).clip_volume(false));
+    }
+    catch(const std::exception& e)
+    {
+      failure = e.what();
+      if(o.verbose)
+        std::cerr << "gingiva cut: PMP::clip failed at " << c << " mm (" << failure << ")\n";
+      continue;
+    }
+    cut.cut_height = c;
+    cut.plane = Epick::Plane_3(on_plane, up);
+    m = std::move(band);
+    done = true;
+  }
+  if(!done)
+  {
+    cut.clipped = false;
+    cut.method = "none";
+    cut.message = "PMP::clip failed three times (" + failure + "): nothing is clipped, and the scan's rim is the 0.5 set";
+    cut.rim_vertices = collect_rim(nullptr);
+    cut.time_clip = timer.time();
+    if(o.verbose)
+      std::cerr << "gingiva cut: " << cut.message << "\n";
+    return;
+  }
+  auto origin = m.property_map<face_descriptor, std::size_t>("f:ds_input_face").first;
+  // keep the pieces with at least 1 % of the largest one's faces
+  auto component = m.add_property_map<face_descriptor, std::size_t>("f:ds_component", 0).first;
+  const std::size_t nc = PMP::connected_components(m, component);
+  std::vector<std::size_t> size(nc, 0);
+  for(face_descriptor f : m.faces())
+    ++size[component[f]];
+  const std::size_t largest = size.empty() ? 0 : *std::max_element(size.begin(), size.end());
+  std::vector<face_descriptor> small;
+  for(face_descriptor f : m.faces())
+    if(100 * size[component[f]] < largest)
+      small.push_back(f);
+  for(face_descriptor f : small)
+    CGAL::Euler::remove_face(m.halfedge(f), m);
+  m.remove_property_map(component);
+  // isolated vertices the clip or the removal leave
+  for(vertex_descriptor v : m.vertices())
+    if(m.halfedge(v) == Mesh::null_halfedge())
+      m.remove_vertex(v);
+  m.collect_garbage();
+  cut.input_face.resize(m.number_of_faces());
+  for(face_descriptor f : m.faces())
+    cut.input_face[f] = origin[f];
+  m.remove_property_map(origin);
+  auto vertex_origin = m.property_map<vertex_descriptor, std::size_t>("v:ds_input_vertex").first;
+  cut.input_vertex.resize(m.number_of_vertices());
+  for(vertex_descriptor v : m.vertices())
+    cut.input_vertex[v] = vertex_origin[v];
+  m.remove_property_map(vertex_origin);
+  cut.clipped = true;
+  // the constraints: border vertices on the plane, then the rest of the rim
+  const double scale = std::max(1., std::max(std::abs(hmin), std::abs(hmax)));
+  std::vector<char> on_cut(m.number_of_vertices(), 0);
+  for(vertex_descriptor v : m.vertices())
+    if(m.is_border(v) && std::abs(frame.height(m.point(v)) - cut.cut_height) <= 1e-7 * scale)
+    {
+      on_cut[v] = 1;
+      cut.cut_vertices.push_back(v);
+    }
+  cut.rim_vertices = collect_rim(&on_cut);
+  cut.time_clip = timer.time();
+  if(o.verbose)
+  {
+    std::cerr << "gingiva cut: " << cut.planes.size() << " planes, " << admissible.size() << " admissible ("
+              << (cut.open_scan ? "open scan" : "one closed loop") << "), chose " << cut.planes[chosen].height
+              << " mm (" << cut.method << ", normalised energy " << cut.planes[chosen].normalised_energy << ")";
+    if(o.margin > 0)
+      std::cerr << ", cut at " << cut.cut_height << " mm";
+    std::cerr << "; kept " << m.number_of_faces() << " faces, " << cut.cut_vertices.size() << " cut and "
+              << cut.rim_vertices.size() << " rim vertices at 0.5; " << 1000 * cut.time_sweep << " ms sweep, "
+              << 1000 * cut.time_curvature << " ms curvature, " << 1000 * cut.time_clip << " ms clip\n";
+  }
+}
+
+} // namespace internal
+} // namespace Dental_segmentation
+} // namespace CGAL
+
+#endif // CGAL_DENTAL_SEGMENTATION_INTERNAL_GINGIVA_CUT_CORE_IMPL_H
