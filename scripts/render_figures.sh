@@ -10,7 +10,7 @@ for p in f3d xvfb; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need="${need:-} $p"
 done
 if [ -n "${need:-}" ]; then apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $need; fi
-cmake --build "$build" --target make_synthetic_jaw harmonic_field_with_own_seeds >/dev/null
+cmake --build "$build" --target make_synthetic_jaw harmonic_field_with_own_seeds detect_teeth cut_gingiva >/dev/null
 tmp=$(mktemp -d)
 render() { # IN OUT extra-f3d-options...
   local in=$1 out=$2; shift 2
@@ -31,5 +31,13 @@ render "$tmp/field_plain.ply" "$fig/harmonic_field_cotangent.png" --camera-eleva
 "$build"/examples/Dental_segmentation/detect_teeth "$tmp/seeded.ply" "$tmp/seeds.ply" --aligned >/dev/null
 LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a f3d "$tmp/seeds.ply" --output "$fig/tooth_seeds_synthetic.png" --resolution 900,600 \
   --up=+Y --scalars=RGB --comp=-2 >/dev/null 2>&1
+# the gingiva cut: kept (label 1) and cut away (0), in the occlusal frame, from the side
+"$build"/examples/Dental_segmentation/make_synthetic_jaw -o "$tmp/cast.ply" --faces 60000 --seed 2 \
+  --style plaster --jaw upper --missing 15 --crowding 0.6 --random-pose >/dev/null
+"$build"/examples/Dental_segmentation/cut_gingiva "$tmp/cast.ply" "$tmp/cast_cut.ply" --aligned > "$tmp/cast_sweep.txt" || true
+render "$tmp/cast_cut.ply" "$fig/gingiva_cut_plaster.png" --camera-position=0,-170,25 --camera-focal-point=0,0,-12
+"$build"/examples/Dental_segmentation/make_synthetic_jaw -o "$tmp/open.ply" --faces 60000 --seed 3 --random-pose >/dev/null
+"$build"/examples/Dental_segmentation/cut_gingiva "$tmp/open.ply" "$tmp/open_cut.ply" --aligned >/dev/null || true
+render "$tmp/open_cut.ply" "$fig/gingiva_cut_intraoral.png" --camera-position=0,-170,25 --camera-focal-point=0,0,-12
 rm -rf "$tmp"
 echo "render_figures: wrote $(ls "$fig" | tr '\n' ' ')"

@@ -5,3 +5,6 @@ target_compile_options(benchmark_harmonic_field PRIVATE ${DENTAL_SEGMENTATION_WA
 add_executable(benchmark_tooth_detection benchmark_tooth_detection.cpp)
 target_link_libraries(benchmark_tooth_detection PRIVATE dental_segmentation_compiled CLI11::CLI11)
 target_compile_options(benchmark_tooth_detection PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
+add_executable(benchmark_gingiva_cut benchmark_gingiva_cut.cpp)
+target_link_libraries(benchmark_gingiva_cut PRIVATE dental_segmentation_compiled CLI11::CLI11)
+target_compile_options(benchmark_gingiva_cut PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})

@@ -36,6 +36,7 @@ struct Cut_row
   double teeth_kept = std::nan(""), gum_removed = std::nan(""); // shares of area, NaN when unlabelled
   std::size_t planes = 0, admissible = 0;
   double height = std::nan("");
+  double chosen = std::nan(""); // the plane the energy rule chose, before cut_margin and minimum_cut_depth
   std::string method;
   bool open_scan = false;
   std::size_t constraints = 0;
@@ -104,6 +105,8 @@ Cut_row evaluate_mesh(const std::string& name, const Mesh& mesh, const std::vect
   row.method = cut.method;
   row.open_scan = cut.open_scan;
   row.height = cut.clipped ? cut.cut_height : std::nan("");
+  if(cut.chosen_plane < cut.planes.size() && cut.planes[cut.chosen_plane].admissible)
+    row.chosen = cut.planes[cut.chosen_plane].height;
   row.constraints = cut.cut_vertices.size() + cut.rim_vertices.size();
   if(labels)
   {
@@ -190,8 +193,8 @@ int run_cut_evaluation(const Seed_evaluation_options& opt)
     std::cerr << "evaluate_segmentation: " << e.what() << std::endl;
     return 2;
   }
-  std::printf("%-52s %7s %7s %8s %8s %6s %5s %7s %-10s %-6s %6s %6s\n", "scan", "faces", "kept", "teeth%", "gumCut%",
-              "planes", "adm", "cut_mm", "method", "style", "0.5", "ms");
+  std::printf("%-52s %7s %7s %8s %8s %6s %5s %7s %7s %-10s %-6s %6s %6s\n", "scan", "faces", "kept", "teeth%", "gumCut%",
+              "planes", "adm", "chosen", "cut_mm", "method", "style", "0.5", "ms");
   double worst = 1, gum_sum = 0, seconds = 0;
   std::size_t labelled = 0, below = 0, failures = 0;
   for(const Cut_row& r : rows)
@@ -202,8 +205,8 @@ int run_cut_evaluation(const Seed_evaluation_options& opt)
       ++failures;
       continue;
     }
-    std::printf("%-52s %7zu %7zu %8s %8s %6zu %5zu %7.1f %-10s %-6s %6zu %6.0f\n", r.name.c_str(), r.faces, r.kept_faces,
-                pct(r.teeth_kept).c_str(), pct(r.gum_removed).c_str(), r.planes, r.admissible, r.height,
+    std::printf("%-52s %7zu %7zu %8s %8s %6zu %5zu %7.1f %7.1f %-10s %-6s %6zu %6.0f\n", r.name.c_str(), r.faces, r.kept_faces,
+                pct(r.teeth_kept).c_str(), pct(r.gum_removed).c_str(), r.planes, r.admissible, r.chosen, r.height,
                 r.method.c_str(), r.open_scan ? "open" : "closed", r.constraints, 1000. * r.seconds);
     if(!std::isnan(r.teeth_kept))
     {
@@ -229,7 +232,7 @@ int run_cut_evaluation(const Seed_evaluation_options& opt)
       auto num = [](double x) { return std::isnan(x) ? nlohmann::json() : nlohmann::json(x); };
       j.push_back({{"scan", r.name}, {"faces", r.faces}, {"kept_faces", r.kept_faces},
                    {"tooth_area_kept", num(r.teeth_kept)}, {"gingiva_area_removed", num(r.gum_removed)},
-                   {"planes", r.planes}, {"admissible_planes", r.admissible}, {"cut_height_mm", num(r.height)},
+                   {"planes", r.planes}, {"admissible_planes", r.admissible}, {"chosen_plane_mm", num(r.chosen)}, {"cut_height_mm", num(r.height)},
                    {"method", r.method}, {"open_scan", r.open_scan}, {"constraint_vertices", r.constraints},
                    {"seconds", r.seconds}, {"error", r.error}});
     }
