@@ -33,3 +33,19 @@ endif()
 if(NOT EXISTS ${OUT}/scores.json)
   message(FATAL_ERROR "no JSON written")
 endif()
+
+# cut_gingiva: bad command lines (1), unreadable scan (2), a plaster model cut (0) with its planes
+# printed, and the fallback (3) when the cut would have to be deeper than the scan
+expect_exit(1 ${CUT})
+expect_exit(1 ${CUT} ${OUT}/gt/jaw.ply ${OUT}/cut.ply --step 0)
+file(WRITE ${OUT}/empty.ply "")
+expect_exit(2 ${CUT} ${OUT}/empty.ply ${OUT}/cut.ply)
+execute_process(COMMAND ${TOOL} -o ${OUT}/cast.ply --faces 8000 --seed 5 --style plaster RESULT_VARIABLE rc OUTPUT_QUIET)
+execute_process(COMMAND ${CUT} ${OUT}/cast.ply ${OUT}/cast_cut.ply --kept ${OUT}/cast_kept.ply
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "<- chosen" OR NOT out MATCHES "cut at -[0-9.]+ mm \\(energy, closed scan\\)"
+   OR NOT EXISTS ${OUT}/cast_cut.ply OR NOT EXISTS ${OUT}/cast_kept.ply)
+  message(FATAL_ERROR "cut_gingiva on a plaster model exited with ${rc}:\n${out}${err}")
+endif()
+expect_exit(3 ${CUT} ${OUT}/cast.ply ${OUT}/cast_cut.ply --depth 80)
+expect_exit(0 ${EVAL} --cut ${OUT}/cast.ply)
