@@ -24,8 +24,10 @@ namespace Dental_segmentation {
   and the high points of incisal edges.
 
   A feature is a vertex that is the highest along `frame.up` among all vertices within
-  `feature_radius` (Euclidean), at least 1 mm from the scan's boundary, and at most
-  `feature_depth` below the occlusal plane. The radius is the clustering: each cusp gives one
+  `feature_radius` (Euclidean), at least 3 mm from the scan's rim (its border loops of 30 mm or
+  more: at the ends of an intraoral arch the scan's edge is often a ridge of gum or cheek as high as
+  the crowns; 3 mm rather than 1 mm took the seed vertices on the gingiva of the real scans from 160
+  to 130), and at most `feature_depth` below the occlusal plane. The radius is the clustering: each cusp gives one
   point. Height maxima are used rather than curvature maxima because they do not depend on the
   mesh's resolution or noise; curvature enters later, in the field's concavity weights.
 

@@ -863,7 +863,7 @@ detect_tooth_features(const Prepared_surface& s, const Occlusal_frame& frame, co
   std::vector<Tooth_feature<std::size_t> > features;
   const Point_grid grid(s.p, o.feature_radius);
   const double r2 = o.feature_radius * o.feature_radius;
-  for(std::size_t v : local_maxima(s, up, o.feature_radius, 1.0))
+  for(std::size_t v : local_maxima(s, up, o.feature_radius, o.feature_rim_margin))
   {
     const double h = (v3(s.p[v]) - origin).dot(up);
     if(h < -o.feature_depth)
