@@ -108,6 +108,14 @@ inline std::vector<std::vector<halfedge_descriptor> > border_cycles(const Mesh& 
   return cycles;
 }
 
+// twice the area of face f times its unit normal, by the face's orientation
+inline Epick::Vector_3 face_area_vector(face_descriptor f, const Mesh& m)
+{
+  const halfedge_descriptor hd = m.halfedge(f);
+  const auto& a = m.point(m.source(hd));
+  return CGAL::cross_product(m.point(m.target(hd)) - a, m.point(m.target(m.next(hd))) - a);
+}
+
 inline double cycle_length(const Mesh& m, const std::vector<halfedge_descriptor>& cycle)
 {
   double l = 0;
@@ -130,6 +138,8 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
   Mesh& m = cut.mesh;
   if(m.number_of_faces() == 0)
     throw Input_error("cut_gingiva: the mesh has no faces");
+  if(cut.input_face.size() != m.number_of_faces() || cut.input_vertex.size() != m.number_of_vertices())
+    throw Parameter_error("cut_gingiva: one input face and vertex per face and vertex of the copy are needed");
   CGAL::Real_timer timer;
   timer.start();
   const Epick::Vector_3 up = frame.up;
@@ -163,11 +173,7 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
   // outward normals: the side the occlusal direction points to, over the whole scan
   Epick::Vector_3 area_vector(0, 0, 0);
   for(face_descriptor f : m.faces())
-  {
-    const halfedge_descriptor hd = m.halfedge(f);
-    const auto& a = m.point(m.source(hd));
-    area_vector = area_vector + CGAL::cross_product(m.point(m.target(hd)) - a, m.point(m.target(m.next(hd))) - a);
-  }
+    area_vector = area_vector + face_area_vector(f, m);
   const double orientation = area_vector * up >= 0 ? 1. : -1.;
   auto mark = m.add_property_map<vertex_descriptor, int>("v:ds_curvature_mark", -1).first;
   std::vector<double> kmin(m.number_of_vertices(), std::numeric_limits<double>::quiet_NaN());
@@ -181,11 +187,7 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
       Epick::Vector_3 n(0, 0, 0);
       for(face_descriptor f : CGAL::faces_around_target(m.halfedge(v), m))
         if(f != Mesh::null_face())
-        {
-          const halfedge_descriptor hd = m.halfedge(f);
-          const auto& a = m.point(m.source(hd));
-          n = n + CGAL::cross_product(m.point(m.target(hd)) - a, m.point(m.target(m.next(hd))) - a);
-        }
+          n = n + face_area_vector(f, m);
       kmin[v] = minimum_curvature_at(v, m, m.points(), o.curvature_rings, orientation * n, mark, ++stamp);
       curvature_seconds += t.time();
     }
@@ -207,9 +209,10 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
     Sweep_plane plane;
     plane.height = c;
     std::vector<std::size_t> kept;
+    std::vector<std::vector<Epick::Point_3> > kept_points; // the points of each kept curve
     for(std::size_t i = 0; i < curves.size(); ++i)
     {
-      const auto points = level_curve_points(curves[i], m, m.points(), height, c);
+      auto points = level_curve_points(curves[i], m, m.points(), height, c);
       double length = 0;
       for(std::size_t j = 1; j < points.size(); ++j)
         length += std::sqrt(CGAL::squared_distance(points[j - 1], points[j]));
@@ -218,6 +221,7 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
       if(length < o.minimum_loop_length)
         continue;
       kept.push_back(i);
+      kept_points.push_back(std::move(points));
       ++(curves[i].closed ? plane.closed_loops : plane.open_curves);
     }
     plane.admissible = (plane.closed_loops == 1 && plane.open_curves == 0) ||
@@ -227,22 +231,20 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
       // the section's points, one every `sample_spacing` mm of arc length (the energy then does not
       // depend on the mesh's resolution, and costs a few jet fits per mm of section)
       double s1 = 0, s2 = 0, n = 0;
-      for(std::size_t i : kept)
+      for(std::size_t k = 0; k < kept.size(); ++k)
       {
+        const auto& crossings = curves[kept[k]].crossings;
+        const auto& points = kept_points[k];
         double since = o.sample_spacing;
-        Epick::Point_3 previous;
-        bool first = true;
-        for(halfedge_descriptor hd : curves[i].crossings)
+        for(std::size_t j = 0; j < crossings.size(); ++j)
         {
-          const double t = crossing_parameter(hd, m, height, c);
-          const Epick::Point_3 p = m.point(m.source(hd)) + t * (m.point(m.target(hd)) - m.point(m.source(hd)));
-          if(!first)
-            since += std::sqrt(CGAL::squared_distance(p, previous));
-          previous = p;
-          first = false;
+          if(j > 0)
+            since += std::sqrt(CGAL::squared_distance(points[j], points[j - 1]));
           if(since < o.sample_spacing)
             continue;
           since = 0;
+          const halfedge_descriptor hd = crossings[j];
+          const double t = crossing_parameter(hd, m, height, c);
           const double kv = (1 - t) * curvature(m.source(hd)) + t * curvature(m.target(hd));
           s1 += kv;
           s2 += kv * kv;
@@ -292,17 +294,20 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
     rim.erase(std::unique(rim.begin(), rim.end()), rim.end());
     return rim;
   };
-
-  if(admissible.empty())
-  {
+  // the documented fallback: nothing clipped, the scan's rim as the 0.5 set, and why
+  auto leave_unclipped = [&](const std::string& why) {
     cut.clipped = false;
     cut.method = "none";
-    cut.message = "no plane of the sweep cuts the scan in one loop: nothing is clipped, and the scan's rim is "
-                  "the 0.5 set";
+    cut.message = why + ": nothing is clipped, and the scan's rim is the 0.5 set";
     cut.rim_vertices = collect_rim(nullptr);
     cut.time_clip = timer.time();
     if(o.verbose)
       std::cerr << "gingiva cut: " << cut.message << "\n";
+  };
+
+  if(admissible.empty())
+  {
+    leave_unclipped("no plane of the sweep cuts the scan in one loop");
     return;
   }
   std::size_t chosen = admissible.back();
@@ -322,22 +327,14 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
   cut.cut_height = std::min(cut.planes[chosen].height - o.margin, -o.minimum_depth);
   if(cut.cut_height <= hmin + o.step)
   {
-    cut.clipped = false;
-    cut.method = "none";
-    cut.message = "the scan ends less than cut_step below the cut plane (" + std::to_string(cut.cut_height) +
-                  " mm): nothing is clipped, and the scan's rim is the 0.5 set";
-    cut.rim_vertices = collect_rim(nullptr);
-    cut.time_clip = timer.time();
-    if(o.verbose)
-      std::cerr << "gingiva cut: " << cut.message << "\n";
+    leave_unclipped("the scan ends less than cut_step below the cut plane (" + std::to_string(cut.cut_height) +
+                    " mm)");
     return;
   }
 
   // clip with PMP, on a copy without the faces wholly below the plane (they cannot be kept, and
   // PMP's cost grows with the faces it is given). PMP keeps the side opposite the plane's normal.
   // A clip that fails (self-intersections on the plane) is tried again half a step lower, twice.
-  if(cut.input_face.size() != m.number_of_faces() || cut.input_vertex.size() != m.number_of_vertices())
-    throw Parameter_error("cut_gingiva: one input face and vertex per face and vertex of the copy are needed");
   std::string failure;
   bool done = false;
   for(int attempt = 0; attempt < 3 && !done; ++attempt)
@@ -385,13 +382,7 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
   }
   if(!done)
   {
-    cut.clipped = false;
-    cut.method = "none";
-    cut.message = "PMP::clip failed three times (" + failure + "): nothing is clipped, and the scan's rim is the 0.5 set";
-    cut.rim_vertices = collect_rim(nullptr);
-    cut.time_clip = timer.time();
-    if(o.verbose)
-      std::cerr << "gingiva cut: " << cut.message << "\n";
+    leave_unclipped("PMP::clip failed three times (" + failure + ")");
     return;
   }
   auto origin = m.property_map<face_descriptor, std::size_t>("f:ds_input_face").first;

@@ -1605,12 +1605,11 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
   // neighbour is a fold of gum or cheek past the arch's end
   const V3 up3 = v3(frame.up);
   auto gum_fold = [&](std::size_t k, std::size_t neighbour) {
-    const bool fold = seeds[k].features.size() < 2 &&
-           (seed_width[k] < 6. || (v3(seeds[k].tip) - v3(seeds[neighbour].tip)).dot(up3) < -1.);
+    const double above = (v3(seeds[k].tip) - v3(seeds[neighbour].tip)).dot(up3);
+    const bool fold = seeds[k].features.size() < 2 && (seed_width[k] < 6. || above < -1.);
     if(fold && o.verbose)
       std::cerr << "tooth seeds: the end group at " << seeds[k].arch_position << " mm (width " << seed_width[k]
-                << ", " << seeds[k].features.size() << " feature point, "
-                << (v3(seeds[k].tip) - v3(seeds[neighbour].tip)).dot(up3)
+                << ", " << seeds[k].features.size() << " feature point, " << above
                 << " mm above its neighbour) is dropped as a gum fold\n";
     return fold;
   };
