@@ -11,6 +11,7 @@
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/gingiva_cut.h>
 #include <CGAL/Dental_segmentation/occlusal_frame.h>
+#include "occlusal_frame_view.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -24,24 +25,13 @@
 namespace DS = CGAL::Dental_segmentation;
 typedef CGAL::Surface_mesh<CGAL::Epick::Point_3> Mesh;
 
-// the mesh in the occlusal frame: z up, origin on the occlusal plane
-template <typename M>
-void align(M& mesh, const DS::Occlusal_frame& f)
-{
-  const auto z = f.up, x = f.first_axis, y = CGAL::cross_product(z, x);
-  for(auto v : vertices(mesh))
-  {
-    const auto p = mesh.point(v) - f.origin;
-    mesh.point(v) = CGAL::Epick::Point_3(p * x, p * y, p * z);
-  }
-}
-
 int main(int argc, char** argv)
 {
   CLI::App app{"Cut the gingiva of a scan below the plane chosen by the sweep of Liao et al. 2015."};
   std::string in, out, kept_file;
   std::vector<double> up;
-  double step = 1., margin = 1., depth = 13.;
+  const DS::internal::Gingiva_cut_options defaults;
+  double step = defaults.step, margin = defaults.margin, depth = defaults.minimum_depth;
   bool verbose = false, aligned = false;
   app.add_option("input", in, "the scan (PLY, STL, OBJ, OFF), in mm")->required();
   app.add_option("output", out, "the input as a labelled PLY: 1 kept, 0 cut away")->required();
@@ -90,7 +80,7 @@ int main(int argc, char** argv)
     const std::vector<int> on_input = cut.labels_on_input_faces(std::vector<int>(cut.mesh.number_of_faces(), 1));
     Mesh written = scan.mesh;
     if(aligned)
-      align(written, frame);
+      move_to_occlusal_frame(written, frame);
     DS::IO::write_labeled_PLY(out, written, CGAL::make_property_map(on_input),
                               {"cut_gingiva: label 1 = kept above the cut, 0 = cut away"});
     std::cout << "wrote " << out << "\n";
@@ -103,7 +93,7 @@ int main(int argc, char** argv)
             labels[f] = 2;
       Mesh kept = cut.mesh;
       if(aligned)
-        align(kept, frame);
+        move_to_occlusal_frame(kept, frame);
       DS::IO::write_labeled_PLY(kept_file, kept, CGAL::make_property_map(labels),
                                 {"cut_gingiva --kept: the kept part; label 2 = faces at the 0.5 vertices"});
       std::cout << "wrote " << kept_file << "\n";

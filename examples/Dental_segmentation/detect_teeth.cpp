@@ -13,6 +13,7 @@
 // Exit codes: 0 success, 1 bad command line, 2 file error, 3 no dental arch found.
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/tooth_seeds.h>
+#include "occlusal_frame_view.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -82,15 +83,7 @@ int run(const DS::IO::Scan<Mesh>& scan, const std::string& out, bool aligned, co
         face_label[fd] = 99;
   Mesh written = mesh;
   if(aligned)
-  {
-    const auto z = f.up, y = d.arch.anterior, x = CGAL::cross_product(y, z);
-    const auto o = d.arch.midline_point;
-    for(auto v : vertices(written))
-    {
-      const auto p = written.point(v) - o;
-      written.point(v) = CGAL::Epick::Point_3(p * x, p * y, p * z);
-    }
-  }
+    move_to_arch_frame(written, f, d.arch);
   DS::IO::write_labeled_PLY(out, written, CGAL::make_property_map(face_label),
                             {"seed patches of detect_teeth: label = order along the arch + 1, 99 = feature points"});
   std::cout << "wrote " << out << "\n";

@@ -3,6 +3,7 @@
 // kept above the cut (a tooth cut away cannot be recovered), the share of gingiva area removed, the
 // planes tried and admissible, the chosen plane and the time.
 #include "evaluate_segmentation_seeds.h"
+#include "occlusal_frame_view.h"
 
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/Synthetic_jaw.h>
@@ -58,16 +59,8 @@ void dump_cut(const std::string& name, const Mesh& mesh, const std::vector<int>*
     out[f] = on_input[f] ? (tooth ? 1 : 2) : (tooth && labels ? 3 : 0);
   }
   Mesh aligned = mesh;
-  const auto z = frame.up, x = frame.first_axis, y = CGAL::cross_product(z, x);
-  for(auto v : vertices(aligned))
-  {
-    const auto p = aligned.point(v) - frame.origin;
-    aligned.point(v) = CGAL::Epick::Point_3(p * x, p * y, p * z);
-  }
-  std::string file = name;
-  std::replace(file.begin(), file.end(), '/', '_');
-  fs::create_directories(dir);
-  DS::IO::write_labeled_PLY((fs::path(dir) / (fs::path(file).stem().string() + ".cut.ply")).string(), aligned,
+  move_to_occlusal_frame(aligned, frame);
+  DS::IO::write_labeled_PLY(dump_path(dir, name, ".cut.ply"), aligned,
                             CGAL::make_property_map(out),
                             {"evaluate_segmentation --cut --dump: 1 kept teeth, 2 kept gingiva, 3 teeth cut away, "
                              "0 gingiva cut away; occlusal frame, z up"});
@@ -85,18 +78,16 @@ Cut_row evaluate_mesh(const std::string& name, const Mesh& mesh, const std::vect
   const DS::Occlusal_frame frame = given_frame ? *given_frame : DS::compute_occlusal_frame(mesh);
   row.frame_seconds = timer.time();
   timer.reset();
-  auto get = [&](const char* n, double def) {
-    const auto it = opt.parameters.find(n);
-    return it == opt.parameters.end() ? def : it->second;
-  };
+  const DS::internal::Gingiva_cut_options d; // the defaults
+  auto get = [&](const char* n, double def) { return parameter_or(opt, n, def); };
   const DS::Gingiva_cut cut = DS::cut_gingiva(
       mesh, frame,
-      P::cut_step(get("cut_step", 1.),
-      P::cut_energy_threshold(get("cut_energy_threshold", 0.5),
-      P::cut_margin(get("cut_margin", 1.),
-      P::minimum_cut_depth(get("minimum_cut_depth", 13.),
-      P::curvature_rings(int(get("curvature_rings", 2)),
-      P::minimum_loop_length(get("minimum_loop_length", 10.), P::verbose(opt.verbose))))))));
+      P::cut_step(get("cut_step", d.step),
+      P::cut_energy_threshold(get("cut_energy_threshold", d.energy_threshold),
+      P::cut_margin(get("cut_margin", d.margin),
+      P::minimum_cut_depth(get("minimum_cut_depth", d.minimum_depth),
+      P::curvature_rings(int(get("curvature_rings", d.curvature_rings)),
+      P::minimum_loop_length(get("minimum_loop_length", d.minimum_loop_length), P::verbose(opt.verbose))))))));
   row.seconds = timer.time();
   row.kept_faces = cut.mesh.number_of_faces();
   row.planes = cut.planes.size();

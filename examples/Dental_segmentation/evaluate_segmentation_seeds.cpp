@@ -2,6 +2,7 @@
 // per-tooth seeds) on labelled scans or on generated jaws and scores the groups against the
 // ground truth (see Seed_scores).
 #include "evaluate_segmentation_seeds.h"
+#include "occlusal_frame_view.h"
 
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/Synthetic_jaw.h>
@@ -86,10 +87,7 @@ template <typename M, typename Base>
 auto detect_with(const M& mesh, const Base& base)
 {
   const DS::internal::Detection_options d;
-  auto get = [&](const char* name, double def) {
-    const auto it = current.parameters.find(name);
-    return it == current.parameters.end() ? def : it->second;
-  };
+  auto get = [&](const char* name, double def) { return parameter_or(current, name, def); };
   namespace P = DS::parameters;
   return DS::detect_teeth(
       mesh, P::feature_radius(get("feature_radius", d.feature_radius),
@@ -143,18 +141,8 @@ void dump_seeds(const std::string& name, const Mesh& mesh, const std::vector<int
     }
   }
   Mesh aligned = mesh;
-  const auto z = d.frame.up, y = d.arch.anterior, x = CGAL::cross_product(y, z);
-  const auto o = d.arch.midline_point;
-  for(auto v : vertices(aligned))
-  {
-    const auto p = aligned.point(v) - o;
-    aligned.point(v) = CGAL::Epick::Point_3(p * x, p * y, p * z);
-  }
-  std::string file = name;
-  std::replace(file.begin(), file.end(), '/', '_');
-  fs::create_directories(current.dump_dir);
-  const std::string path = (fs::path(current.dump_dir) / (fs::path(file).stem().string() + ".seeds.ply")).string();
-  DS::IO::write_labeled_PLY(path, aligned, CGAL::make_property_map(out),
+  move_to_arch_frame(aligned, d.frame, d.arch);
+  DS::IO::write_labeled_PLY(dump_path(current.dump_dir, name, ".seeds.ply"), aligned, CGAL::make_property_map(out),
                             {"evaluate_segmentation --seeds --dump: 0 gingiva, 1 teeth, 2 seeds in their tooth, "
                              "3 seeds on the gingiva, 4 seeds on another tooth; occlusal frame, z up"});
 }

@@ -3,6 +3,8 @@
 #define EVALUATE_SEGMENTATION_SEEDS_H
 
 #include <cstddef>
+#include <algorithm>
+#include <filesystem>
 #include <map>
 #include <string>
 
@@ -21,6 +23,22 @@ struct Seed_evaluation_options
 
 // prints the table; returns the exit code (0, or 2 on a file error)
 int run_seed_evaluation(const Seed_evaluation_options& options);
+
+// where --dump writes scan `name` (a relative path): DIR/NAME_WITH_UNDERSCORES.SUFFIX; creates DIR
+inline std::string dump_path(const std::string& dir, const std::string& name, const std::string& suffix)
+{
+  std::string file = std::filesystem::path(name).replace_extension().string();
+  std::replace(file.begin(), file.end(), '/', '_');
+  std::filesystem::create_directories(dir);
+  return (std::filesystem::path(dir) / (file + suffix)).string();
+}
+
+// the value of `--set name=...`, or `def` when it was not set
+inline double parameter_or(const Seed_evaluation_options& options, const std::string& name, double def)
+{
+  const auto it = options.parameters.find(name);
+  return it == options.parameters.end() ? def : it->second;
+}
 
 // --cut: the gingiva cut on labelled scans (tooth area kept, gingiva area removed), on unlabelled
 // scans (planes only) or on generated jaws
