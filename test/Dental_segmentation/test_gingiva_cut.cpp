@@ -23,17 +23,7 @@ typedef CGAL::Epick::Vector_3 Vector;
 
 namespace {
 
-DS::Synthetic_jaw make_jaw(DS::Jaw jaw, DS::Scan_style style, std::uint64_t seed)
-{
-  DS::Synthetic_jaw_options o;
-  o.jaw = jaw;
-  o.style = style;
-  o.number_of_faces = 12000;
-  o.seed = seed;
-  o.has_pose = true;
-  o.pose = DS::random_rigid_transformation(seed);
-  return DS::make_synthetic_jaw(o);
-}
+using test_helpers::posed_jaw;
 
 // area of the input's teeth (label > 0) and gingiva, and of the kept parts of each
 struct Areas
@@ -67,7 +57,7 @@ TEST(GingivaCut, GeneratedJawsKeepEveryTooth)
   for(const auto& c : cases)
   {
     SCOPED_TRACE(DS::to_string(c.jaw) + " " + DS::to_string(c.style) + " seed " + std::to_string(c.seed));
-    const DS::Synthetic_jaw jaw = make_jaw(c.jaw, c.style, c.seed);
+    const DS::Synthetic_jaw jaw = posed_jaw(c.jaw, c.style, c.seed);
     const DS::Occlusal_frame frame = DS::compute_occlusal_frame(jaw.mesh);
     const DS::Gingiva_cut cut = DS::cut_gingiva(jaw.mesh, frame);
     ASSERT_TRUE(cut.clipped) << cut.message;
@@ -154,7 +144,7 @@ TEST(GingivaCut, PoseDoesNotChangeTheCut)
 // the label of the kept faces inside it, and 0 when it was cut away whole
 TEST(GingivaCut, FaceMapRoundTrip)
 {
-  const DS::Synthetic_jaw jaw = make_jaw(DS::Jaw::UPPER, DS::Scan_style::PLASTER, 31);
+  const DS::Synthetic_jaw jaw = posed_jaw(DS::Jaw::UPPER, DS::Scan_style::PLASTER, 31);
   const DS::Gingiva_cut cut = DS::cut_gingiva(jaw.mesh, DS::compute_occlusal_frame(jaw.mesh));
   ASSERT_TRUE(cut.clipped);
   ASSERT_EQ(cut.number_of_input_faces, jaw.mesh.number_of_faces());
@@ -196,7 +186,7 @@ TEST(GingivaCut, FaceMapRoundTrip)
 // field is 0.5 on the loop and keeps the seeds' values
 TEST(GingivaCut, LoopVerticesCarryOneHalfInTheField)
 {
-  const DS::Synthetic_jaw jaw = make_jaw(DS::Jaw::LOWER, DS::Scan_style::PLASTER, 41);
+  const DS::Synthetic_jaw jaw = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::PLASTER, 41);
   const auto detection = DS::detect_teeth(jaw.mesh);
   ASSERT_GE(detection.teeth.size(), 10u);
   const DS::Gingiva_cut cut = DS::cut_gingiva(jaw.mesh, detection.frame);
@@ -269,7 +259,7 @@ TEST(GingivaCut, FallbacksWithAMessage)
 
   // an open generated scan whose rim is within a few mm of the teeth: no plane as deep as
   // minimum_cut_depth, so nothing is clipped and the rim is the 0.5 set
-  const DS::Synthetic_jaw jaw = make_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 51);
+  const DS::Synthetic_jaw jaw = posed_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 51);
   cut = DS::cut_gingiva(jaw.mesh, DS::compute_occlusal_frame(jaw.mesh), DS::parameters::minimum_cut_depth(60.));
   EXPECT_FALSE(cut.clipped);
   EXPECT_FALSE(cut.message.empty());
@@ -285,7 +275,7 @@ TEST(GingivaCut, FallbacksWithAMessage)
 // open curves from border to border
 TEST(LevelSets, ClosedAndOpenCurves)
 {
-  const DS::Synthetic_jaw jaw = make_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 61);
+  const DS::Synthetic_jaw jaw = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 61);
   const DS::Occlusal_frame frame = DS::compute_occlusal_frame(jaw.mesh);
   std::vector<double> h(jaw.mesh.number_of_vertices());
   for(auto v : vertices(jaw.mesh))

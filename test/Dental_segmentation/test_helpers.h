@@ -9,7 +9,9 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <cstdint>
 #include <string>
+#include <vector>
 
 namespace test_helpers {
 
@@ -46,6 +48,24 @@ inline std::vector<int> fdi_of_labels(const CGAL::Dental_segmentation::Synthetic
   for(const auto& t : jaw.teeth)
     fdi[t.label] = t.fdi;
   return fdi;
+}
+
+// a generated jaw of 12000 faces in the random pose of `seed`
+inline CGAL::Dental_segmentation::Synthetic_jaw posed_jaw(CGAL::Dental_segmentation::Jaw jaw,
+                                                          CGAL::Dental_segmentation::Scan_style style, std::uint64_t seed,
+                                                          std::vector<int> missing = {}, double crowding = 0.)
+{
+  namespace DS = CGAL::Dental_segmentation;
+  DS::Synthetic_jaw_options o;
+  o.jaw = jaw;
+  o.style = style;
+  o.number_of_faces = 12000;
+  o.seed = seed;
+  o.missing_teeth = missing;
+  o.crowding = crowding;
+  o.has_pose = true;
+  o.pose = DS::random_rigid_transformation(seed);
+  return DS::make_synthetic_jaw(o);
 }
 
 } // namespace test_helpers

@@ -19,20 +19,7 @@ typedef CGAL::Epick::Point_3 Point;
 
 namespace {
 
-DS::Synthetic_jaw make_jaw(DS::Jaw jaw, DS::Scan_style style, std::uint64_t seed, std::vector<int> missing = {},
-                           double crowding = 0.)
-{
-  DS::Synthetic_jaw_options o;
-  o.jaw = jaw;
-  o.style = style;
-  o.number_of_faces = 12000;
-  o.seed = seed;
-  o.missing_teeth = missing;
-  o.crowding = crowding;
-  o.has_pose = true;
-  o.pose = DS::random_rigid_transformation(seed);
-  return DS::make_synthetic_jaw(o);
-}
+using test_helpers::posed_jaw;
 
 double angle_degrees(const Vector& a, const Vector& b)
 {
@@ -67,7 +54,7 @@ TEST(ToothDetection, GeneratedJawsInRandomPoses)
   for(const auto& c : cases)
   {
     SCOPED_TRACE(DS::to_string(c.jaw) + " " + DS::to_string(c.style) + " seed " + std::to_string(c.seed));
-    const DS::Synthetic_jaw jaw = make_jaw(c.jaw, c.style, c.seed);
+    const DS::Synthetic_jaw jaw = posed_jaw(c.jaw, c.style, c.seed);
     const auto d = DS::detect_teeth(jaw.mesh);
     EXPECT_LT(angle_degrees(d.frame.up, jaw.occlusal_up), 10.);
     EXPECT_TRUE(d.frame.refined_from_features);
@@ -99,7 +86,7 @@ TEST(ToothDetection, GeneratedJawsInRandomPoses)
 // direction) and a frame that moves with it
 TEST(ToothDetection, PoseDoesNotChangeTheTeeth)
 {
-  const DS::Synthetic_jaw jaw = make_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 21);
+  const DS::Synthetic_jaw jaw = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 21);
   Mesh moved = jaw.mesh;
   const auto motion = DS::random_rigid_transformation(99);
   CGAL::Polygon_mesh_processing::transform(motion, moved);
@@ -119,7 +106,7 @@ TEST(ToothDetection, PoseDoesNotChangeTheTeeth)
 // lower jaw (its tooth widths are what the numbering expects)
 TEST(ToothDetection, MissingTeethAreSkippedInTheNumbering)
 {
-  const DS::Synthetic_jaw jaw = make_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 31, {35, 44});
+  const DS::Synthetic_jaw jaw = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 31, {35, 44});
   const auto d = DS::detect_teeth(jaw.mesh, DS::parameters::jaw(DS::Jaw::LOWER));
   const DS::Seed_scores s = DS::evaluate_seeds(jaw.mesh, CGAL::make_property_map(jaw.face_labels), d.teeth, fdi_of(jaw));
   EXPECT_EQ(s.ground_truth_teeth, 12u);
@@ -136,7 +123,7 @@ TEST(ToothDetection, MissingTeethAreSkippedInTheNumbering)
 // hints: an up direction hint sets the sign, a jaw hint the FDI quadrants
 TEST(ToothDetection, HintsAreFollowed)
 {
-  const DS::Synthetic_jaw jaw = make_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 41);
+  const DS::Synthetic_jaw jaw = posed_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 41);
   const auto d = DS::detect_teeth(jaw.mesh, DS::parameters::jaw(DS::Jaw::UPPER));
   EXPECT_EQ(d.arch.jaw, DS::Jaw::UPPER);
   EXPECT_EQ(d.arch.jaw_source, "hint");
