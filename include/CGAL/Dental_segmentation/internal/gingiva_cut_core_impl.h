@@ -153,11 +153,13 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
     hmax = std::max(hmax, h[v]);
   }
   const auto height = CGAL::make_property_map(h);
-  // faces sorted by their lowest height: the faces a level c crosses are among those whose lowest
-  // corner is below c and whose highest is at or above it
-  std::vector<std::pair<double, face_descriptor> > by_low;
-  std::vector<double> face_high(m.number_of_faces());
-  by_low.reserve(m.number_of_faces());
+  // the planes c_k = -k step above the lowest point, and for each the faces it crosses: those whose
+  // lowest corner is below c_k and whose highest is at or above it, in the order of their lowest
+  // corner (one pass over the faces; a face spans few planes)
+  std::size_t levels = 0;
+  while(-double(levels) * o.step > hmin)
+    ++levels;
+  std::vector<std::vector<std::pair<double, face_descriptor> > > crossing(levels);
   for(face_descriptor f : m.faces())
   {
     double lo = std::numeric_limits<double>::infinity(), hi = -lo;
@@ -166,10 +168,15 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
       lo = std::min(lo, h[v]);
       hi = std::max(hi, h[v]);
     }
-    by_low.push_back({lo, f});
-    face_high[f] = hi;
+    // the range of k, one wider on each side than rounding could need; the test below is exact
+    const double k_lo = std::floor(-hi / o.step) - 1, k_hi = std::ceil(-lo / o.step) + 1;
+    for(double kd = std::max(0., k_lo); kd <= k_hi && kd < double(levels); kd += 1)
+    {
+      const double c = -kd * o.step;
+      if(lo < c && hi >= c)
+        crossing[std::size_t(kd)].push_back({lo, f});
+    }
   }
-  std::sort(by_low.begin(), by_low.end());
   // outward normals: the side the occlusal direction points to, over the whole scan
   Epick::Vector_3 area_vector(0, 0, 0);
   for(face_descriptor f : m.faces())
@@ -196,15 +203,14 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
 
   // the sweep
   std::vector<face_descriptor> candidates;
-  for(int k = 0;; ++k)
+  for(std::size_t k = 0; k < levels; ++k)
   {
-    const double c = -k * o.step;
-    if(c <= hmin)
-      break;
+    const double c = -double(k) * o.step;
+    std::sort(crossing[k].begin(), crossing[k].end());
     candidates.clear();
-    for(std::size_t i = 0; i < by_low.size() && by_low[i].first < c; ++i)
-      if(face_high[by_low[i].second] >= c)
-        candidates.push_back(by_low[i].second);
+    for(const auto& lf : crossing[k])
+      candidates.push_back(lf.second);
+    std::vector<std::pair<double, face_descriptor> >().swap(crossing[k]);
     const auto curves = trace_level_set(m, height, c, candidates);
     Sweep_plane plane;
     plane.height = c;
