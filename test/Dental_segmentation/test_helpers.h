@@ -50,16 +50,17 @@ inline std::vector<int> fdi_of_labels(const CGAL::Dental_segmentation::Synthetic
   return fdi;
 }
 
-// a generated jaw of 12000 faces in the random pose of `seed`
+// a generated jaw of `faces` faces in the random pose of `seed`
 inline CGAL::Dental_segmentation::Synthetic_jaw posed_jaw(CGAL::Dental_segmentation::Jaw jaw,
                                                           CGAL::Dental_segmentation::Scan_style style, std::uint64_t seed,
-                                                          std::vector<int> missing = {}, double crowding = 0.)
+                                                          std::vector<int> missing = {}, double crowding = 0.,
+                                                          std::size_t faces = 12000)
 {
   namespace DS = CGAL::Dental_segmentation;
   DS::Synthetic_jaw_options o;
   o.jaw = jaw;
   o.style = style;
-  o.number_of_faces = 12000;
+  o.number_of_faces = faces;
   o.seed = seed;
   o.missing_teeth = missing;
   o.crowding = crowding;

@@ -4,6 +4,7 @@
 #include <CGAL/Dental_segmentation/Harmonic_field.h>
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/evaluation.h>
+#include <CGAL/Dental_segmentation/segment_teeth.h>
 #include <CGAL/Dental_segmentation/tooth_seeds.h>
 
 #include <gtest/gtest.h>
@@ -157,4 +158,51 @@ TEST(RealScans, ToothSeedsFindTheTeeth)
   EXPECT_GE(double(total.correct), 0.92 * double(total.ground_truth_teeth));
   EXPECT_LE(double(total.spurious), 0.015 * double(total.groups));
   EXPECT_GE(total.precision(), 0.98);
+}
+
+// the whole method on every real scan: floors a little below what it reaches (see the user
+// manual's table), so that a regression fails
+TEST(RealScans, SegmentationAccuracyFloors)
+{
+  const auto files = eval_files();
+  if(files.empty())
+    GTEST_SKIP() << "no real scans: set DENTAL_SEGMENTATION_EVAL_DIR; skipped";
+  double tsa = 0, iou = 0, boundary = 0;
+  std::size_t teeth = 0, found = 0, with_boundary = 0;
+  for(const auto& f : files)
+  {
+    SCOPED_TRACE(f.string());
+    DS::IO::Scan<Mesh> scan;
+    DS::IO::read_scan(f.string(), scan);
+    std::vector<int> labels;
+    try
+    {
+      const DS::Segmentation<Mesh> s(scan.mesh);
+      labels = scan.labels_on_input_faces(CGAL::make_property_map(s.face_labels()));
+    }
+    catch(const DS::Error& e)
+    {
+      ADD_FAILURE() << e.what();
+      continue;
+    }
+    const DS::Segmentation_scores sc = DS::evaluate_segmentation(scan.input, scan.input.face_labels, labels);
+    EXPECT_GE(sc.found, sc.ground_truth_teeth / 2);
+    EXPECT_GE(sc.tsa_binary, 0.8);
+    tsa += sc.tsa_binary;
+    iou += sc.mean_iou;
+    teeth += sc.ground_truth_teeth;
+    found += sc.found;
+    if(!std::isnan(sc.boundary_error))
+    {
+      boundary += sc.boundary_error;
+      ++with_boundary;
+    }
+  }
+  const double n = double(files.size());
+  std::cout << "segment_teeth on " << files.size() << " scans: TSA_binary " << tsa / n << ", found " << found << " of "
+            << teeth << ", mean IoU " << iou / n << ", boundary " << boundary / double(with_boundary) << " mm\n";
+  EXPECT_GE(tsa / n, 0.89);
+  EXPECT_GE(double(found), 0.90 * double(teeth));
+  EXPECT_GE(iou / n, 0.79);
+  EXPECT_LE(boundary / double(with_boundary), 0.55);
 }

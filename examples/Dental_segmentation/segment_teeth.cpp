@@ -1,0 +1,247 @@
+// segment_teeth: the whole method on one scan. Writes the scan with a label per face (0 = gingiva,
+// 1..K = teeth in arch order), optionally Teeth3DS-style per-vertex FDI labels and the harmonic
+// field; applies corrections from a seeds file; prints per-stage times and, when the input carries
+// per-face labels (a ground truth, e.g. a generated jaw), the scores against them.
+//
+//   segment_teeth IN [-o OUT.ply] [--json OUT.json] [--field FIELD.ply] [--seeds SEEDS.json]
+//                 [--jaw upper|lower] [--up X Y Z] [--quiet]
+//
+// SEEDS.json: [{"point": [x, y, z], "label": n}, ...]: the scan's vertex nearest to each point is
+// constrained to tooth n (1..K), to the gingiva (0) or to a new tooth (K + 1), in file order.
+//
+// Exit codes: 0 success, 1 bad command line, 2 unreadable input or output, 3 not a dental arch,
+// 4 no tooth found, 5 a bad seeds file.
+#include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
+#include <CGAL/Dental_segmentation/IO/teeth3ds_json.h>
+#include <CGAL/Dental_segmentation/evaluation.h>
+#include <CGAL/Dental_segmentation/segment_teeth.h>
+
+#include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+#include <CGAL/IO/Color.h>
+#include <CGAL/Surface_mesh.h>
+
+#include <CLI/CLI.hpp>
+#include <nlohmann/json.hpp>
+
+#include <cmath>
+#include <cstdio>
+#include <fstream>
+#include <iostream>
+
+namespace DS = CGAL::Dental_segmentation;
+typedef CGAL::Surface_mesh<CGAL::Epick::Point_3> Mesh;
+typedef DS::Segmentation<Mesh> Segmentation;
+
+namespace {
+
+enum Exit { OK = 0, COMMAND_LINE = 1, UNREADABLE = 2, NOT_AN_ARCH = 3, NO_TEETH = 4, BAD_SEEDS = 5 };
+
+struct Failure
+{
+  Exit code;
+  std::string why;
+};
+
+// the corrections of a seeds file, applied in order
+void apply_seeds_file(const std::string& file, const Mesh& mesh, Segmentation& s)
+{
+  std::ifstream in(file);
+  if(!in)
+    throw Failure{BAD_SEEDS, file + ": cannot open"};
+  nlohmann::json j;
+  try
+  {
+    in >> j;
+  }
+  catch(const std::exception& e)
+  {
+    throw Failure{BAD_SEEDS, file + ": not JSON (" + e.what() + ")"};
+  }
+  if(!j.is_array())
+    throw Failure{BAD_SEEDS, file + ": expected an array of {\"point\": [x, y, z], \"label\": n}"};
+  std::size_t k = 0;
+  for(const auto& e : j)
+  {
+    const std::string where = file + ": entry " + std::to_string(k++);
+    if(!e.is_object() || !e.contains("point") || !e.contains("label") || !e["point"].is_array() ||
+       e["point"].size() != 3 || !e["label"].is_number_integer())
+      throw Failure{BAD_SEEDS, where + ": needs \"point\": [x, y, z] and an integer \"label\""};
+    const CGAL::Epick::Point_3 p(e["point"][0].get<double>(), e["point"][1].get<double>(), e["point"][2].get<double>());
+    Mesh::Vertex_index nearest;
+    double best = std::numeric_limits<double>::infinity();
+    for(auto v : mesh.vertices())
+    {
+      const double d = CGAL::squared_distance(mesh.point(v), p);
+      if(d < best)
+      {
+        best = d;
+        nearest = v;
+      }
+    }
+    try
+    {
+      s.add_seed(nearest, e["label"].get<int>());
+    }
+    catch(const DS::Parameter_error& x)
+    {
+      throw Failure{BAD_SEEDS, where + ": " + x.what()};
+    }
+  }
+  s.update();
+}
+
+// the scan with the field as a vertex property and a blue (0) - white (0.5) - red (1) colour
+void write_field(const std::string& file, const Mesh& mesh, const Segmentation& s)
+{
+  Mesh m = mesh;
+  auto field = m.add_property_map<Mesh::Vertex_index, float>("v:field", 0.5f).first;
+  auto colour = m.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
+  for(auto v : m.vertices())
+  {
+    const double x = s.field_at(v);
+    const double f = std::isnan(x) ? 0.5 : x;
+    field[v] = float(f);
+    const double r = f > 0.5 ? 1. : 2. * f, b = f < 0.5 ? 1. : 2. * (1. - f), g = std::min(r, b);
+    colour[v] = CGAL::IO::Color((unsigned char)(255 * r), (unsigned char)(255 * g), (unsigned char)(255 * b));
+  }
+  std::ofstream out(file, std::ios::binary);
+  if(!out || !CGAL::IO::write_PLY(out, m, "segment_teeth --field: the harmonic field (0.5 where the gingiva was cut away)",
+                                  CGAL::parameters::use_binary_mode(true)))
+    throw Failure{UNREADABLE, file + ": cannot write"};
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  CLI::App app{"Segment a dental scan into the gingiva and its teeth (Liao et al. 2015, harmonic fields)."};
+  std::string in, out, json_file, field_file, seeds_file, jaw;
+  std::vector<double> up;
+  bool quiet = false;
+  app.add_option("input", in, "the scan (PLY, STL, OBJ, OFF), in mm")->required();
+  app.add_option("-o,--output", out, "the scan as a labelled PLY (0 = gingiva, 1..K = teeth), faces in the input's order");
+  app.add_option("--json", json_file, "Teeth3DS-style per-vertex FDI labels and instances");
+  app.add_option("--field", field_file, "the harmonic field as a vertex property and colours (PLY)");
+  app.add_option("--seeds", seeds_file, "corrections: [{\"point\": [x, y, z], \"label\": n}, ...] (0 = gingiva, K + 1 = a new tooth)");
+  app.add_option("--jaw", jaw, "a hint: upper or lower")->check(CLI::IsMember({"upper", "lower"}));
+  app.add_option("--up", up, "a hint for the occlusal direction (from the gum to the biting surfaces)")->expected(3);
+  app.add_flag("--quiet", quiet, "print nothing but errors");
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch(const CLI::ParseError& e)
+  {
+    return app.exit(e) == 0 ? OK : COMMAND_LINE;
+  }
+  try
+  {
+    DS::IO::Scan<Mesh> scan;
+    try
+    {
+      DS::IO::read_scan(in, scan);
+    }
+    catch(const DS::Error& e)
+    {
+      throw Failure{UNREADABLE, e.what()};
+    }
+    namespace P = DS::parameters;
+    const std::function<void(const std::string&, double)> progress = [&](const std::string& stage, double seconds) {
+      if(!quiet)
+        std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", stage.c_str(), 1e3 * seconds);
+    };
+    const CGAL::Epick::Vector_3 up_vector = up.size() == 3 ? CGAL::Epick::Vector_3(up[0], up[1], up[2])
+                                                           : CGAL::Epick::Vector_3(0, 0, 0);
+    std::unique_ptr<Segmentation> s;
+    try
+    {
+      const auto np = P::progress_callback(progress);
+      // the hints, when given
+      if(!jaw.empty() && up.size() == 3)
+        s.reset(new Segmentation(scan.mesh, P::jaw(jaw == "upper" ? DS::Jaw::UPPER : DS::Jaw::LOWER,
+                                                   P::up_direction(up_vector, np))));
+      else if(!jaw.empty())
+        s.reset(new Segmentation(scan.mesh, P::jaw(jaw == "upper" ? DS::Jaw::UPPER : DS::Jaw::LOWER, np)));
+      else if(up.size() == 3)
+        s.reset(new Segmentation(scan.mesh, P::up_direction(up_vector, np)));
+      else
+        s.reset(new Segmentation(scan.mesh, np));
+    }
+    catch(const DS::Parameter_error& e)
+    {
+      throw Failure{COMMAND_LINE, e.what()};
+    }
+    catch(const DS::Error& e)
+    {
+      const std::string why = e.what();
+      throw Failure{why.find("no tooth") != std::string::npos ? NO_TEETH : NOT_AN_ARCH, why};
+    }
+    if(!seeds_file.empty())
+      apply_seeds_file(seeds_file, scan.mesh, *s);
+
+    const std::vector<int> labels = scan.labels_on_input_faces(CGAL::make_property_map(s->face_labels()));
+    if(!quiet)
+    {
+      const auto& t = s->times();
+      const auto& cut = s->gingiva_cut();
+      std::printf("%zu teeth (%s jaw); gingiva %s; %.0f ms in all (detection %.0f, cut %.0f, factor %.0f, solve %.0f, "
+                  "boundaries %.0f)\n",
+                  s->teeth().size(), DS::to_string(s->detection().arch.jaw).c_str(),
+                  cut.clipped ? ("cut at " + std::to_string(int(std::lround(cut.cut_height))) + " mm").c_str()
+                              : "not cut",
+                  1e3 * t.total, 1e3 * t.detection, 1e3 * t.cut, 1e3 * t.factor, 1e3 * t.solve, 1e3 * t.boundaries);
+      std::printf("%5s %4s %-8s %5s %7s %9s %6s %10s\n", "label", "FDI", "class", "value", "level", "area_mm2",
+                  "loops", "confidence");
+      for(const auto& tooth : s->teeth())
+        std::printf("%5d %4d %-8s %5.0f %7.3f %9.1f %6zu %10.2f%s\n", tooth.label, tooth.fdi,
+                    DS::to_string(tooth.tooth_class).c_str(), tooth.value, tooth.isoloops.level, tooth.area,
+                    tooth.boundary.size(), tooth.confidence,
+                    tooth.isoloops.method == "isoloop" ? "" : "   (no valid isoloop: its seeds)");
+      if(scan.has_labels())
+      {
+        const DS::Segmentation_scores sc = DS::evaluate_segmentation(scan.input, scan.input.face_labels, labels);
+        std::printf("against the file's labels: TSA_binary %.3f, teeth found %zu of %zu, missed %zu, spurious %zu, "
+                    "mean IoU %.3f, boundary error %.3f mm\n",
+                    sc.tsa_binary, sc.found, sc.ground_truth_teeth, sc.missed, sc.spurious, sc.mean_iou,
+                    sc.boundary_error);
+      }
+    }
+    try
+    {
+      if(!out.empty())
+      {
+        DS::IO::write_labeled_PLY(out, scan.input, labels,
+                                  {"segment_teeth: label 0 = gingiva, 1..K = teeth in arch order"});
+        if(!quiet)
+          std::printf("wrote %s\n", out.c_str());
+      }
+      if(!json_file.empty())
+      {
+        std::vector<int> fdi(s->teeth().size() + 1, 0);
+        for(const auto& tooth : s->teeth())
+          fdi[std::size_t(tooth.label)] = tooth.fdi;
+        DS::IO::write_teeth3ds_json(
+            json_file, DS::IO::teeth3ds_labels_from_face_labels(scan.input.points.size(), scan.input.triangles, labels,
+                                                                 fdi, "", DS::to_string(s->detection().arch.jaw)));
+        if(!quiet)
+          std::printf("wrote %s\n", json_file.c_str());
+      }
+    }
+    catch(const DS::Error& e)
+    {
+      throw Failure{UNREADABLE, e.what()};
+    }
+    if(!field_file.empty())
+    {
+      write_field(field_file, scan.mesh, *s);
+      if(!quiet)
+        std::printf("wrote %s\n", field_file.c_str());
+    }
+    return OK;
+  }
+  catch(const Failure& f)
+  {
+    std::cerr << "segment_teeth: " << f.why << std::endl;
+    return f.code;
+  }
+}

@@ -1,0 +1,90 @@
+// Copyright (c) 2026 The Dental_segmentation authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Dental_segmentation package.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Dental_segmentation authors
+
+#ifndef CGAL_DENTAL_SEGMENTATION_INTERNAL_TOOTH_BOUNDARIES_CORE_H
+#define CGAL_DENTAL_SEGMENTATION_INTERNAL_TOOTH_BOUNDARIES_CORE_H
+
+// Step 5 on the kept mesh of the gingiva cut: the isoloop families of the teeth, the chosen loop
+// per tooth and the face labels. Not templated (the kept mesh is always a `Gingiva_cut::Mesh`),
+// so that a build can compile it once.
+
+#include <CGAL/Dental_segmentation/internal/config.h>
+#include <CGAL/Dental_segmentation/internal/gingiva_cut_core.h>
+
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Dental_segmentation {
+
+/*!
+  \ingroup PkgDentalSegmentationBoundaries
+  \brief One level of a tooth's family of isoloops.
+
+  For a tooth constrained to 1 the *region* at level c is the union of the connected parts of
+  {field > c} that hold the tooth's seeds; for a tooth constrained to 0 it is the same with
+  1 - field. `level` is always c in (0.5, 1).
+*/
+struct Isoloop_level
+{
+  double level = 0;          ///< c, in (0.5, 1)
+  /// `true` when the region holds seeds of no other tooth (it is a candidate boundary)
+  bool valid = false;
+  std::size_t parts = 0;     ///< connected parts of the region
+  double length = 0;         ///< length of the region's boundary loops, mm
+  double mean_gradient = 0;  ///< length-weighted mean of |grad field| along the loops, 1/mm
+  double area = 0;           ///< area of the region (a third of each face per vertex), mm²
+};
+
+/*!
+  \ingroup PkgDentalSegmentationBoundaries
+  \brief The boundary chosen for one tooth, and the family it was chosen from.
+*/
+struct Tooth_boundary
+{
+  std::vector<Isoloop_level> levels; ///< by increasing level
+  int chosen = -1;                   ///< index of the chosen level in `levels`, -1 when none
+  double level = 0;                  ///< the chosen level (0 when none)
+  /// `"isoloop"`, or `"seeds"` when no level is valid (the tooth is its seed patch alone)
+  std::string method;
+  /// in [0, 1]: how little the region's area changes over the valid levels within 0.1 of the
+  /// chosen one (1: not at all; 0: by half or more, or no valid level)
+  double stability = 0;
+  /// the chosen level's loops (closed polylines, first point not repeated), on the kept mesh
+  std::vector<std::vector<Epick::Point_3> > loops;
+  double area = 0;                   ///< area of the tooth's faces on the kept mesh, mm²
+};
+
+namespace internal {
+
+struct Boundary_options
+{
+  int isoline_count = 50;        // levels sampled in (0.5, 1)
+  double boundary_level = 0.62;  // the valid level nearest to it is chosen
+  double minimum_level = 0.52;   // levels below are not used (they run along the 0.5 set)
+};
+
+// `field` and `seeds` are by vertex index of `mesh`, `values` the teeth's constraint values (0 or
+// 1). Fills one `Tooth_boundary` per tooth and returns the kept faces' labels (0 = gingiva, t + 1
+// = tooth t): a face belongs to a tooth when two or three of its vertices are in the tooth's
+// region at its chosen level.
+CGAL_DENTAL_SEGMENTATION_DECL std::vector<int>
+extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double>& field,
+                         const std::vector<std::vector<std::size_t> >& seeds, const std::vector<double>& values,
+                         const Boundary_options& options, std::vector<Tooth_boundary>& boundaries);
+
+} // namespace internal
+} // namespace Dental_segmentation
+} // namespace CGAL
+
+#if CGAL_DENTAL_SEGMENTATION_INCLUDE_IMPLEMENTATION
+#  include <CGAL/Dental_segmentation/internal/tooth_boundaries_core_impl.h>
+#endif
+
+#endif // CGAL_DENTAL_SEGMENTATION_INTERNAL_TOOTH_BOUNDARIES_CORE_H

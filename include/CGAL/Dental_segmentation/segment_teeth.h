@@ -1,0 +1,554 @@
+// Copyright (c) 2026 The Dental_segmentation authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Dental_segmentation package.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Dental_segmentation authors
+
+#ifndef CGAL_DENTAL_SEGMENTATION_SEGMENT_TEETH_H
+#define CGAL_DENTAL_SEGMENTATION_SEGMENT_TEETH_H
+
+/// \file segment_teeth.h
+/// The package's entry point: `segment_teeth()` and the `Segmentation` it returns, which keeps the
+/// factored field for interactive correction.
+
+#include <CGAL/Dental_segmentation/Concavity_aware_cotangent_weights.h>
+#include <CGAL/Dental_segmentation/Error.h>
+#include <CGAL/Dental_segmentation/Harmonic_field.h>
+#include <CGAL/Dental_segmentation/gingiva_cut.h>
+#include <CGAL/Dental_segmentation/named_parameters.h>
+#include <CGAL/Dental_segmentation/tooth_seeds.h>
+#include <CGAL/Dental_segmentation/internal/tooth_boundaries_core.h>
+
+#include <CGAL/Real_timer.h>
+#include <CGAL/boost/graph/iterator.h>
+
+#include <functional>
+#include <iostream>
+#include <limits>
+#include <memory>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Dental_segmentation {
+
+/*!
+  \ingroup PkgDentalSegmentationBoundaries
+  \brief One tooth of a `Segmentation`.
+*/
+struct Segmented_tooth
+{
+  int label = 0;                 ///< its face label, 1..K in arch order (0 is the gingiva)
+  int fdi = 0;                   ///< its FDI number (11-48), 0 for a tooth added by a correction
+  Tooth_class tooth_class = Tooth_class::MOLAR; ///< its class, from the numbering
+  double value = 1;              ///< its constraint value in the field (0 or 1)
+  std::vector<Epick::Point_3> seed_points; ///< the positions of its constrained vertices
+  /// its boundary: the chosen isoloop(s), closed polylines on the scan's surface
+  std::vector<std::vector<Epick::Point_3> > boundary;
+  double area = 0;               ///< the area of its faces on the input mesh, mm²
+  /// in [0, 1]: the weaker of the detection's confidence in its interstices and the stability of
+  /// its region around the chosen level; 0 when it fell back to its seeds
+  double confidence = 0;
+  Tooth_boundary isoloops;       ///< the isoloop family it was chosen from, and the choice
+};
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+// the default weights of the segmentation: gamma = 0.001 on edges whose normal difference
+// exceeds 0.25 (measured on the real scans, see the user manual)
+constexpr double segmentation_concavity_factor = 0.001;
+constexpr double segmentation_concavity_threshold = 0.25;
+
+template <typename WeightTraits, typename NamedParameters>
+struct Segmentation_weights
+{
+  static WeightTraits get(const NamedParameters& np)
+  {
+    return parameters::choose_parameter(parameters::get_parameter(np, internal_np::weight_traits), WeightTraits());
+  }
+};
+template <typename ConcavityTest, typename NamedParameters>
+struct Segmentation_weights<Concavity_aware_cotangent_weights<ConcavityTest>, NamedParameters>
+{
+  typedef Concavity_aware_cotangent_weights<ConcavityTest> W;
+  static W get(const NamedParameters& np)
+  {
+    if(!parameters::is_default_parameter<NamedParameters, internal_np::weight_traits_t>::value)
+      return parameters::choose_parameter(parameters::get_parameter(np, internal_np::weight_traits), W());
+    const double factor = parameters::choose_parameter(parameters::get_parameter(np, internal_np::concavity_factor),
+                                                       segmentation_concavity_factor);
+    const double threshold = parameters::choose_parameter(
+        parameters::get_parameter(np, internal_np::concavity_threshold), segmentation_concavity_threshold);
+    return W(factor, ConcavityTest(threshold));
+  }
+};
+
+} // namespace internal
+/// \endcond
+
+/*!
+  \ingroup PkgDentalSegmentationBoundaries
+  \brief The segmentation of one scan into the gingiva and its teeth, with everything each stage
+  found, and the factored harmonic field for cheap corrections.
+
+  The constructor runs the whole method of Liao et al. 2015 (see `segment_teeth()`). A correction
+  (`add_seed()`, `remove_seeds()`) changes the constraints; `update()` then solves the field
+  again (factoring it again only when the set of constrained vertices changed) and extracts the
+  boundaries again. The scan must outlive the object.
+
+  \tparam TriangleMesh a model of `FaceListGraph` with triangle faces
+  \tparam WeightTraits a model of `HarmonicFieldWeights`
+  \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d`, as for `Harmonic_field`
+*/
+template <typename TriangleMesh,
+          typename WeightTraits = Concavity_aware_cotangent_weights<>,
+          typename SolverTraits = Simplicial_LDLT_field_solver>
+class Segmentation
+{
+public:
+  /// the scan's vertex descriptor
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  /// the scan's face descriptor
+  typedef typename boost::graph_traits<TriangleMesh>::face_descriptor face_descriptor;
+  /// the mesh the field is solved on: the part of the scan kept by the gingiva cut
+  typedef Gingiva_cut::Mesh Kept_mesh;
+  /// the field
+  typedef Harmonic_field<Kept_mesh, WeightTraits, SolverTraits> Field;
+
+  /// seconds per stage of the last run (the constructor, or the last `update()`)
+  struct Times
+  {
+    double detection = 0;  ///< steps 1 and 2 (`detect_teeth()`)
+    double cut = 0;        ///< step 3 (`cut_gingiva()`)
+    double factor = 0;     ///< step 4: building the Laplacian and factoring it
+    double solve = 0;      ///< step 4: the solve
+    double boundaries = 0; ///< step 5: isoloops and labels
+    double total = 0;      ///< all of it
+  };
+
+  /*!
+    segments `mesh`; see `segment_teeth()` for the named parameters.
+    \throws Input_error when the mesh is not a usable triangle mesh or shows no dental arch (no
+    tooth found)
+    \throws Parameter_error when a parameter is out of its range
+  */
+  template <typename NamedParameters = parameters::Default_named_parameters>
+  explicit Segmentation(const TriangleMesh& mesh, const NamedParameters& np = parameters::default_values())
+    : m_mesh(mesh), m_state(new State)
+  {
+    m_state->verbose = parameters::choose_parameter(parameters::get_parameter(np, internal_np::verbose), false);
+    m_state->progress = parameters::choose_parameter(
+        parameters::get_parameter(np, internal_np::progress_callback),
+        std::function<void(const std::string&, double)>());
+    m_state->options.isoline_count =
+        parameters::choose_parameter(parameters::get_parameter(np, internal_np::isoline_count), 50);
+    m_state->options.boundary_level =
+        parameters::choose_parameter(parameters::get_parameter(np, internal_np::boundary_level), 0.62);
+    CGAL::Real_timer total, timer;
+    total.start();
+    timer.start();
+    m_state->detection = detect_teeth(mesh, np);
+    if(m_state->detection.teeth.empty())
+      throw Input_error("segment_teeth(): no tooth found");
+    m_state->times.detection = timer.time();
+    report("detection", m_state->times.detection);
+    timer.reset();
+    m_state->cut = cut_gingiva(mesh, m_state->detection.frame, np);
+    m_state->times.cut = timer.time();
+    report("gingiva cut", m_state->times.cut);
+    timer.reset();
+    // the input's vertex indices, and the kept vertex of each input vertex
+    std::size_t n = 0;
+    m_vertex_index = get(CGAL::dynamic_vertex_property_t<std::size_t>(), mesh);
+    for(vertex_descriptor v : vertices(mesh))
+    {
+      put(m_vertex_index, v, n++);
+      m_state->input_vertices.push_back(v);
+    }
+    m_state->kept_of_input.assign(n, no_vertex);
+    for(auto v : m_state->cut.mesh.vertices())
+      if(m_state->cut.input_vertex[v] != Gingiva_cut::no_input_vertex)
+        m_state->kept_of_input[m_state->cut.input_vertex[v]] = std::size_t(v);
+    m_state->field.reset(new Field(m_state->cut.mesh, internal::Segmentation_weights<WeightTraits, NamedParameters>::get(np)));
+    for(const auto& t : m_state->detection.teeth)
+    {
+      Tooth_record r;
+      r.fdi = t.fdi;
+      r.tooth_class = t.tooth_class;
+      r.value = t.value;
+      r.detection_confidence = t.confidence;
+      for(vertex_descriptor v : t.vertices)
+      {
+        const std::size_t k = m_state->kept_of_input[get(m_vertex_index, v)];
+        if(k != no_vertex)
+          r.seeds.push_back(k);
+      }
+      m_state->records.push_back(r);
+    }
+    for(auto v : m_state->cut.constraint_vertices())
+      m_state->gingiva_seeds.push_back(std::size_t(v));
+    apply_constraints();
+    m_state->field->precompute();
+    m_state->times.factor = timer.time();
+    report("field factorisation", m_state->times.factor);
+    solve_and_extract();
+    m_state->times.total = total.time();
+  }
+
+  /// \name Results
+  /// @{
+
+  /// the teeth, in arch order (`teeth()[i].label == i + 1`)
+  const std::vector<Segmented_tooth>& teeth() const { return m_state->teeth; }
+  /// the label of each face of the scan, in the order of `faces(mesh)` (0 = gingiva)
+  const std::vector<int>& face_labels() const { return m_state->face_labels; }
+  /// writes the label of each face of the scan into `face_label_map` (writable, value `int`)
+  template <typename FaceLabelMap>
+  void face_labels(FaceLabelMap face_label_map) const
+  {
+    std::size_t i = 0;
+    for(face_descriptor f : faces(m_mesh))
+      put(face_label_map, f, m_state->face_labels[i++]);
+  }
+  /// steps 1 and 2: the occlusal frame, features, arch and seeds
+  const Teeth_detection<TriangleMesh>& detection() const { return m_state->detection; }
+  /// step 3: the gingiva cut, with the kept mesh
+  const Gingiva_cut& gingiva_cut() const { return m_state->cut; }
+  /// step 4: the field on the kept mesh's vertices (by index)
+  const std::vector<double>& field() const { return m_state->phi; }
+  /// the field at a vertex of the scan; NaN when the gingiva cut removed it
+  double field_at(vertex_descriptor v) const
+  {
+    const std::size_t k = m_state->kept_of_input[get(m_vertex_index, v)];
+    return k == no_vertex ? std::numeric_limits<double>::quiet_NaN() : m_state->phi[k];
+  }
+  /// the harmonic field object (its constraints and factorisation)
+  const Field& harmonic_field() const { return *m_state->field; }
+  /// seconds per stage of the last run
+  const Times& times() const { return m_state->times; }
+  /// @}
+
+  /// \name Correction
+  /// @{
+
+  /*!
+    constrains the scan's vertex `v` and its neighbours (one ring on the kept mesh) to belong to
+    tooth `label` (1 to the number of teeth), to the gingiva (`label` 0, the value 0.5), or to a
+    new tooth (`label` = the number of teeth + 1, valued opposite to the nearest tooth). Takes
+    effect at `update()`.
+    \throws Parameter_error when `label` is out of range or the gingiva cut removed `v`.
+  */
+  void add_seed(vertex_descriptor v, int label)
+  {
+    const std::size_t k = kept_vertex(v, "add_seed()");
+    const int K = int(m_state->records.size());
+    if(label < 0 || label > K + 1)
+      throw Parameter_error("Segmentation::add_seed(): label " + std::to_string(label) + " is not in [0, " +
+                            std::to_string(K + 1) + "]");
+    std::vector<std::size_t> patch(1, k);
+    for(auto u : CGAL::vertices_around_target(m_state->cut.mesh.halfedge(Kept_mesh::Vertex_index(
+                                                  static_cast<Kept_mesh::size_type>(k))),
+                                              m_state->cut.mesh))
+      patch.push_back(std::size_t(u));
+    // the patch leaves any other tooth's seeds
+    for(auto& r : m_state->records)
+      r.seeds.erase(std::remove_if(r.seeds.begin(), r.seeds.end(),
+                                   [&](std::size_t s) { return std::find(patch.begin(), patch.end(), s) != patch.end(); }),
+                    r.seeds.end());
+    m_state->constraints_changed = true;
+    if(label == 0)
+      m_state->gingiva_seeds.insert(m_state->gingiva_seeds.end(), patch.begin(), patch.end());
+    else
+    {
+      if(label == K + 1)
+        m_state->records.push_back(new_tooth(k));
+      auto& s = m_state->records[std::size_t(label - 1)].seeds;
+      s.insert(s.end(), patch.begin(), patch.end());
+    }
+  }
+
+  /// removes the tooth and gingiva constraints of the kept vertices within `radius` mm of the
+  /// scan's vertex `v` (the cut loop and rim stay at 0.5); a tooth left without seeds is dropped.
+  /// Takes effect at `update()`.
+  /// \throws Parameter_error when the gingiva cut removed `v` or `radius` is negative.
+  void remove_seeds(vertex_descriptor v, double radius)
+  {
+    const std::size_t k = kept_vertex(v, "remove_seeds()");
+    if(!(radius >= 0.))
+      throw Parameter_error("Segmentation::remove_seeds(): the radius must be >= 0");
+    const auto& km = m_state->cut.mesh;
+    const Epick::Point_3 p = km.point(Kept_mesh::Vertex_index(static_cast<Kept_mesh::size_type>(k)));
+    auto near = [&](std::size_t s) {
+      return CGAL::squared_distance(km.point(Kept_mesh::Vertex_index(static_cast<Kept_mesh::size_type>(s))), p) <=
+             radius * radius;
+    };
+    m_state->constraints_changed = true;
+    for(auto& r : m_state->records)
+      r.seeds.erase(std::remove_if(r.seeds.begin(), r.seeds.end(), near), r.seeds.end());
+    std::vector<char> cut_set(km.number_of_vertices(), 0);
+    for(auto u : m_state->cut.constraint_vertices())
+      cut_set[std::size_t(u)] = 1;
+    m_state->gingiva_seeds.erase(std::remove_if(m_state->gingiva_seeds.begin(), m_state->gingiva_seeds.end(),
+                                                [&](std::size_t s) { return !cut_set[s] && near(s); }),
+                                 m_state->gingiva_seeds.end());
+    m_state->records.erase(std::remove_if(m_state->records.begin(), m_state->records.end(),
+                                          [](const Tooth_record& r) { return r.seeds.empty(); }),
+                           m_state->records.end());
+  }
+
+  /// solves the field for the current seeds (factoring again only when the set of constrained
+  /// vertices changed) and extracts the boundaries and labels again.
+  void update()
+  {
+    CGAL::Real_timer total, timer;
+    total.start();
+    timer.start();
+    if(m_state->constraints_changed)
+      apply_constraints();
+    if(m_state->field->number_of_constraints() == 0)
+      throw Error("Segmentation::update(): no constraint left");
+    const std::size_t before = m_state->field->number_of_factorizations();
+    m_state->times = Times();
+    solve_and_extract();
+    if(m_state->field->number_of_factorizations() != before)
+    {
+      // the solve included a factorisation
+      m_state->times.factor = m_state->times.solve;
+      m_state->times.solve = 0;
+    }
+    m_state->times.total = total.time();
+  }
+  /// @}
+
+private:
+  static constexpr std::size_t no_vertex = std::size_t(-1);
+
+  struct Tooth_record
+  {
+    std::vector<std::size_t> seeds; // kept vertices
+    int fdi = 0;
+    Tooth_class tooth_class = Tooth_class::MOLAR;
+    double value = 1;
+    double detection_confidence = 0;
+  };
+  struct State
+  {
+    Teeth_detection<TriangleMesh> detection;
+    Gingiva_cut cut;
+    std::vector<vertex_descriptor> input_vertices;
+    std::vector<std::size_t> kept_of_input;
+    std::unique_ptr<Field> field;
+    std::vector<Tooth_record> records;
+    std::vector<std::size_t> gingiva_seeds; // the 0.5 set and the user's gingiva seeds
+    std::vector<double> phi;
+    std::vector<Tooth_boundary> boundaries;
+    std::vector<Segmented_tooth> teeth;
+    std::vector<int> face_labels;
+    internal::Boundary_options options;
+    Times times;
+    bool constraints_changed = false; // by a correction, since the field's constraints were set
+    bool verbose = false;
+    std::function<void(const std::string&, double)> progress;
+  };
+
+  void report(const std::string& stage, double seconds) const
+  {
+    if(m_state->verbose)
+      std::cerr << "segment_teeth: " << stage << " " << seconds * 1000. << " ms" << std::endl;
+    if(m_state->progress)
+      m_state->progress(stage, seconds);
+  }
+
+  std::size_t kept_vertex(vertex_descriptor v, const char* what) const
+  {
+    const std::size_t k = m_state->kept_of_input[get(m_vertex_index, v)];
+    if(k == no_vertex)
+      throw Parameter_error(std::string("Segmentation::") + what + ": the vertex was cut away with the gingiva");
+    return k;
+  }
+
+  Tooth_record new_tooth(std::size_t k) const
+  {
+    Tooth_record r;
+    r.fdi = 0;
+    r.tooth_class = Tooth_class::MOLAR;
+    r.detection_confidence = 1; // the user's
+    const auto& km = m_state->cut.mesh;
+    const Epick::Point_3 p = km.point(Kept_mesh::Vertex_index(static_cast<Kept_mesh::size_type>(k)));
+    double best = std::numeric_limits<double>::infinity();
+    r.value = 1;
+    for(const auto& t : m_state->records)
+      for(std::size_t s : t.seeds)
+      {
+        const double d = CGAL::squared_distance(km.point(Kept_mesh::Vertex_index(static_cast<Kept_mesh::size_type>(s))), p);
+        if(d < best)
+        {
+          best = d;
+          r.value = 1. - t.value;
+        }
+      }
+    return r;
+  }
+
+  void apply_constraints()
+  {
+    m_state->constraints_changed = false;
+    Field& f = *m_state->field;
+    f.clear_constraints();
+    for(std::size_t s : m_state->gingiva_seeds)
+      f.add_constraint(Kept_mesh::Vertex_index(static_cast<Kept_mesh::size_type>(s)), 0.5);
+    for(const auto& r : m_state->records)
+      for(std::size_t s : r.seeds)
+        f.add_constraint(Kept_mesh::Vertex_index(static_cast<Kept_mesh::size_type>(s)), r.value);
+  }
+
+  void solve_and_extract()
+  {
+    CGAL::Real_timer timer;
+    timer.start();
+    State& st = *m_state;
+    st.phi.assign(st.cut.mesh.number_of_vertices(), 0.5);
+    st.field->update(CGAL::make_property_map(st.phi));
+    st.times.solve = timer.time();
+    report("field solve", st.times.solve);
+    timer.reset();
+    std::vector<std::vector<std::size_t> > seeds;
+    std::vector<double> values;
+    for(const auto& r : st.records)
+    {
+      seeds.push_back(r.seeds);
+      values.push_back(r.value);
+    }
+    const std::vector<int> kept_labels =
+        internal::extract_tooth_boundaries(st.cut.mesh, st.phi, seeds, values, st.options, st.boundaries);
+    st.face_labels = st.cut.labels_on_input_faces(kept_labels);
+    st.teeth.assign(st.records.size(), Segmented_tooth());
+    std::vector<double> area(st.records.size() + 1, 0.);
+    std::size_t i = 0;
+    for(face_descriptor f : faces(m_mesh))
+    {
+      const int l = st.face_labels[i++];
+      if(l > 0)
+        area[std::size_t(l)] += CGAL::Polygon_mesh_processing::face_area(f, m_mesh);
+    }
+    for(std::size_t t = 0; t < st.records.size(); ++t)
+    {
+      Segmented_tooth& s = st.teeth[t];
+      const Tooth_record& r = st.records[t];
+      s.label = int(t) + 1;
+      s.fdi = r.fdi;
+      s.tooth_class = r.tooth_class;
+      s.value = r.value;
+      for(std::size_t v : r.seeds)
+        s.seed_points.push_back(st.cut.mesh.point(Kept_mesh::Vertex_index(static_cast<Kept_mesh::size_type>(v))));
+      s.isoloops = st.boundaries[t];
+      s.boundary = s.isoloops.loops;
+      s.area = area[t + 1];
+      s.confidence = s.isoloops.method == "isoloop" ? (std::min)(r.detection_confidence, s.isoloops.stability) : 0.;
+    }
+    st.times.boundaries = timer.time();
+    report("boundaries", st.times.boundaries);
+  }
+
+  const TriangleMesh& m_mesh;
+  typename boost::property_map<TriangleMesh, CGAL::dynamic_vertex_property_t<std::size_t> >::const_type m_vertex_index;
+  std::unique_ptr<State> m_state;
+};
+
+/*!
+  \ingroup PkgDentalSegmentationBoundaries
+  \brief segments a scan of one dental arch into the gingiva and its teeth, and writes each face's
+  label into `face_label_map` (0 = gingiva, 1..K = the teeth in arch order).
+
+  The method is Liao et al. 2015: the occlusal frame and the teeth's seed patches
+  (`detect_teeth()`), the gingiva cut (`cut_gingiva()`), one harmonic field on the kept part with
+  the seeds alternately at 1 and 0 and the cut loop at 0.5 (`Harmonic_field`), and per tooth the
+  isoloop around its seeds: the region above a level c (below 1 - c for teeth at 0) that holds its
+  seeds and no other tooth's, at the valid level nearest to `boundary_level` among `isoline_count`
+  levels in (0.5, 1). A tooth whose seeds share every region with another tooth's is its seed
+  patch alone (confidence 0). Faces cut away with the gingiva are gingiva; an input face split by
+  the cut takes the label of most of its kept area.
+
+  \tparam TriangleMesh a model of `FaceListGraph` with triangle faces
+  \tparam FaceLabelMap a writable property map from faces to `int`
+  \param mesh the scan, in mm, in any pose; it must outlive the result
+  \param face_label_map receives the labels
+  \param np optional named parameters: all those of `detect_teeth()` and `cut_gingiva()`, and
+
+  \cgalNamedParamsBegin
+    \cgalParamNBegin{weight_traits}
+      \cgalParamDescription{the edge weights of the field, a model of `HarmonicFieldWeights`}
+      \cgalParamDefault{`Concavity_aware_cotangent_weights<>` with the two parameters below}
+    \cgalParamNEnd
+    \cgalParamNBegin{concavity_factor}
+      \cgalParamDescription{gamma on concave edges, for the default weights}
+      \cgalParamDefault{0.001}
+    \cgalParamNEnd
+    \cgalParamNBegin{concavity_threshold}
+      \cgalParamDescription{the normal-difference threshold of the default weights' concavity test}
+      \cgalParamDefault{0.25}
+    \cgalParamNEnd
+    \cgalParamNBegin{solver_traits}
+      \cgalParamDescription{an object whose type is the sparse solver (a model of
+        `SparseLinearAlgebraWithFactorTraits_d`)}
+      \cgalParamDefault{`Simplicial_LDLT_field_solver`}
+    \cgalParamNEnd
+    \cgalParamNBegin{isoline_count}
+      \cgalParamDescription{the number of levels sampled in (0.5, 1), 2 to 1000}
+      \cgalParamDefault{50}
+    \cgalParamNEnd
+    \cgalParamNBegin{boundary_level}
+      \cgalParamDescription{the level, in (0.5, 1), whose nearest valid level is chosen}
+      \cgalParamDefault{0.62}
+    \cgalParamNEnd
+    \cgalParamNBegin{up_direction}
+      \cgalParamDescription{a hint: the direction from the gum towards the biting surfaces}
+      \cgalParamDefault{found from the scan}
+    \cgalParamNEnd
+    \cgalParamNBegin{jaw}
+      \cgalParamDescription{a hint: `Jaw::UPPER` or `Jaw::LOWER`}
+      \cgalParamDefault{found from the scan}
+    \cgalParamNEnd
+    \cgalParamNBegin{progress_callback}
+      \cgalParamDescription{called after each stage with its name and its seconds}
+      \cgalParamType{`std::function<void(const std::string&, double)>`}
+      \cgalParamDefault{none}
+    \cgalParamNEnd
+    \cgalParamNBegin{verbose}
+      \cgalParamDescription{print each stage's time and outcome on `std::cerr`}
+      \cgalParamDefault{false}
+    \cgalParamNEnd
+  \cgalNamedParamsEnd
+
+  \returns the `Segmentation`, with per tooth its label, FDI number, class, seeds, boundary,
+  area and confidence, the stages' results and times, and the factored field for corrections
+  \throws Input_error when the mesh is not a usable triangle mesh or no tooth is found
+  \throws Parameter_error when a parameter is out of its range
+*/
+template <typename TriangleMesh, typename FaceLabelMap, typename NamedParameters = parameters::Default_named_parameters>
+Segmentation<TriangleMesh,
+             typename CGAL::internal_np::Lookup_named_param_def<internal_np::weight_traits_t, NamedParameters,
+                                                                Concavity_aware_cotangent_weights<> >::type,
+             typename CGAL::internal_np::Lookup_named_param_def<internal_np::solver_traits_t, NamedParameters,
+                                                                Simplicial_LDLT_field_solver>::type>
+segment_teeth(const TriangleMesh& mesh, FaceLabelMap face_label_map,
+              const NamedParameters& np = parameters::default_values())
+{
+  Segmentation<TriangleMesh,
+               typename CGAL::internal_np::Lookup_named_param_def<internal_np::weight_traits_t, NamedParameters,
+                                                                  Concavity_aware_cotangent_weights<> >::type,
+               typename CGAL::internal_np::Lookup_named_param_def<internal_np::solver_traits_t, NamedParameters,
+                                                                  Simplicial_LDLT_field_solver>::type>
+      s(mesh, np);
+  s.face_labels(face_label_map);
+  return s;
+}
+
+} // namespace Dental_segmentation
+} // namespace CGAL
+
+#endif // CGAL_DENTAL_SEGMENTATION_SEGMENT_TEETH_H
