@@ -10,7 +10,7 @@ for p in f3d xvfb; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed" || need="${need:-} $p"
 done
 if [ -n "${need:-}" ]; then apt-get update -qq && DEBIAN_FRONTEND=noninteractive apt-get install -y -qq $need; fi
-cmake --build "$build" --target make_synthetic_jaw harmonic_field_with_own_seeds detect_teeth cut_gingiva >/dev/null
+cmake --build "$build" --target make_synthetic_jaw harmonic_field_with_own_seeds detect_teeth cut_gingiva segment_teeth >/dev/null
 tmp=$(mktemp -d)
 render() { # IN OUT extra-f3d-options...
   local in=$1 out=$2; shift 2
@@ -39,5 +39,10 @@ render "$tmp/cast_cut.ply" "$fig/gingiva_cut_plaster.png" --camera-position=0,-1
 "$build"/examples/Dental_segmentation/make_synthetic_jaw -o "$tmp/open.ply" --faces 60000 --seed 3 --random-pose >/dev/null
 "$build"/examples/Dental_segmentation/cut_gingiva "$tmp/open.ply" "$tmp/open_cut.ply" --aligned >/dev/null || true
 render "$tmp/open_cut.ply" "$fig/gingiva_cut_intraoral.png" --camera-position=0,-170,25 --camera-focal-point=0,0,-12
+# the whole method: segment_teeth's labels and its field on a generated lower jaw with crowding
+"$build"/examples/Dental_segmentation/make_synthetic_jaw -o "$tmp/whole.ply" --faces 60000 --seed 4 --crowding 0.5 >/dev/null
+"$build"/examples/Dental_segmentation/segment_teeth "$tmp/whole.ply" -o "$tmp/whole_labels.ply" --field "$tmp/whole_field.ply" --quiet
+render "$tmp/whole_labels.ply" "$fig/segment_teeth_synthetic.png" --camera-elevation-angle=50
+render "$tmp/whole_field.ply" "$fig/segment_teeth_field.png" --camera-elevation-angle=50 --scalars=RGBA
 rm -rf "$tmp"
 echo "render_figures: wrote $(ls "$fig" | tr '\n' ' ')"

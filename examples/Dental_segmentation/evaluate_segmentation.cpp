@@ -285,6 +285,41 @@ int main(int argc, char** argv)
     std::printf("%-8s %8s %8s %8s %9s %8s\n", names[k], fmt(tsa[k]).c_str(), fmt(iou[k]).c_str(), fmt(f1[k]).c_str(),
                 fmt(bnd[k]).c_str(), fmt(tla[k]).c_str());
 
+  // per dataset: the first folder of each file's path (when there are several)
+  std::map<std::string, std::vector<const Row*> > datasets;
+  for(const Row& r : rows)
+  {
+    const fs::path p(r.name);
+    datasets[p.has_parent_path() ? p.begin()->string() : std::string(".")].push_back(&r);
+  }
+  if(datasets.size() > 1)
+  {
+    std::printf("\n%-32s %5s %6s %6s %6s %5s %7s %7s %9s\n", "dataset (means)", "files", "teeth", "found", "missed",
+                "spur", "TSA", "mIoU", "bound_mm");
+    for(const auto& d : datasets)
+    {
+      std::size_t teeth = 0, f = 0, missed = 0, spurious = 0, nb = 0;
+      double t = 0, u = 0, b = 0;
+      for(const Row* r : d.second)
+      {
+        teeth += r->scores.ground_truth_teeth;
+        f += r->scores.found;
+        missed += r->scores.missed;
+        spurious += r->scores.spurious;
+        t += r->scores.tsa_binary;
+        u += r->scores.mean_iou;
+        if(!std::isnan(r->scores.boundary_error))
+        {
+          b += r->scores.boundary_error;
+          ++nb;
+        }
+      }
+      const double n = double(d.second.size());
+      std::printf("%-32s %5zu %6zu %6zu %6zu %5zu %7.3f %7.3f %9s\n", d.first.c_str(), d.second.size(), teeth, f, missed,
+                  spurious, t / n, u / n, nb ? fmt(b / double(nb)).c_str() : "-");
+    }
+  }
+
   if(!json_file.empty())
   {
     nlohmann::json j;

@@ -105,8 +105,8 @@ void write_field(const std::string& file, const Mesh& mesh, const Segmentation& 
     colour[v] = CGAL::IO::Color((unsigned char)(255 * r), (unsigned char)(255 * g), (unsigned char)(255 * b));
   }
   std::ofstream out(file, std::ios::binary);
-  if(!out || !CGAL::IO::write_PLY(out, m, "segment_teeth --field: the harmonic field (0.5 where the gingiva was cut away)",
-                                  CGAL::parameters::use_binary_mode(true)))
+  CGAL::IO::set_binary_mode(out);
+  if(!out || !CGAL::IO::write_PLY(out, m, "segment_teeth --field: the harmonic field (0.5 where the gingiva was cut away)"))
     throw Failure{UNREADABLE, file + ": cannot write"};
 }
 

@@ -32,7 +32,7 @@ set_tests_properties(evaluate_real_scans_against_themselves PROPERTIES SKIP_REGU
 # The example executables' error handling.
 add_test(NAME executables_exit_codes_and_batch_mode
   COMMAND ${CMAKE_COMMAND} -DTOOL=$<TARGET_FILE:make_synthetic_jaw> -DEVAL=$<TARGET_FILE:evaluate_segmentation>
-          -DCUT=$<TARGET_FILE:cut_gingiva> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/executables
+          -DCUT=$<TARGET_FILE:cut_gingiva> -DSEG=$<TARGET_FILE:segment_teeth> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/executables
           -P ${CMAKE_CURRENT_SOURCE_DIR}/executables_errors.cmake)
 
 # The doc builds without warnings.

@@ -49,3 +49,27 @@ if(NOT rc EQUAL 0 OR NOT out MATCHES "<- chosen" OR NOT out MATCHES "cut at -[0-
 endif()
 expect_exit(3 ${CUT} ${OUT}/cast.ply ${OUT}/cast_cut.ply --depth 80)
 expect_exit(0 ${EVAL} --cut ${OUT}/cast.ply)
+
+# segment_teeth: bad command lines (1), unreadable scan (2), not a dental arch (3), a bad seeds
+# file (5), and a generated jaw segmented (0) with its scores against the file's labels and all
+# outputs written
+expect_exit(1 ${SEG})
+expect_exit(1 ${SEG} ${OUT}/cast.ply --jaw sideways)
+expect_exit(2 ${SEG} ${OUT}/empty.ply)
+file(WRITE ${OUT}/octahedron.off "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 1\n0 0 -1\n3 0 2 4\n3 2 1 4\n3 1 3 4\n3 3 0 4\n3 2 0 5\n3 1 2 5\n3 3 1 5\n3 0 3 5\n")
+expect_exit(3 ${SEG} ${OUT}/octahedron.off)
+file(WRITE ${OUT}/not_json.json "[{\"point\": [0, 0")
+expect_exit(5 ${SEG} ${OUT}/cast.ply --seeds ${OUT}/not_json.json)
+execute_process(COMMAND ${SEG} ${OUT}/cast.ply -o ${OUT}/cast_labels.ply --json ${OUT}/cast_labels.json
+                        --field ${OUT}/cast_field.ply
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
+if(NOT rc EQUAL 0 OR NOT out MATCHES "against the file's labels: TSA_binary 0\\.9"
+   OR NOT err MATCHES "segment_teeth: boundaries" OR NOT EXISTS ${OUT}/cast_labels.ply
+   OR NOT EXISTS ${OUT}/cast_labels.json OR NOT EXISTS ${OUT}/cast_field.ply)
+  message(FATAL_ERROR "segment_teeth on a plaster model exited with ${rc}:\n${out}${err}")
+endif()
+# its labelled PLY scores like the printed line
+execute_process(COMMAND ${EVAL} ${OUT}/cast.ply ${OUT}/cast_labels.ply RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+if(NOT rc EQUAL 0)
+  message(FATAL_ERROR "evaluate_segmentation of segment_teeth's output exited with ${rc}:\n${out}")
+endif()
