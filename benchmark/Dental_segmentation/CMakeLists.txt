@@ -8,3 +8,6 @@ target_compile_options(benchmark_tooth_detection PRIVATE ${DENTAL_SEGMENTATION_W
 add_executable(benchmark_gingiva_cut benchmark_gingiva_cut.cpp)
 target_link_libraries(benchmark_gingiva_cut PRIVATE dental_segmentation_compiled CLI11::CLI11)
 target_compile_options(benchmark_gingiva_cut PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
+add_executable(benchmark_segment_teeth benchmark_segment_teeth.cpp)
+target_link_libraries(benchmark_segment_teeth PRIVATE dental_segmentation_compiled CLI11::CLI11)
+target_compile_options(benchmark_segment_teeth PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})

@@ -14,6 +14,7 @@
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/Synthetic_jaw.h>
 #include <CGAL/Dental_segmentation/Uniform_weights.h>
+#include "benchmark_floor.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -33,10 +34,8 @@ typedef Mesh::Vertex_index Vertex;
 
 namespace {
 
-double now()
-{
-  return std::chrono::duration<double>(std::chrono::steady_clock::now().time_since_epoch()).count();
-}
+using benchmark_floor::floor_time;
+using benchmark_floor::now;
 
 std::vector<std::pair<Vertex, double> > seeds(const Mesh& m, const std::vector<int>& face_label)
 {
@@ -53,37 +52,6 @@ std::vector<std::pair<Vertex, double> > seeds(const Mesh& m, const std::vector<i
       c.emplace_back(v, l[0] % 2);
   }
   return c;
-}
-
-// the floor: SimplicialLDLT of (plain cotangent Laplacian + I), analyse + factorise + solve
-double floor_time(const Mesh& m)
-{
-  const std::vector<double> w = DS::Cotangent_weights().edge_weights(m, m.points());
-  std::vector<Eigen::Triplet<double> > t;
-  std::vector<double> d(m.number_of_vertices(), 1.);
-  std::size_t k = 0;
-  for(auto e : edges(m))
-  {
-    const int i = int(source(halfedge(e, m), m)), j = int(target(halfedge(e, m), m));
-    t.emplace_back(i, j, -w[k]);
-    t.emplace_back(j, i, -w[k]);
-    d[std::size_t(i)] += w[k];
-    d[std::size_t(j)] += w[k];
-    ++k;
-  }
-  for(std::size_t i = 0; i < d.size(); ++i)
-    t.emplace_back(int(i), int(i), d[i]);
-  Eigen::SparseMatrix<double> A(int(d.size()), int(d.size()));
-  A.setFromTriplets(t.begin(), t.end());
-  Eigen::VectorXd b = Eigen::VectorXd::Ones(A.rows());
-  const double t0 = now();
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > solver;
-  solver.compute(A);
-  Eigen::VectorXd x = solver.solve(b);
-  const double t1 = now();
-  if(solver.info() != Eigen::Success || !std::isfinite(x[0]))
-    std::cerr << "floor: factorisation failed\n";
-  return t1 - t0;
 }
 
 struct Row
