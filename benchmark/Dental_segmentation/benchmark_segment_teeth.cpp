@@ -40,15 +40,7 @@ void bench(const std::string& name, const Mesh& mesh, double read_time)
   double correction = 0;
   if(!s.teeth().empty())
   {
-    const auto& p = s.teeth()[s.teeth().size() / 2].seed_points.front();
-    Mesh::Vertex_index nearest;
-    double d = 1e300;
-    for(auto v : mesh.vertices())
-      if(CGAL::squared_distance(mesh.point(v), p) < d)
-      {
-        d = CGAL::squared_distance(mesh.point(v), p);
-        nearest = v;
-      }
+    const auto nearest = s.nearest_vertex(s.teeth()[s.teeth().size() / 2].seed_points.front());
     const double c0 = benchmark_floor::now();
     s.add_seed(nearest, 0);
     s.update();

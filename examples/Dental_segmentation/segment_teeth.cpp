@@ -43,7 +43,7 @@ struct Failure
 };
 
 // the corrections of a seeds file, applied in order
-void apply_seeds_file(const std::string& file, const Mesh& mesh, Segmentation& s)
+void apply_seeds_file(const std::string& file, Segmentation& s)
 {
   std::ifstream in(file);
   if(!in)
@@ -67,20 +67,9 @@ void apply_seeds_file(const std::string& file, const Mesh& mesh, Segmentation& s
        e["point"].size() != 3 || !e["label"].is_number_integer())
       throw Failure{BAD_SEEDS, where + ": needs \"point\": [x, y, z] and an integer \"label\""};
     const CGAL::Epick::Point_3 p(e["point"][0].get<double>(), e["point"][1].get<double>(), e["point"][2].get<double>());
-    Mesh::Vertex_index nearest;
-    double best = std::numeric_limits<double>::infinity();
-    for(auto v : mesh.vertices())
-    {
-      const double d = CGAL::squared_distance(mesh.point(v), p);
-      if(d < best)
-      {
-        best = d;
-        nearest = v;
-      }
-    }
     try
     {
-      s.add_seed(nearest, e["label"].get<int>());
+      s.add_seed(s.nearest_vertex(p), e["label"].get<int>());
     }
     catch(const DS::Parameter_error& x)
     {
@@ -177,7 +166,7 @@ int main(int argc, char** argv)
       throw Failure{why.find("no tooth") != std::string::npos ? NO_TEETH : NOT_AN_ARCH, why};
     }
     if(!seeds_file.empty())
-      apply_seeds_file(seeds_file, scan.mesh, *s);
+      apply_seeds_file(seeds_file, *s);
 
     const std::vector<int> labels = scan.labels_on_input_faces(CGAL::make_property_map(s->face_labels()));
     if(!quiet)
@@ -195,7 +184,7 @@ int main(int argc, char** argv)
       for(const auto& tooth : s->teeth())
         std::printf("%5d %4d %-8s %5.0f %7.3f %9.1f %6zu %10.2f%s\n", tooth.label, tooth.fdi,
                     DS::to_string(tooth.tooth_class).c_str(), tooth.value, tooth.isoloops.level, tooth.area,
-                    tooth.boundary.size(), tooth.confidence,
+                    tooth.boundary().size(), tooth.confidence,
                     tooth.isoloops.method == "isoloop" ? "" : "   (no valid isoloop: its seeds)");
       if(scan.has_labels())
       {

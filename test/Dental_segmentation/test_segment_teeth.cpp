@@ -21,31 +21,7 @@ namespace {
 
 DS::Segmentation_scores scores(const DS::Synthetic_jaw& jaw, const std::vector<int>& labels)
 {
-  DS::IO::Triangle_soup soup;
-  for(auto v : jaw.mesh.vertices())
-    soup.points.push_back({{jaw.mesh.point(v).x(), jaw.mesh.point(v).y(), jaw.mesh.point(v).z()}});
-  for(auto f : jaw.mesh.faces())
-  {
-    std::array<std::size_t, 3> t;
-    int k = 0;
-    for(auto v : CGAL::vertices_around_face(jaw.mesh.halfedge(f), jaw.mesh))
-      t[std::size_t(k++)] = std::size_t(v);
-    soup.triangles.push_back(t);
-  }
-  return DS::evaluate_segmentation(soup, jaw.face_labels, labels);
-}
-
-Mesh::Vertex_index nearest_vertex(const Mesh& mesh, const Point& p)
-{
-  Mesh::Vertex_index best;
-  double d = std::numeric_limits<double>::infinity();
-  for(auto v : mesh.vertices())
-    if(CGAL::squared_distance(mesh.point(v), p) < d)
-    {
-      d = CGAL::squared_distance(mesh.point(v), p);
-      best = v;
-    }
-  return best;
+  return DS::evaluate_segmentation(DS::IO::triangle_soup_of_mesh(jaw.mesh), jaw.face_labels, labels);
 }
 
 // the IoU by area of the faces labelled a in `x` and b in `y`
@@ -111,8 +87,8 @@ TEST(SegmentTeeth, GeneratedJawsInRandomPoses)
         EXPECT_EQ(t.isoloops.method, "isoloop");
         EXPECT_GT(t.isoloops.level, 0.5);
         EXPECT_LT(t.isoloops.level, 1.);
-        ASSERT_EQ(t.boundary.size(), 1u) << "tooth " << t.fdi;
-        EXPECT_GE(t.boundary.front().size(), 10u);
+        ASSERT_EQ(t.boundary().size(), 1u) << "tooth " << t.fdi;
+        EXPECT_GE(t.boundary().front().size(), 10u);
         EXPECT_GT(t.area, 10.);
         EXPECT_GE(t.confidence, 0.);
         EXPECT_LE(t.confidence, 1.);
@@ -121,7 +97,7 @@ TEST(SegmentTeeth, GeneratedJawsInRandomPoses)
       }
       for(std::size_t t = 1; t < s.teeth().size(); ++t)
         EXPECT_NE(s.teeth()[t].value, s.teeth()[t - 1].value) << "values alternate along the arch";
-      // the boundary loop lies on the level chosen: between faces of the tooth and others
+      // on a plaster model, the faces cut away with the gingiva (the base) are labelled gingiva
       const auto& cut = s.gingiva_cut();
       if(style == DS::Scan_style::PLASTER)
       {
@@ -168,7 +144,7 @@ TEST(SegmentTeeth, CorrectionsWithUpdate)
     for(const Point& p : t4.seed_points)
       radius = (std::max)(radius, std::sqrt(CGAL::squared_distance(p, c)));
   }
-  const Mesh::Vertex_index v = nearest_vertex(g.mesh, c);
+  const Mesh::Vertex_index v = s.nearest_vertex(c);
   s.remove_seeds(v, radius + 0.01);
   s.update();
   EXPECT_EQ(s.teeth().size(), K - 1);

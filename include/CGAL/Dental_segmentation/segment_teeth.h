@@ -22,6 +22,7 @@
 #include <CGAL/Dental_segmentation/tooth_seeds.h>
 #include <CGAL/Dental_segmentation/internal/tooth_boundaries_core.h>
 
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Real_timer.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -46,13 +47,14 @@ struct Segmented_tooth
   Tooth_class tooth_class = Tooth_class::MOLAR; ///< its class, from the numbering
   double value = 1;              ///< its constraint value in the field (0 or 1)
   std::vector<Epick::Point_3> seed_points; ///< the positions of its constrained vertices
-  /// its boundary: the chosen isoloop(s), closed polylines on the scan's surface
-  std::vector<std::vector<Epick::Point_3> > boundary;
   double area = 0;               ///< the area of its faces on the input mesh, mm²
   /// in [0, 1]: the weaker of the detection's confidence in its interstices and the stability of
   /// its region around the chosen level; 0 when it fell back to its seeds
   double confidence = 0;
   Tooth_boundary isoloops;       ///< the isoloop family it was chosen from, and the choice
+
+  /// its boundary: the chosen isoloop(s) (`isoloops.loops`), closed polylines on the scan's surface
+  const std::vector<std::vector<Epick::Point_3> >& boundary() const { return isoloops.loops; }
 };
 
 /// \cond SKIP_IN_MANUAL
@@ -226,6 +228,24 @@ public:
     const std::size_t k = m_state->kept_of_input[get(m_vertex_index, v)];
     return k == no_vertex ? std::numeric_limits<double>::quiet_NaN() : m_state->phi[k];
   }
+  /// the scan's vertex nearest to `p` (for seeds given as points), by the positions of its
+  /// internal `vertex_point` property map
+  vertex_descriptor nearest_vertex(const Epick::Point_3& p) const
+  {
+    vertex_descriptor nearest = m_state->input_vertices.front();
+    double best = std::numeric_limits<double>::infinity();
+    const auto vpm = get(CGAL::vertex_point, m_mesh);
+    for(vertex_descriptor v : m_state->input_vertices)
+    {
+      const double d = CGAL::squared_distance(get(vpm, v), p);
+      if(d < best)
+      {
+        best = d;
+        nearest = v;
+      }
+    }
+    return nearest;
+  }
   /// the harmonic field object (its constraints and factorisation)
   const Field& harmonic_field() const { return *m_state->field; }
   /// seconds per stage of the last run
@@ -250,9 +270,7 @@ public:
       throw Parameter_error("Segmentation::add_seed(): label " + std::to_string(label) + " is not in [0, " +
                             std::to_string(K + 1) + "]");
     std::vector<std::size_t> patch(1, k);
-    for(auto u : CGAL::vertices_around_target(m_state->cut.mesh.halfedge(Kept_mesh::Vertex_index(
-                                                  static_cast<Kept_mesh::size_type>(k))),
-                                              m_state->cut.mesh))
+    for(auto u : CGAL::vertices_around_target(m_state->cut.mesh.halfedge(kept_index(k)), m_state->cut.mesh))
       patch.push_back(std::size_t(u));
     // the patch leaves any other tooth's seeds
     for(auto& r : m_state->records)
@@ -281,9 +299,9 @@ public:
     if(!(radius >= 0.))
       throw Parameter_error("Segmentation::remove_seeds(): the radius must be >= 0");
     const auto& km = m_state->cut.mesh;
-    const Epick::Point_3 p = km.point(Kept_mesh::Vertex_index(static_cast<Kept_mesh::size_type>(k)));
+    const Epick::Point_3 p = km.point(kept_index(k));
     auto near = [&](std::size_t s) {
-      return CGAL::squared_distance(km.point(Kept_mesh::Vertex_index(static_cast<Kept_mesh::size_type>(s))), p) <=
+      return CGAL::squared_distance(km.point(kept_index(s)), p) <=
              radius * radius;
     };
     m_state->constraints_changed = true;
@@ -327,6 +345,11 @@ public:
 private:
   static constexpr std::size_t no_vertex = std::size_t(-1);
 
+  static Kept_mesh::Vertex_index kept_index(std::size_t k)
+  {
+    return Kept_mesh::Vertex_index(static_cast<Kept_mesh::size_type>(k));
+  }
+
   struct Tooth_record
   {
     std::vector<std::size_t> seeds; // kept vertices
@@ -345,7 +368,6 @@ private:
     std::vector<Tooth_record> records;
     std::vector<std::size_t> gingiva_seeds; // the 0.5 set and the user's gingiva seeds
     std::vector<double> phi;
-    std::vector<Tooth_boundary> boundaries;
     std::vector<Segmented_tooth> teeth;
     std::vector<int> face_labels;
     internal::Boundary_options options;
@@ -378,13 +400,13 @@ private:
     r.tooth_class = Tooth_class::MOLAR;
     r.detection_confidence = 1; // the user's
     const auto& km = m_state->cut.mesh;
-    const Epick::Point_3 p = km.point(Kept_mesh::Vertex_index(static_cast<Kept_mesh::size_type>(k)));
+    const Epick::Point_3 p = km.point(kept_index(k));
     double best = std::numeric_limits<double>::infinity();
     r.value = 1;
     for(const auto& t : m_state->records)
       for(std::size_t s : t.seeds)
       {
-        const double d = CGAL::squared_distance(km.point(Kept_mesh::Vertex_index(static_cast<Kept_mesh::size_type>(s))), p);
+        const double d = CGAL::squared_distance(km.point(kept_index(s)), p);
         if(d < best)
         {
           best = d;
@@ -400,10 +422,10 @@ private:
     Field& f = *m_state->field;
     f.clear_constraints();
     for(std::size_t s : m_state->gingiva_seeds)
-      f.add_constraint(Kept_mesh::Vertex_index(static_cast<Kept_mesh::size_type>(s)), 0.5);
+      f.add_constraint(kept_index(s), 0.5);
     for(const auto& r : m_state->records)
       for(std::size_t s : r.seeds)
-        f.add_constraint(Kept_mesh::Vertex_index(static_cast<Kept_mesh::size_type>(s)), r.value);
+        f.add_constraint(kept_index(s), r.value);
   }
 
   void solve_and_extract()
@@ -423,8 +445,9 @@ private:
       seeds.push_back(r.seeds);
       values.push_back(r.value);
     }
+    std::vector<Tooth_boundary> boundaries;
     const std::vector<int> kept_labels =
-        internal::extract_tooth_boundaries(st.cut.mesh, st.phi, seeds, values, st.options, st.boundaries);
+        internal::extract_tooth_boundaries(st.cut.mesh, st.phi, seeds, values, st.options, boundaries);
     st.face_labels = st.cut.labels_on_input_faces(kept_labels);
     st.teeth.assign(st.records.size(), Segmented_tooth());
     std::vector<double> area(st.records.size() + 1, 0.);
@@ -444,9 +467,8 @@ private:
       s.tooth_class = r.tooth_class;
       s.value = r.value;
       for(std::size_t v : r.seeds)
-        s.seed_points.push_back(st.cut.mesh.point(Kept_mesh::Vertex_index(static_cast<Kept_mesh::size_type>(v))));
-      s.isoloops = st.boundaries[t];
-      s.boundary = s.isoloops.loops;
+        s.seed_points.push_back(st.cut.mesh.point(kept_index(v)));
+      s.isoloops = std::move(boundaries[t]);
       s.area = area[t + 1];
       s.confidence = s.isoloops.method == "isoloop" ? (std::min)(r.detection_confidence, s.isoloops.stability) : 0.;
     }

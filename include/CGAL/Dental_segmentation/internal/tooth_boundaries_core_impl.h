@@ -13,6 +13,7 @@
 #include <CGAL/Dental_segmentation/internal/tooth_boundaries_core.h>
 #include <CGAL/Dental_segmentation/internal/level_sets.h>
 #include <CGAL/Dental_segmentation/Error.h>
+#include <CGAL/Dental_segmentation/Harmonic_field.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -91,25 +92,19 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
     psi[v] = side_value(field[v], side[v]);
   }
   std::vector<double> vertex_area(nv, 0.), face_area(nf, 0.), gradient(nf, 0.);
-  for(Face f : mesh.faces())
   {
-    face_area[f] = CGAL::Polygon_mesh_processing::face_area(f, mesh);
-    for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-      vertex_area[v] += face_area[f] / 3.;
-    // |grad field| on the face
-    const auto h = mesh.halfedge(f);
-    const Vertex a = mesh.source(h), b = mesh.target(h), c = mesh.target(mesh.next(h));
-    const Epick::Vector_3 n = CGAL::cross_product(mesh.point(b) - mesh.point(a), mesh.point(c) - mesh.point(a));
-    const double n2 = n.squared_length();
-    if(n2 > 0.)
+    std::vector<Epick::Vector_3> g(nf);
+    compute_face_gradients(mesh, CGAL::make_property_map(field), CGAL::make_property_map(g));
+    for(Face f : mesh.faces())
     {
-      const Epick::Vector_3 g = field[a] * CGAL::cross_product(n, mesh.point(c) - mesh.point(b)) +
-                                field[b] * CGAL::cross_product(n, mesh.point(a) - mesh.point(c)) +
-                                field[c] * CGAL::cross_product(n, mesh.point(b) - mesh.point(a));
-      gradient[f] = std::sqrt(g.squared_length()) / n2;
+      gradient[f] = std::sqrt(g[f].squared_length());
+      face_area[f] = CGAL::Polygon_mesh_processing::face_area(f, mesh);
+      for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+        vertex_area[v] += face_area[f] / 3.;
     }
   }
-  // the levels each face crosses, per side (code 2f + side)
+  // the levels each face crosses, per side (code 2f + side): the k with lo <= level[k] < hi,
+  // from the first k whose level can reach lo (level[k] = 0.5 + (k + 1) / (2 (K + 1)))
   std::vector<std::vector<std::size_t> > crossed(static_cast<std::size_t>(K));
   for(Face f : mesh.faces())
     for(int s = 0; s < 2; ++s)
@@ -121,8 +116,9 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
         lo = (std::min)(lo, x);
         hi = (std::max)(hi, x);
       }
-      for(int k = 0; k < K; ++k)
-        if(lo <= level[std::size_t(k)] && level[std::size_t(k)] < hi)
+      const double first = std::floor((lo - 0.5) * 2. * double(K + 1)) - 2.;
+      for(int k = first > 0. ? int(first) : 0; k < K && level[std::size_t(k)] < hi; ++k)
+        if(lo <= level[std::size_t(k)])
           crossed[std::size_t(k)].push_back(2 * std::size_t(f) + std::size_t(s));
     }
 
@@ -284,31 +280,41 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
     else if(l[1] > 0 && l[1] == l[2])
       face_label[f] = l[1];
   }
-  // loops and areas
+  // areas, and the faces around each tooth's region (in increasing order) for its loops
+  std::vector<std::vector<Face> > candidates(T);
+  for(Face f : mesh.faces())
+  {
+    if(face_label[f] > 0)
+      boundaries[std::size_t(face_label[f] - 1)].area += face_area[f];
+    int seen[3], n = 0;
+    for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+    {
+      const int l = vertex_label[v];
+      if(l > 0 && std::find(seen, seen + n, l) == seen + n)
+      {
+        seen[n++] = l;
+        candidates[std::size_t(l - 1)].push_back(f);
+      }
+    }
+  }
+  // per side, psi on that side and 0 on the other
+  std::vector<double> side_field[2];
+  for(int s = 0; s < 2; ++s)
+  {
+    side_field[s].resize(nv);
+    for(std::size_t v = 0; v < nv; ++v)
+      side_field[s][v] = side[v] == s ? psi[v] : 0.;
+  }
   for(std::size_t t = 0; t < T; ++t)
   {
     Tooth_boundary& b = boundaries[t];
-    for(Face f : mesh.faces())
-      if(face_label[f] == int(t) + 1)
-        b.area += face_area[f];
     if(b.chosen < 0)
       continue;
     const int s = values[t] > 0.5 ? 1 : 0;
-    std::vector<double> side_field(nv);
-    for(std::size_t v = 0; v < nv; ++v)
-      side_field[v] = side[v] == s ? psi[v] : 0.;
-    std::vector<Face> candidates;
-    for(Face f : mesh.faces())
-      for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-        if(vertex_label[v] == int(t) + 1)
-        {
-          candidates.push_back(f);
-          break;
-        }
     // the level is nudged up so that the region (> level) and the traced set (>= level) agree
     const double c = std::nextafter(b.level, 2.);
-    const auto value = CGAL::make_property_map(side_field);
-    for(const auto& curve : trace_level_set(mesh, value, c, candidates))
+    const auto value = CGAL::make_property_map(side_field[s]);
+    for(const auto& curve : trace_level_set(mesh, value, c, candidates[t]))
     {
       const auto h = curve.crossings.front();
       if(vertex_label[mesh.source(h)] != int(t) + 1 && vertex_label[mesh.target(h)] != int(t) + 1)
