@@ -64,7 +64,8 @@ if(DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS OR DENT
   add_library(dental_segmentation_compiled STATIC
     src/Dental_segmentation/separate_compilation.cpp
     src/Dental_segmentation/separate_compilation_gingiva_cut.cpp
-    src/Dental_segmentation/separate_compilation_boundaries.cpp)
+    src/Dental_segmentation/separate_compilation_boundaries.cpp
+    src/Dental_segmentation/separate_compilation_tooth_meshes.cpp)
   find_package(Threads REQUIRED)
   target_link_libraries(dental_segmentation_compiled PUBLIC CGAL::Dental_segmentation Threads::Threads)
   target_compile_definitions(dental_segmentation_compiled PUBLIC CGAL_DENTAL_SEGMENTATION_SEPARATE_COMPILATION)

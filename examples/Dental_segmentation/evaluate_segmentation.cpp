@@ -28,11 +28,14 @@
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdint>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <set>
 
 namespace DS = CGAL::Dental_segmentation;
@@ -69,6 +72,58 @@ static Row evaluate_pair(const std::string& name, const std::string& gt_file, co
   }
   row.scores = DS::evaluate_segmentation(gt, gt.face_labels, predicted);
   return row;
+}
+
+// the ground truth's mesh with one colour per face: right (the ground-truth tooth's colour, or grey
+// for gingiva), a tooth's face called gingiva (red), gingiva called tooth (orange), or a tooth's face
+// given to another tooth (blue); teeth are matched as in the scores
+static void write_error_map(const std::string& file, const std::string& gt_file, const std::string& pred_file)
+{
+  const DS::IO::Triangle_soup gt = DS::IO::read_triangle_soup(gt_file);
+  const DS::IO::Triangle_soup pred = DS::IO::read_triangle_soup(pred_file);
+  if(gt.face_labels.empty() || pred.face_labels.size() != gt.triangles.size())
+    throw DS::Input_error(pred_file + ": no labels on the ground truth's faces");
+  const DS::Segmentation_scores sc = DS::evaluate_segmentation(gt, gt.face_labels, pred.face_labels);
+  std::map<int, int> match; // ground-truth label -> predicted label
+  for(const DS::Tooth_score& t : sc.teeth)
+    match[t.ground_truth_label] = t.predicted_label;
+  std::ofstream out(file, std::ios::binary);
+  if(!out)
+    throw DS::Input_error(file + ": cannot write");
+  out << "ply\nformat binary_little_endian 1.0\ncomment evaluate_segmentation --errors: grey/tooth colour right, "
+         "red tooth called gingiva, orange gingiva called tooth, blue another tooth\nelement vertex "
+      << gt.points.size() << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << gt.triangles.size()
+      << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+         "end_header\n";
+  for(const auto& p : gt.points)
+    for(double x : p)
+    {
+      const float f = float(x);
+      out.write(reinterpret_cast<const char*>(&f), sizeof f);
+    }
+  for(std::size_t f = 0; f < gt.triangles.size(); ++f)
+  {
+    const int g = gt.face_labels[f], q = pred.face_labels[f];
+    std::array<unsigned char, 3> c;
+    if(g == 0)
+      c = q == 0 ? std::array<unsigned char, 3>{{200, 190, 185}} : std::array<unsigned char, 3>{{255, 140, 0}};
+    else if(q == 0)
+      c = {{230, 0, 0}};
+    else if(match[g] == q)
+      c = DS::IO::label_color(g);
+    else
+      c = {{0, 60, 255}};
+    const unsigned char n = 3;
+    out.write(reinterpret_cast<const char*>(&n), 1);
+    for(std::size_t v : gt.triangles[f])
+    {
+      const std::int32_t i = std::int32_t(v);
+      out.write(reinterpret_cast<const char*>(&i), sizeof i);
+    }
+    out.write(reinterpret_cast<const char*>(c.data()), 3);
+  }
+  if(!out)
+    throw DS::Input_error(file + ": cannot write");
 }
 
 static std::string fmt(double x, int prec = 3)
@@ -111,12 +166,13 @@ static nlohmann::json to_json(const Row& r)
 int main(int argc, char** argv)
 {
   CLI::App app{"Score per-face tooth labels against a ground truth (TSA_binary, teeth found, IoU, boundary error in mm)."};
-  std::string gt_file, pred_file, gt_dir, pred_dir, json_file;
+  std::string gt_file, pred_file, gt_dir, pred_dir, json_file, errors_file;
   app.add_option("gt", gt_file, "ground-truth labelled PLY");
   app.add_option("pred", pred_file, "predicted labelled PLY");
   app.add_option("--gt-dir", gt_dir, "folder of ground-truth PLY files (searched recursively)");
   app.add_option("--pred-dir", pred_dir, "folder of predictions, same relative paths");
   app.add_option("--json", json_file, "write all scores as JSON");
+  app.add_option("--errors", errors_file, "with GT.ply PRED.ply: write the ground truth's mesh coloured by error (PLY)");
   bool seeds = false, verbose = false;
   int synthetic = 0;
   std::size_t synthetic_faces = 30000;
@@ -209,6 +265,8 @@ int main(int argc, char** argv)
       if(!fs::exists(pred_file))
         throw DS::Input_error(pred_file + ": no such file");
       rows.push_back(evaluate_pair(fs::path(gt_file).filename().string(), gt_file, pred_file));
+      if(!errors_file.empty())
+        write_error_map(errors_file, gt_file, pred_file);
     }
     else
     {

@@ -15,6 +15,7 @@
 #include <CGAL/Dental_segmentation/IO/teeth3ds_json.h>
 #include <CGAL/Dental_segmentation/evaluation.h>
 #include <CGAL/Dental_segmentation/segment_teeth.h>
+#include <CGAL/Dental_segmentation/tooth_meshes.h>
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/Color.h>
@@ -25,6 +26,7 @@
 
 #include <cmath>
 #include <cstdio>
+#include <filesystem>
 #include <fstream>
 #include <iostream>
 
@@ -99,21 +101,60 @@ void write_field(const std::string& file, const Mesh& mesh, const Segmentation& 
     throw Failure{UNREADABLE, file + ": cannot write"};
 }
 
+// one closed mesh per tooth, named tooth_<FDI>.ply (tooth_label<k>.ply when it has no FDI number)
+void write_tooth_meshes(const std::string& dir, const Mesh& mesh, const Segmentation& s, bool quiet)
+{
+  std::error_code error;
+  std::filesystem::create_directories(dir, error);
+  if(error)
+    throw Failure{UNREADABLE, dir + ": cannot create the folder (" + error.message() + ")"};
+  CGAL::Real_timer timer;
+  timer.start();
+  const std::vector<DS::Tooth_mesh> teeth = DS::extract_tooth_meshes(mesh, CGAL::make_property_map(s.face_labels()));
+  std::size_t open = 0;
+  for(const DS::Tooth_mesh& t : teeth)
+  {
+    const int fdi = s.teeth()[std::size_t(t.label - 1)].fdi;
+    const std::string name = fdi > 0 ? "tooth_" + std::to_string(fdi) : "tooth_label" + std::to_string(t.label);
+    const std::string file = (std::filesystem::path(dir) / (name + ".ply")).string();
+    std::ofstream out(file, std::ios::binary);
+    CGAL::IO::set_binary_mode(out);
+    if(!out || !CGAL::IO::write_PLY(out, t.mesh, "segment_teeth --teeth-dir: tooth " + std::to_string(t.label) +
+                                                     (fdi > 0 ? " (FDI " + std::to_string(fdi) + ")" : "")))
+      throw Failure{UNREADABLE, file + ": cannot write"};
+    open += t.closed ? 0 : 1;
+    if(!quiet)
+      std::printf("wrote %s: %zu faces from the scan, %zu left out, %zu hole(s) filled (%zu faired), %s, %.1f mm3\n",
+                  file.c_str(), t.scan_faces, t.dropped_faces, t.holes, t.faired_holes,
+                  t.closed ? "closed" : "NOT closed", t.volume);
+  }
+  if(!quiet)
+    std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", "tooth meshes", 1e3 * timer.time());
+  if(open > 0)
+    std::fprintf(stderr, "segment_teeth: warning: %zu tooth mesh(es) could not be closed\n", open);
+}
+
 } // namespace
 
 int main(int argc, char** argv)
 {
   CLI::App app{"Segment a dental scan into the gingiva and its teeth (Liao et al. 2015, harmonic fields)."};
-  std::string in, out, json_file, field_file, seeds_file, jaw;
+  std::string in, out, json_file, field_file, seeds_file, jaw, teeth_dir;
   std::vector<double> up;
   bool quiet = false;
+  double refinement_band = 4.;
   app.add_option("input", in, "the scan (PLY, STL, OBJ, OFF), in mm")->required();
   app.add_option("-o,--output", out, "the scan as a labelled PLY (0 = gingiva, 1..K = teeth), faces in the input's order");
   app.add_option("--json", json_file, "Teeth3DS-style per-vertex FDI labels and instances");
+  app.add_option("--teeth-dir", teeth_dir, "one closed mesh per tooth (PLY, named by FDI number), holes filled and faired");
   app.add_option("--field", field_file, "the harmonic field as a vertex property and colours (PLY)");
   app.add_option("--seeds", seeds_file, "corrections: [{\"point\": [x, y, z], \"label\": n}, ...] (0 = gingiva, K + 1 = a new tooth)");
   app.add_option("--jaw", jaw, "a hint: upper or lower")->check(CLI::IsMember({"upper", "lower"}));
   app.add_option("--up", up, "a hint for the occlusal direction (from the gum to the biting surfaces)")->expected(3);
+  app.add_option("--refinement-band", refinement_band,
+                 "how far (mm) the refinement may move a boundary from its isoloop; 0: no refinement")
+      ->check(CLI::Range(0., 1000.))
+      ->capture_default_str();
   app.add_flag("--quiet", quiet, "print nothing but errors");
   try
   {
@@ -144,7 +185,7 @@ int main(int argc, char** argv)
     std::unique_ptr<Segmentation> s;
     try
     {
-      const auto np = P::progress_callback(progress);
+      const auto np = P::refinement_band(refinement_band, P::progress_callback(progress));
       // the hints, when given
       if(!jaw.empty() && up.size() == 3)
         s.reset(new Segmentation(scan.mesh, P::jaw(jaw == "upper" ? DS::Jaw::UPPER : DS::Jaw::LOWER,
@@ -179,6 +220,11 @@ int main(int argc, char** argv)
                   cut.clipped ? ("cut at " + std::to_string(int(std::lround(cut.cut_height))) + " mm").c_str()
                               : "not cut",
                   1e3 * t.total, 1e3 * t.detection, 1e3 * t.cut, 1e3 * t.factor, 1e3 * t.solve, 1e3 * t.boundaries);
+      const DS::Occlusal_frame& frame = s->detection().frame;
+      std::printf("occlusal frame: origin %.3f %.3f %.3f, up %.4f %.4f %.4f, axes %.4f %.4f %.4f and %.4f %.4f %.4f\n",
+                  frame.origin.x(), frame.origin.y(), frame.origin.z(), frame.up.x(), frame.up.y(), frame.up.z(),
+                  frame.first_axis.x(), frame.first_axis.y(), frame.first_axis.z(), frame.second_axis.x(),
+                  frame.second_axis.y(), frame.second_axis.z());
       std::printf("%5s %4s %-8s %5s %7s %9s %6s %10s\n", "label", "FDI", "class", "value", "level", "area_mm2",
                   "loops", "confidence");
       for(const auto& tooth : s->teeth())
@@ -220,6 +266,8 @@ int main(int argc, char** argv)
     {
       throw Failure{UNREADABLE, e.what()};
     }
+    if(!teeth_dir.empty())
+      write_tooth_meshes(teeth_dir, scan.mesh, *s, quiet);
     if(!field_file.empty())
     {
       write_field(field_file, scan.mesh, *s);

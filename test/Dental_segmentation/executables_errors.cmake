@@ -60,16 +60,23 @@ file(WRITE ${OUT}/octahedron.off "OFF\n6 8 0\n1 0 0\n-1 0 0\n0 1 0\n0 -1 0\n0 0 
 expect_exit(3 ${SEG} ${OUT}/octahedron.off)
 file(WRITE ${OUT}/not_json.json "[{\"point\": [0, 0")
 expect_exit(5 ${SEG} ${OUT}/cast.ply --seeds ${OUT}/not_json.json)
+expect_exit(1 ${SEG} ${OUT}/cast.ply --refinement-band -1)
+file(WRITE ${OUT}/a_file "")
+expect_exit(2 ${SEG} ${OUT}/cast.ply --teeth-dir ${OUT}/a_file/teeth)
 execute_process(COMMAND ${SEG} ${OUT}/cast.ply -o ${OUT}/cast_labels.ply --json ${OUT}/cast_labels.json
-                        --field ${OUT}/cast_field.ply
+                        --field ${OUT}/cast_field.ply --teeth-dir ${OUT}/cast_teeth
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "against the file's labels: TSA_binary 0\\.9"
    OR NOT err MATCHES "segment_teeth: boundaries" OR NOT EXISTS ${OUT}/cast_labels.ply
-   OR NOT EXISTS ${OUT}/cast_labels.json OR NOT EXISTS ${OUT}/cast_field.ply)
+   OR NOT EXISTS ${OUT}/cast_labels.json OR NOT EXISTS ${OUT}/cast_field.ply
+   OR NOT out MATCHES "cast_teeth/tooth_36.ply: [0-9]+ faces from the scan, [0-9]+ left out, [0-9]+ hole\\(s\\) filled \\([0-9]+ faired\\), closed"
+   OR NOT EXISTS ${OUT}/cast_teeth/tooth_41.ply OR out MATCHES "NOT closed")
   message(FATAL_ERROR "segment_teeth on a plaster model exited with ${rc}:\n${out}${err}")
 endif()
 # its labelled PLY scores like the printed line
-execute_process(COMMAND ${EVAL} ${OUT}/cast.ply ${OUT}/cast_labels.ply RESULT_VARIABLE rc OUTPUT_VARIABLE out)
-if(NOT rc EQUAL 0)
+execute_process(COMMAND ${EVAL} ${OUT}/cast.ply ${OUT}/cast_labels.ply --errors ${OUT}/cast_errors.ply
+                RESULT_VARIABLE rc OUTPUT_VARIABLE out)
+file(SIZE ${OUT}/cast_errors.ply errors_size)
+if(NOT rc EQUAL 0 OR errors_size LESS 100000)
   message(FATAL_ERROR "evaluate_segmentation of segment_teeth's output exited with ${rc}:\n${out}")
 endif()

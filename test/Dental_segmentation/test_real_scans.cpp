@@ -187,7 +187,7 @@ TEST(RealScans, SegmentationAccuracyFloors)
     }
     const DS::Segmentation_scores sc = DS::evaluate_segmentation(scan.input, scan.input.face_labels, labels);
     EXPECT_GE(sc.found, sc.ground_truth_teeth / 2);
-    EXPECT_GE(sc.tsa_binary, 0.8);
+    EXPECT_GE(sc.tsa_binary, 0.83);
     tsa += sc.tsa_binary;
     iou += sc.mean_iou;
     teeth += sc.ground_truth_teeth;
@@ -201,8 +201,8 @@ TEST(RealScans, SegmentationAccuracyFloors)
   const double n = double(files.size());
   std::cout << "segment_teeth on " << files.size() << " scans: TSA_binary " << tsa / n << ", found " << found << " of "
             << teeth << ", mean IoU " << iou / n << ", boundary " << boundary / double(with_boundary) << " mm\n";
-  EXPECT_GE(tsa / n, 0.89);
-  EXPECT_GE(double(found), 0.90 * double(teeth));
-  EXPECT_GE(iou / n, 0.79);
-  EXPECT_LE(boundary / double(with_boundary), 0.55);
+  EXPECT_GE(tsa / n, 0.93);
+  EXPECT_GE(double(found), 0.91 * double(teeth));
+  EXPECT_GE(iou / n, 0.86);
+  EXPECT_LE(boundary / double(with_boundary), 0.28);
 }

@@ -2,6 +2,7 @@
 // FDI numbers, boundaries against the generator's), corrections, and errors.
 #include <CGAL/Dental_segmentation/evaluation.h>
 #include <CGAL/Dental_segmentation/segment_teeth.h>
+#include <CGAL/Dental_segmentation/tooth_meshes.h>
 #include "test_helpers.h"
 
 #include <CGAL/boost/graph/generators.h>
@@ -9,6 +10,8 @@
 
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <iostream>
 #include <map>
 #include <set>
 
@@ -41,7 +44,7 @@ double iou(const Mesh& mesh, const std::vector<int>& x, int a, const std::vector
 } // namespace
 
 // all four kinds of generated jaws in random poses: each segmented tooth covers one generated
-// tooth (IoU >= 0.8) and has its FDI number, binary accuracy and boundaries near the generator's,
+// tooth (IoU >= 0.9) and has its FDI number, binary accuracy and boundaries near the generator's,
 // one label per face, a closed loop per tooth, labels of cut-away faces 0. The jaws have
 // 20000 faces: at 12000, steps 1-2 lose a tooth of every upper plaster jaw tried (seeds 1-3, 303,
 // 403) and shift the FDI numbers after it, an open defect of those steps.
@@ -63,11 +66,14 @@ TEST(SegmentTeeth, GeneratedJawsInRandomPoses)
         ASSERT_LE(l, int(s.teeth().size()));
       }
       const DS::Segmentation_scores sc = scores(g, labels);
+      std::cout << DS::to_string(jaw) << (style == DS::Scan_style::PLASTER ? " plaster" : " intraoral")
+                << ": TSA_binary " << sc.tsa_binary << ", mean IoU " << sc.mean_iou << ", boundary "
+                << sc.boundary_error << " mm\n";
       EXPECT_EQ(sc.found, s.teeth().size());
       EXPECT_EQ(sc.spurious, 0u);
-      EXPECT_GE(sc.tsa_binary, 0.94);
-      EXPECT_GE(sc.mean_iou, 0.90);
-      EXPECT_LE(sc.boundary_error, 0.35);
+      EXPECT_GE(sc.tsa_binary, 0.98);
+      EXPECT_GE(sc.mean_iou, 0.95);
+      EXPECT_LE(sc.boundary_error, 0.2);
       // each tooth matches a generated one, with its FDI number
       for(const DS::Segmented_tooth& t : s.teeth())
       {
@@ -82,7 +88,7 @@ TEST(SegmentTeeth, GeneratedJawsInRandomPoses)
             fdi = truth.fdi;
           }
         }
-        EXPECT_GE(best, 0.8) << "tooth " << t.fdi;
+        EXPECT_GE(best, 0.9) << "tooth " << t.fdi;
         EXPECT_EQ(t.fdi, fdi);
         EXPECT_EQ(t.isoloops.method, "isoloop");
         EXPECT_GT(t.isoloops.level, 0.5);
@@ -115,6 +121,103 @@ TEST(SegmentTeeth, GeneratedJawsInRandomPoses)
       }
       EXPECT_GT(s.times().total, 0.);
     }
+}
+
+// the boundary refinement: on a generated jaw it moves the boundaries onto the generator's
+// (boundary error and binary accuracy better than the isoloops' alone), the teeth stay the same,
+// and each tooth's boundary is a closed polyline through vertices of the kept mesh
+TEST(SegmentTeeth, RefinementMovesBoundariesOntoTheCreases)
+{
+  const DS::Synthetic_jaw g = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 410, {}, 0., 20000);
+  std::vector<int> refined(g.mesh.number_of_faces(), -1), isoloops(refined);
+  const auto r = DS::segment_teeth(g.mesh, CGAL::make_property_map(refined));
+  const auto i = DS::segment_teeth(g.mesh, CGAL::make_property_map(isoloops), DS::parameters::refinement_band(0.));
+  const DS::Segmentation_scores a = scores(g, refined), b = scores(g, isoloops);
+  std::cout << "isoloops: TSA_binary " << b.tsa_binary << ", boundary " << b.boundary_error
+            << " mm; refined: TSA_binary " << a.tsa_binary << ", boundary " << a.boundary_error << " mm\n";
+  ASSERT_EQ(r.teeth().size(), i.teeth().size());
+  EXPECT_EQ(a.found, b.found);
+  EXPECT_GT(a.tsa_binary, b.tsa_binary + 0.01);
+  EXPECT_LT(a.boundary_error, 0.7 * b.boundary_error);
+  std::set<Point> kept_points;
+  for(auto v : r.gingiva_cut().mesh.vertices())
+    kept_points.insert(r.gingiva_cut().mesh.point(v));
+  for(std::size_t t = 0; t < r.teeth().size(); ++t)
+  {
+    const DS::Segmented_tooth& x = r.teeth()[t];
+    EXPECT_EQ(x.isoloops.level, i.teeth()[t].isoloops.level) << "the refinement keeps the chosen level";
+    EXPECT_EQ(x.isoloops.level_loops.size(), i.teeth()[t].boundary().size());
+    ASSERT_EQ(x.boundary().size(), 1u) << "tooth " << x.fdi;
+    for(const Point& p : x.boundary().front())
+      ASSERT_TRUE(kept_points.count(p)) << "a refined boundary runs along mesh edges";
+  }
+  std::vector<int> l(g.mesh.number_of_faces());
+  EXPECT_THROW(DS::segment_teeth(g.mesh, CGAL::make_property_map(l), DS::parameters::refinement_band(-1.)),
+               DS::Parameter_error);
+  EXPECT_THROW(DS::segment_teeth(g.mesh, CGAL::make_property_map(l), DS::parameters::refinement_curvature(0.)),
+               DS::Parameter_error);
+  EXPECT_THROW(DS::segment_teeth(g.mesh, CGAL::make_property_map(l), DS::parameters::refinement_field_weight(-1.)),
+               DS::Parameter_error);
+}
+
+// one closed mesh per tooth: each tooth's faces cut out and closed, with a volume near the
+// generator's tooth's (its crown above the gingiva, closed by a faired patch); a label in two
+// parts keeps the larger; gingiva (0) gives no mesh
+TEST(SegmentTeeth, ClosedToothMeshes)
+{
+  const DS::Synthetic_jaw g = posed_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 411, {}, 0., 20000);
+  const std::vector<DS::Tooth_mesh> truth = DS::extract_tooth_meshes(g.mesh, CGAL::make_property_map(g.face_labels));
+  ASSERT_EQ(truth.size(), g.teeth.size());
+  std::vector<int> labels(g.mesh.number_of_faces(), -1);
+  const auto s = DS::segment_teeth(g.mesh, CGAL::make_property_map(labels));
+  const std::vector<DS::Tooth_mesh> teeth = DS::extract_tooth_meshes(g.mesh, CGAL::make_property_map(labels));
+  ASSERT_EQ(teeth.size(), s.teeth().size());
+  for(std::size_t t = 0; t < teeth.size(); ++t)
+  {
+    const DS::Tooth_mesh& m = teeth[t];
+    SCOPED_TRACE("tooth " + std::to_string(s.teeth()[t].fdi));
+    EXPECT_EQ(m.label, int(t) + 1);
+    EXPECT_TRUE(m.closed);
+    EXPECT_TRUE(CGAL::is_closed(m.mesh));
+    EXPECT_EQ(m.holes, 1u);
+    EXPECT_EQ(m.faired_holes, 1u);
+    EXPECT_EQ(m.dropped_faces, 0u);
+    EXPECT_EQ(m.scan_faces, std::size_t(std::count(labels.begin(), labels.end(), m.label)));
+    EXPECT_GT(m.mesh.number_of_faces(), m.scan_faces);
+    // the generated tooth with the same FDI number, closed the same way
+    for(const auto& gt : g.teeth)
+      if(gt.fdi == s.teeth()[t].fdi)
+      {
+        const DS::Tooth_mesh& x = truth[std::size_t(gt.label - 1)];
+        EXPECT_TRUE(x.closed);
+        EXPECT_NEAR(m.volume, x.volume, 0.1 * x.volume);
+      }
+  }
+  // a label in two parts: the larger is kept, the other counted as left out
+  std::vector<int> two(g.face_labels);
+  std::size_t moved = 0;
+  for(std::size_t f = 0; f < two.size(); ++f)
+    if(two[f] == 5 && moved < 10)
+    {
+      two[f] = 0;
+      ++moved;
+    }
+  const int lone = 5;
+  std::size_t far_face = 0;
+  for(std::size_t f = 0; f < two.size(); ++f)
+    if(two[f] == 12)
+    {
+      far_face = f;
+      break;
+    }
+  two[far_face] = lone;
+  const std::vector<DS::Tooth_mesh> split = DS::extract_tooth_meshes(g.mesh, CGAL::make_property_map(two));
+  EXPECT_EQ(split[std::size_t(lone - 1)].dropped_faces, 1u);
+  EXPECT_TRUE(split[std::size_t(lone - 1)].closed);
+  std::vector<int> none(g.mesh.number_of_faces(), 0);
+  EXPECT_TRUE(DS::extract_tooth_meshes(g.mesh, CGAL::make_property_map(none)).empty());
+  std::vector<int> wrong(3, 1);
+  EXPECT_THROW(DS::internal::tooth_meshes_core(DS::IO::triangle_soup_of_mesh(g.mesh), wrong, true), DS::Parameter_error);
 }
 
 // corrections: removing a tooth's seeds drops it, a seed for a new tooth brings it back, a

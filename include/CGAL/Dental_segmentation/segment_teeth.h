@@ -53,7 +53,8 @@ struct Segmented_tooth
   double confidence = 0;
   Tooth_boundary isoloops;       ///< the isoloop family it was chosen from, and the choice
 
-  /// its boundary: the chosen isoloop(s) (`isoloops.loops`), closed polylines on the scan's surface
+  /// its boundary (`isoloops.loops`): closed polylines on the scan's surface, along mesh edges after
+  /// the refinement, else the chosen isoloop(s)
   const std::vector<std::vector<Epick::Point_3> >& boundary() const { return isoloops.loops; }
 };
 
@@ -150,6 +151,12 @@ public:
         parameters::choose_parameter(parameters::get_parameter(np, internal_np::isoline_count), 50);
     m_state->options.boundary_level =
         parameters::choose_parameter(parameters::get_parameter(np, internal_np::boundary_level), 0.62);
+    m_state->options.refinement_band =
+        parameters::choose_parameter(parameters::get_parameter(np, internal_np::refinement_band), 4.);
+    m_state->options.refinement_curvature =
+        parameters::choose_parameter(parameters::get_parameter(np, internal_np::refinement_curvature), 0.8);
+    m_state->options.refinement_field =
+        parameters::choose_parameter(parameters::get_parameter(np, internal_np::refinement_field_weight), 0.2);
     CGAL::Real_timer total, timer;
     total.start();
     timer.start();
@@ -526,6 +533,21 @@ private:
     \cgalParamNBegin{boundary_level}
       \cgalParamDescription{the level, in (0.5, 1), whose nearest valid level is chosen}
       \cgalParamDefault{0.62}
+    \cgalParamNEnd
+    \cgalParamNBegin{refinement_band}
+      \cgalParamDescription{how far, in mm, the refinement may move each tooth's boundary from its
+        isoloop; 0 turns the refinement off (the boundary is then the isoloop)}
+      \cgalParamDefault{4}
+    \cgalParamNEnd
+    \cgalParamNBegin{refinement_curvature}
+      \cgalParamDescription{the refinement's curvature scale, in 1/mm: cutting an edge costs its length
+        times exp(-k / refinement_curvature), k its signed normal curvature (positive in a valley)}
+      \cgalParamDefault{0.8}
+    \cgalParamNEnd
+    \cgalParamNBegin{refinement_field_weight}
+      \cgalParamDescription{the weight of the term that keeps a refined boundary near its isoloop:
+        per mm² of face and per 0.1 of field beyond the chosen level}
+      \cgalParamDefault{0.2}
     \cgalParamNEnd
     \cgalParamNBegin{up_direction}
       \cgalParamDescription{a hint: the direction from the gum towards the biting surfaces}

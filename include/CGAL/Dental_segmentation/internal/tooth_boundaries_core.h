@@ -56,7 +56,11 @@ struct Tooth_boundary
   /// in [0, 1]: how little the region's area changes over the valid levels within 0.1 of the
   /// chosen one (1: not at all; 0: by half or more, or no valid level)
   double stability = 0;
-  /// the chosen level's loops (closed polylines, first point not repeated), on the kept mesh
+  /// the chosen level's isolines around the tooth (closed polylines, first point not repeated), on
+  /// the kept mesh
+  std::vector<std::vector<Epick::Point_3> > level_loops;
+  /// the boundary of the tooth's faces: after the refinement, closed polylines along mesh edges of
+  /// the kept mesh (first point not repeated); without it, `level_loops`
   std::vector<std::vector<Epick::Point_3> > loops;
   double area = 0;                   ///< area of the tooth's faces on the kept mesh, mm²
 };
@@ -68,12 +72,18 @@ struct Boundary_options
   int isoline_count = 50;        // levels sampled in (0.5, 1)
   double boundary_level = 0.62;  // the valid level nearest to it is chosen
   double minimum_level = 0.52;   // levels below are not used (they run along the 0.5 set)
+  // the boundary refinement (band 0: off): each tooth's boundary may move by up to `refinement_band`
+  // mm onto a cheaper closed cut, found with one binary graph cut per tooth
+  double refinement_band = 4.0;
+  double refinement_curvature = 0.8; // 1/mm: an edge's cut cost is its length times exp(-k / this)
+  double refinement_field = 0.2;     // weight of the field's term (per mm² and 0.1 of field)
 };
 
 // `field` and `seeds` are by vertex index of `mesh`, `values` the teeth's constraint values (0 or
 // 1). Fills one `Tooth_boundary` per tooth and returns the kept faces' labels (0 = gingiva, t + 1
 // = tooth t): a face belongs to a tooth when two or three of its vertices are in the tooth's
-// region at its chosen level.
+// region at its chosen level, and then, when `refinement_band` > 0, each tooth's boundary moves
+// onto the minimum cut of the refinement.
 CGAL_DENTAL_SEGMENTATION_DECL std::vector<int>
 extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double>& field,
                          const std::vector<std::vector<std::size_t> >& seeds, const std::vector<double>& values,

@@ -15,13 +15,29 @@
 #include <CGAL/Dental_segmentation/Error.h>
 #include <CGAL/Dental_segmentation/Harmonic_field.h>
 
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/boost/graph/iterator.h>
+
+// Boost's max flow trips GCC's -Wmaybe-uninitialized on its own iterators (a false positive)
+#if defined(__GNUC__) && !defined(__clang__)
+#  pragma GCC diagnostic push
+#  pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
+#endif
+#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/boykov_kolmogorov_max_flow.hpp>
+#if defined(__GNUC__) && !defined(__clang__)
+#  pragma GCC diagnostic pop
+#endif
 
 #include <boost/pending/disjoint_sets.hpp>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
+#include <cstdlib>
+#include <functional>
+#include <queue>
 #include <unordered_map>
 
 namespace CGAL {
@@ -63,6 +79,283 @@ inline std::vector<char> region_at(const Mesh& mesh, const std::vector<double>& 
   return in;
 }
 
+// A minimum s-t cut (Boykov-Kolmogorov max flow): node i costs cost[i][1] on the source side,
+// cost[i][0] on the sink side, and each edge (i, j, w) costs w when i and j are on different
+// sides. Returns 1 for the nodes on the source side.
+inline std::vector<char> minimum_cut(std::size_t n, const std::vector<std::pair<std::size_t, std::size_t> >& edges,
+                                     const std::vector<double>& weights, const std::vector<std::array<double, 2> >& cost)
+{
+  typedef boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS> Traits;
+  typedef boost::adjacency_list<
+      boost::vecS, boost::vecS, boost::directedS,
+      boost::property<boost::vertex_color_t, boost::default_color_type,
+                      boost::property<boost::vertex_distance_t, long,
+                                      boost::property<boost::vertex_predecessor_t, Traits::edge_descriptor> > >,
+      boost::property<boost::edge_capacity_t, double,
+                      boost::property<boost::edge_residual_capacity_t, double,
+                                      boost::property<boost::edge_reverse_t, Traits::edge_descriptor> > > >
+      Graph;
+  Graph g(n + 2);
+  const std::size_t source = n, sink = n + 1;
+  auto capacity = get(boost::edge_capacity, g);
+  auto reverse = get(boost::edge_reverse, g);
+  const auto arc = [&](std::size_t a, std::size_t b, double ab, double ba) {
+    const auto e = boost::add_edge(a, b, g).first, r = boost::add_edge(b, a, g).first;
+    put(capacity, e, ab);
+    put(capacity, r, ba);
+    put(reverse, e, r);
+    put(reverse, r, e);
+  };
+  for(std::size_t i = 0; i < n; ++i)
+  {
+    // only the difference of the two costs matters
+    const double m = (std::min)(cost[i][0], cost[i][1]);
+    if(cost[i][0] > m)
+      arc(source, i, cost[i][0] - m, 0.);
+    if(cost[i][1] > m)
+      arc(i, sink, cost[i][1] - m, 0.);
+  }
+  for(std::size_t k = 0; k < edges.size(); ++k)
+    arc(edges[k].first, edges[k].second, weights[k], weights[k]);
+  boost::boykov_kolmogorov_max_flow(g, source, sink);
+  auto color = get(boost::vertex_color, g);
+  std::vector<char> side(n);
+  for(std::size_t i = 0; i < n; ++i)
+    side[i] = get(color, i) == boost::black_color ? 1 : 0;
+  return side;
+}
+
+// The cut cost of each edge for the refinement: its length times exp(-k / curvature), clamped to
+// [e^-3, e^3], where k is the edge's dihedral angle over the distance between its faces' centroids
+// (a normal curvature across the edge, 1/mm), positive on a concave edge (a valley) and negative on
+// a convex one. Border edges cost 0 (they are never cut).
+inline std::vector<double> edge_cut_costs(const Mesh& mesh, const std::vector<Epick::Point_3>& centroid, double curvature)
+{
+  std::vector<Epick::Vector_3> normal(mesh.number_of_faces());
+  for(Face f : mesh.faces())
+    normal[f] = CGAL::Polygon_mesh_processing::compute_face_normal(f, mesh);
+  std::vector<double> cost(mesh.number_of_edges(), 0.);
+  for(auto e : mesh.edges())
+  {
+    const auto h = mesh.halfedge(e), o = mesh.opposite(h);
+    if(mesh.is_border(h) || mesh.is_border(o))
+      continue;
+    const Face f = mesh.face(h), g = mesh.face(o);
+    const Epick::Point_3& p = mesh.point(mesh.source(h));
+    const double length = std::sqrt(CGAL::squared_distance(p, mesh.point(mesh.target(h))));
+    double dihedral = std::acos((std::max)(-1., (std::min)(1., normal[f] * normal[g])));
+    // concave when the far vertex of g is on the outer side of f's plane
+    if(normal[f] * (mesh.point(mesh.target(mesh.next(o))) - p) < 0)
+      dihedral = -dihedral;
+    const double k = dihedral / (std::max)(1e-9, std::sqrt(CGAL::squared_distance(centroid[f], centroid[g])));
+    cost[e] = length * std::exp((std::max)(-3., (std::min)(3., -k / curvature)));
+  }
+  return cost;
+}
+
+// Moves each tooth's boundary onto the minimum of (cut cost along the boundary) + (a term keeping
+// it near its isoloop), within `band` mm of it: one binary graph cut per tooth, in order, between
+// the tooth and whatever surrounds it. Seed faces keep their owner. Labels by kept face.
+inline void refine_labels(const Mesh& mesh, const std::vector<double>& field,
+                          const std::vector<std::vector<std::size_t> >& seeds, const std::vector<double>& values,
+                          const std::vector<double>& chosen_level, const std::vector<double>& face_area,
+                          const Boundary_options& o, std::vector<int>& label)
+{
+  const std::size_t nf = mesh.number_of_faces(), T = seeds.size();
+  std::vector<Epick::Point_3> centroid(nf);
+  for(Face f : mesh.faces())
+  {
+    const auto h = mesh.halfedge(f);
+    centroid[f] = CGAL::centroid(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
+                                 mesh.point(mesh.target(mesh.next(h))));
+  }
+  const std::vector<double> cut_cost = edge_cut_costs(mesh, centroid, o.refinement_curvature);
+  // the owner of each seed vertex (-1 none, -2 several)
+  std::vector<long> seed_owner(mesh.number_of_vertices(), -1);
+  for(std::size_t t = 0; t < T; ++t)
+    for(std::size_t v : seeds[t])
+      seed_owner[v] = seed_owner[v] == -1 || seed_owner[v] == long(t) ? long(t) : -2;
+  std::vector<std::array<double, 2> > cost;
+  std::vector<std::pair<std::size_t, std::size_t> > graph_edges;
+  std::vector<double> graph_weights;
+  std::vector<double> distance(nf, std::numeric_limits<double>::infinity());
+  std::vector<std::size_t> node(nf, std::size_t(-1));
+  for(std::size_t t = 0; t < T; ++t)
+  {
+    if(chosen_level[t] <= 0)
+      continue;
+    const int tooth = int(t) + 1;
+    const bool high = values[t] > 0.5;
+    // the band: faces within `band` of the tooth's boundary (Dijkstra over face centroids)
+    std::vector<std::size_t> band;
+    typedef std::pair<double, std::size_t> Entry;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+    for(Face f : mesh.faces())
+      if(label[f] == tooth)
+        for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+        {
+          const Face g = mesh.face(mesh.opposite(h));
+          if(g != Mesh::null_face() && label[g] != tooth)
+          {
+            for(Face x : {f, g})
+              if(distance[x] > 0)
+              {
+                distance[x] = 0;
+                queue.emplace(0., std::size_t(x));
+              }
+          }
+        }
+    while(!queue.empty())
+    {
+      const Entry e = queue.top();
+      queue.pop();
+      const Face f(static_cast<Mesh::size_type>(e.second));
+      if(e.first > distance[f])
+        continue;
+      node[f] = band.size();
+      band.push_back(f);
+      for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+      {
+        const Face g = mesh.face(mesh.opposite(h));
+        if(g == Mesh::null_face())
+          continue;
+        const double d = e.first + std::sqrt(CGAL::squared_distance(centroid[f], centroid[g]));
+        if(d <= o.refinement_band && d < distance[g])
+        {
+          distance[g] = d;
+          queue.emplace(d, std::size_t(g));
+        }
+      }
+    }
+    if(band.empty())
+      continue;
+    cost.assign(band.size(), std::array<double, 2>{{0., 0.}});
+    graph_edges.clear();
+    graph_weights.clear();
+    const double big = 1e9;
+    for(std::size_t i = 0; i < band.size(); ++i)
+    {
+      const Face f(static_cast<Mesh::size_type>(band[i]));
+      double psi = 0;
+      bool own_seed = false, other_seed = false;
+      for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      {
+        psi += (high ? field[v] : 1. - field[v]) / 3.;
+        own_seed = own_seed || seed_owner[v] == long(t);
+        other_seed = other_seed || (seed_owner[v] != -1 && seed_owner[v] != long(t));
+      }
+      const double d = (psi - chosen_level[t]) / 0.1;
+      cost[i][1] += o.refinement_field * face_area[f] * (std::max)(0., -d);
+      cost[i][0] += o.refinement_field * face_area[f] * (std::max)(0., d);
+      if(own_seed)
+        cost[i][0] += big;
+      if(other_seed)
+        cost[i][1] += big;
+      for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+      {
+        const Face g = mesh.face(mesh.opposite(h));
+        if(g == Mesh::null_face())
+          continue;
+        const double w = cut_cost[mesh.edge(h)];
+        if(node[g] == std::size_t(-1))
+          cost[i][label[g] == tooth ? 0 : 1] += w; // a fixed neighbour outside the band
+        else if(node[g] > i)
+        {
+          graph_edges.emplace_back(i, node[g]);
+          graph_weights.push_back(w);
+        }
+      }
+    }
+    const std::vector<char> graph_label = minimum_cut(band.size(), graph_edges, graph_weights, cost);
+    // faces won by the tooth, and faces it lost, which take the label of a neighbour outside it
+    std::vector<Face> lost;
+    for(std::size_t i = 0; i < band.size(); ++i)
+    {
+      const Face f(static_cast<Mesh::size_type>(band[i]));
+      if(graph_label[i] == 1)
+        label[f] = tooth;
+      else if(label[f] == tooth)
+      {
+        label[f] = -1;
+        lost.push_back(f);
+      }
+    }
+    for(std::size_t pass = 0; !lost.empty() && pass < band.size(); ++pass)
+    {
+      std::vector<Face> left;
+      std::vector<std::pair<Face, int> > taken;
+      for(Face f : lost)
+      {
+        int l = -1;
+        for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+        {
+          const Face g = mesh.face(mesh.opposite(h));
+          if(g != Mesh::null_face() && label[g] >= 0 && label[g] != tooth)
+          {
+            l = label[g];
+            break;
+          }
+        }
+        if(l < 0)
+          left.push_back(f);
+        else
+          taken.emplace_back(f, l);
+      }
+      for(const auto& x : taken)
+        label[x.first] = x.second;
+      if(taken.empty())
+        break;
+      lost.swap(left);
+    }
+    for(Face f : lost)
+      label[f] = 0;
+    for(std::size_t f : band)
+    {
+      distance[f] = std::numeric_limits<double>::infinity();
+      node[f] = std::size_t(-1);
+    }
+  }
+}
+
+// The closed polylines along the mesh edges between the faces labelled `tooth` and the others
+// (or the border), each once, first point not repeated.
+inline std::vector<std::vector<Epick::Point_3> > label_loops(const Mesh& mesh, const std::vector<int>& label, int tooth)
+{
+  std::vector<std::vector<Epick::Point_3> > loops;
+  std::vector<char> used(mesh.number_of_halfedges(), 0);
+  const auto on_boundary = [&](Mesh::Halfedge_index h) {
+    const Face g = mesh.face(mesh.opposite(h));
+    return label[mesh.face(h)] == tooth && (g == Mesh::null_face() || label[g] != tooth);
+  };
+  for(Face f : mesh.faces())
+  {
+    if(label[f] != tooth)
+      continue;
+    for(auto h0 : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+    {
+      if(used[h0] || !on_boundary(h0))
+        continue;
+      std::vector<Epick::Point_3> loop;
+      auto h = h0;
+      while(!used[h])
+      {
+        used[h] = 1;
+        loop.push_back(mesh.point(mesh.source(h)));
+        // the next boundary halfedge of the tooth around h's target
+        auto n = mesh.next(h);
+        for(std::size_t turns = 0; !on_boundary(n) && turns < 64; ++turns)
+          n = mesh.next(mesh.opposite(n));
+        if(!on_boundary(n))
+          break;
+        h = n;
+      }
+      if(loop.size() >= 3)
+        loops.push_back(std::move(loop));
+    }
+  }
+  return loops;
+}
+
 } // namespace boundaries
 
 CGAL_DENTAL_SEGMENTATION_DECL std::vector<int>
@@ -78,6 +371,12 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
     throw Parameter_error("isoline_count must be in [2, 1000]");
   if(!(o.boundary_level > 0.5 && o.boundary_level < 1.))
     throw Parameter_error("boundary_level must be in (0.5, 1)");
+  if(!(o.refinement_band >= 0 && o.refinement_band <= 1e3))
+    throw Parameter_error("refinement_band must be in [0, 1000] mm");
+  if(!(o.refinement_curvature > 0 && o.refinement_curvature <= 1e6))
+    throw Parameter_error("refinement_curvature must be positive (1/mm)");
+  if(!(o.refinement_field >= 0 && o.refinement_field <= 1e6))
+    throw Parameter_error("refinement_field_weight must be non-negative");
   const int K = o.isoline_count;
   std::vector<double> level(static_cast<std::size_t>(K));
   for(int k = 0; k < K; ++k)
@@ -280,12 +579,10 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
     else if(l[1] > 0 && l[1] == l[2])
       face_label[f] = l[1];
   }
-  // areas, and the faces around each tooth's region (in increasing order) for its loops
+  // the faces around each tooth's region (in increasing order) for its loops
   std::vector<std::vector<Face> > candidates(T);
   for(Face f : mesh.faces())
   {
-    if(face_label[f] > 0)
-      boundaries[std::size_t(face_label[f] - 1)].area += face_area[f];
     int seen[3], n = 0;
     for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
     {
@@ -319,9 +616,22 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
       const auto h = curve.crossings.front();
       if(vertex_label[mesh.source(h)] != int(t) + 1 && vertex_label[mesh.target(h)] != int(t) + 1)
         continue;
-      b.loops.push_back(level_curve_points(curve, mesh, mesh.points(), value, c));
+      b.level_loops.push_back(level_curve_points(curve, mesh, mesh.points(), value, c));
     }
   }
+  // the refinement, then each tooth's area and the loops along its faces' boundary
+  if(o.refinement_band > 0)
+  {
+    std::vector<double> chosen_level(T, 0.);
+    for(std::size_t t = 0; t < T; ++t)
+      chosen_level[t] = boundaries[t].level;
+    refine_labels(mesh, field, seeds, values, chosen_level, face_area, o, face_label);
+  }
+  for(Face f : mesh.faces())
+    if(face_label[f] > 0)
+      boundaries[std::size_t(face_label[f] - 1)].area += face_area[f];
+  for(std::size_t t = 0; t < T; ++t)
+    boundaries[t].loops = o.refinement_band > 0 ? label_loops(mesh, face_label, int(t) + 1) : boundaries[t].level_loops;
   return face_label;
 }
 
