@@ -74,9 +74,9 @@ static Row evaluate_pair(const std::string& name, const std::string& gt_file, co
   return row;
 }
 
-// the ground truth's mesh with one colour per face: right (the ground-truth tooth's colour, or grey
-// for gingiva), a tooth's face called gingiva (red), gingiva called tooth (orange), or a tooth's face
-// given to another tooth (blue); teeth are matched as in the scores
+// the ground truth's mesh with one colour per face: right (pale yellow and pale green for teeth by
+// the parity of their label, grey for gingiva), a tooth's face called gingiva (red), gingiva called
+// tooth (orange), or a tooth's face given to another tooth (blue); teeth are matched as in the scores
 static void write_error_map(const std::string& file, const std::string& gt_file, const std::string& pred_file)
 {
   const DS::IO::Triangle_soup gt = DS::IO::read_triangle_soup(gt_file);
@@ -90,7 +90,7 @@ static void write_error_map(const std::string& file, const std::string& gt_file,
   std::ofstream out(file, std::ios::binary);
   if(!out)
     throw DS::Input_error(file + ": cannot write");
-  out << "ply\nformat binary_little_endian 1.0\ncomment evaluate_segmentation --errors: grey/tooth colour right, "
+  out << "ply\nformat binary_little_endian 1.0\ncomment evaluate_segmentation --errors: grey, pale yellow, pale green right, "
          "red tooth called gingiva, orange gingiva called tooth, blue another tooth\nelement vertex "
       << gt.points.size() << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << gt.triangles.size()
       << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
@@ -110,7 +110,7 @@ static void write_error_map(const std::string& file, const std::string& gt_file,
     else if(q == 0)
       c = {{230, 0, 0}};
     else if(match[g] == q)
-      c = DS::IO::label_color(g);
+      c = g % 2 ? std::array<unsigned char, 3>{{235, 235, 165}} : std::array<unsigned char, 3>{{165, 220, 165}};
     else
       c = {{0, 60, 255}};
     const unsigned char n = 3;
@@ -222,7 +222,7 @@ int main(int argc, char** argv)
     o.dump_dir = dump_dir;
     static const std::set<std::string> known_cut{"cut_step", "cut_energy_threshold", "cut_margin", "minimum_cut_depth", "curvature_rings",
                                                  "minimum_loop_length"};
-    static const std::set<std::string> known_seeds{"feature_radius", "feature_depth", "feature_sharpness", "seed_depth", "seed_radius", "spoke_half_length", "arch_smoothing",
+    static const std::set<std::string> known_seeds{"feature_radius", "feature_depth", "feature_sharpness", "feature_rim_margin", "seed_depth", "seed_radius", "spoke_half_length", "arch_smoothing",
                                              "spoke_spacing", "spoke_rotations", "spoke_angle_step", "spoke_width_weight",
                                              "interstice_prominence", "minimum_tooth_width", "maximum_tooth_width"};
     const std::set<std::string>& known = cut ? known_cut : known_seeds;

@@ -93,6 +93,7 @@ auto detect_with(const M& mesh, const Base& base)
       mesh, P::feature_radius(get("feature_radius", d.feature_radius),
             P::feature_depth(get("feature_depth", d.feature_depth),
             P::feature_sharpness(get("feature_sharpness", d.feature_sharpness),
+            P::feature_rim_margin(get("feature_rim_margin", d.feature_rim_margin),
             P::seed_radius(get("seed_radius", d.seed_radius),
             P::seed_depth(get("seed_depth", d.seed_depth),
             P::arch_smoothing(get("arch_smoothing", d.arch_smoothing),
@@ -103,7 +104,7 @@ auto detect_with(const M& mesh, const Base& base)
             P::spoke_width_weight(get("spoke_width_weight", d.spoke_width_weight),
             P::interstice_prominence(get("interstice_prominence", d.interstice_prominence),
             P::minimum_tooth_width(get("minimum_tooth_width", d.minimum_tooth_width),
-            P::maximum_tooth_width(get("maximum_tooth_width", d.maximum_tooth_width), base)))))))))))))));
+            P::maximum_tooth_width(get("maximum_tooth_width", d.maximum_tooth_width), base))))))))))))))));
 }
 
 template <typename M>

@@ -77,6 +77,9 @@ struct Boundary_options
   double refinement_band = 4.0;
   double refinement_curvature = 0.8; // 1/mm: an edge's cut cost is its length times exp(-k / this)
   double refinement_field = 0.2;     // weight of the field's term (per mm² and 0.1 of field)
+  // faces whose field is this much above the chosen level stay in the tooth (measured on the 62
+  // real scans: 0.3 changes nothing but time, -25 %; 0.2 costs 0.01 mm, 0.1 0.06 mm)
+  double refinement_core = 0.3;
 };
 
 // `field` and `seeds` are by vertex index of `mesh`, `values` the teeth's constraint values (0 or

@@ -186,7 +186,14 @@ inline void refine_labels(const Mesh& mesh, const std::vector<double>& field,
       continue;
     const int tooth = int(t) + 1;
     const bool high = values[t] > 0.5;
-    // the band: faces within `band` of the tooth's boundary (Dijkstra over face centroids)
+    const auto face_psi = [&](Face f) {
+      double x = 0;
+      for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+        x += (high ? field[v] : 1. - field[v]) / 3.;
+      return x;
+    };
+    // the band: faces within `band` of the tooth's boundary (Dijkstra over face centroids), but
+    // not the tooth's core, whose field is more than `refinement_core` above the chosen level
     std::vector<std::size_t> band;
     typedef std::pair<double, std::size_t> Entry;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
@@ -220,7 +227,7 @@ inline void refine_labels(const Mesh& mesh, const std::vector<double>& field,
         if(g == Mesh::null_face())
           continue;
         const double d = e.first + std::sqrt(CGAL::squared_distance(centroid[f], centroid[g]));
-        if(d <= o.refinement_band && d < distance[g])
+        if(d <= o.refinement_band && d < distance[g] && face_psi(g) <= chosen_level[t] + o.refinement_core)
         {
           distance[g] = d;
           queue.emplace(d, std::size_t(g));

@@ -92,6 +92,7 @@ Detection_options detection_options(const NamedParameters& np)
   o.feature_radius = choose_parameter(get_parameter(np, internal_np::feature_radius), o.feature_radius);
   o.feature_depth = choose_parameter(get_parameter(np, internal_np::feature_depth), o.feature_depth);
   o.feature_sharpness = choose_parameter(get_parameter(np, internal_np::feature_sharpness), o.feature_sharpness);
+  o.feature_rim_margin = choose_parameter(get_parameter(np, internal_np::feature_rim_margin), o.feature_rim_margin);
   o.seed_radius = choose_parameter(get_parameter(np, internal_np::seed_radius), o.seed_radius);
   o.seed_depth = choose_parameter(get_parameter(np, internal_np::seed_depth), o.seed_depth);
   o.arch_smoothing = choose_parameter(get_parameter(np, internal_np::arch_smoothing), o.arch_smoothing);
