@@ -139,7 +139,7 @@ void write_tooth_meshes(const std::string& dir, const Mesh& mesh, const Segmenta
 int main(int argc, char** argv)
 {
   CLI::App app{"Segment a dental scan into the gingiva and its teeth (Liao et al. 2015, harmonic fields)."};
-  std::string in, out, json_file, field_file, seeds_file, jaw, teeth_dir;
+  std::string in, out, json_file, field_file, seeds_file, jaw, teeth_dir, isoloop_cut;
   std::vector<double> up;
   bool quiet = false;
   double refinement_band = 4.;
@@ -147,6 +147,8 @@ int main(int argc, char** argv)
   app.add_option("-o,--output", out, "the scan as a labelled PLY (0 = gingiva, 1..K = teeth), faces in the input's order");
   app.add_option("--json", json_file, "Teeth3DS-style per-vertex FDI labels and instances");
   app.add_option("--teeth-dir", teeth_dir, "one closed mesh per tooth (PLY, named by FDI number), holes filled and faired");
+  app.add_option("--isoloop-cut", isoloop_cut,
+                 "the kept part of the scan cut exactly along the chosen isolines, with their labels (PLY; before the refinement)");
   app.add_option("--field", field_file, "the harmonic field as a vertex property and colours (PLY)");
   app.add_option("--seeds", seeds_file, "corrections: [{\"point\": [x, y, z], \"label\": n}, ...] (0 = gingiva, K + 1 = a new tooth)");
   app.add_option("--jaw", jaw, "a hint: upper or lower")->check(CLI::IsMember({"upper", "lower"}));
@@ -268,6 +270,22 @@ int main(int argc, char** argv)
     }
     if(!teeth_dir.empty())
       write_tooth_meshes(teeth_dir, scan.mesh, *s, quiet);
+    if(!isoloop_cut.empty())
+    {
+      DS::Gingiva_cut::Mesh cut;
+      const std::vector<int> cut_labels = s->cut_along_isoloops(cut);
+      try
+      {
+        DS::IO::write_labeled_PLY(isoloop_cut, DS::IO::triangle_soup_of_mesh(cut), cut_labels,
+                                  {"segment_teeth --isoloop-cut: the kept part cut along the isoloops"});
+      }
+      catch(const DS::Error& e)
+      {
+        throw Failure{UNREADABLE, e.what()};
+      }
+      if(!quiet)
+        std::printf("wrote %s (%zu faces)\n", isoloop_cut.c_str(), std::size_t(cut.number_of_faces()));
+    }
     if(!field_file.empty())
     {
       write_field(field_file, scan.mesh, *s);

@@ -64,13 +64,13 @@ expect_exit(1 ${SEG} ${OUT}/cast.ply --refinement-band -1)
 file(WRITE ${OUT}/a_file "")
 expect_exit(2 ${SEG} ${OUT}/cast.ply --teeth-dir ${OUT}/a_file/teeth)
 execute_process(COMMAND ${SEG} ${OUT}/cast.ply -o ${OUT}/cast_labels.ply --json ${OUT}/cast_labels.json
-                        --field ${OUT}/cast_field.ply --teeth-dir ${OUT}/cast_teeth
+                        --field ${OUT}/cast_field.ply --teeth-dir ${OUT}/cast_teeth --isoloop-cut ${OUT}/cast_isoloops.ply
                 RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 if(NOT rc EQUAL 0 OR NOT out MATCHES "against the file's labels: TSA_binary 0\\.9"
    OR NOT err MATCHES "segment_teeth: boundaries" OR NOT EXISTS ${OUT}/cast_labels.ply
    OR NOT EXISTS ${OUT}/cast_labels.json OR NOT EXISTS ${OUT}/cast_field.ply
    OR NOT out MATCHES "cast_teeth/tooth_36.ply: [0-9]+ faces from the scan, [0-9]+ left out, [0-9]+ hole\\(s\\) filled \\([0-9]+ faired\\), closed"
-   OR NOT EXISTS ${OUT}/cast_teeth/tooth_41.ply OR out MATCHES "NOT closed")
+   OR NOT EXISTS ${OUT}/cast_teeth/tooth_41.ply OR out MATCHES "NOT closed" OR NOT EXISTS ${OUT}/cast_isoloops.ply)
   message(FATAL_ERROR "segment_teeth on a plaster model exited with ${rc}:\n${out}${err}")
 endif()
 # its labelled PLY scores like the printed line

@@ -6,6 +6,7 @@
 #include "test_helpers.h"
 
 #include <CGAL/boost/graph/generators.h>
+#include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 
 #include <gtest/gtest.h>
@@ -218,6 +219,49 @@ TEST(SegmentTeeth, ClosedToothMeshes)
   EXPECT_TRUE(DS::extract_tooth_meshes(g.mesh, CGAL::make_property_map(none)).empty());
   std::vector<int> wrong(3, 1);
   EXPECT_THROW(DS::internal::tooth_meshes_core(DS::IO::triangle_soup_of_mesh(g.mesh), wrong, true), DS::Parameter_error);
+}
+
+// the exact cut along the isoloops: the kept mesh with its edges split on each tooth's chosen
+// isoline, so that every point of the isoline is a vertex of the cut mesh, the old vertices are
+// unchanged, and each tooth's faces make as much area as its isoloop region
+TEST(SegmentTeeth, IsoloopCutRunsAlongTheIsolines)
+{
+  const DS::Synthetic_jaw g = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::PLASTER, 412, {}, 0., 20000);
+  std::vector<int> labels(g.mesh.number_of_faces(), -1);
+  const auto s = DS::segment_teeth(g.mesh, CGAL::make_property_map(labels), DS::parameters::refinement_band(0.));
+  DS::Gingiva_cut::Mesh cut;
+  const std::vector<int> cut_labels = s.cut_along_isoloops(cut);
+  const auto& kept = s.gingiva_cut().mesh;
+  ASSERT_EQ(cut_labels.size(), cut.number_of_faces());
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(cut));
+  EXPECT_TRUE(CGAL::is_triangle_mesh(cut));
+  EXPECT_GT(cut.number_of_faces(), kept.number_of_faces());
+  for(auto v : kept.vertices())
+    ASSERT_EQ(cut.point(v), kept.point(v));
+  std::vector<double> area(s.teeth().size() + 1, 0.);
+  for(auto f : cut.faces())
+    area[std::size_t(cut_labels[f])] += CGAL::Polygon_mesh_processing::face_area(f, cut);
+  for(const DS::Segmented_tooth& t : s.teeth())
+  {
+    SCOPED_TRACE("tooth " + std::to_string(t.fdi));
+    ASSERT_EQ(t.isoloops.method, "isoloop");
+    const double region = t.isoloops.levels[std::size_t(t.isoloops.chosen)].area;
+    EXPECT_NEAR(area[std::size_t(t.label)], region, 0.1 * region);
+    std::size_t on_vertex = 0, points = 0;
+    for(const auto& loop : t.isoloops.level_loops)
+      for(const Point& p : loop)
+      {
+        ++points;
+        for(auto v : cut.vertices())
+          if(CGAL::squared_distance(cut.point(v), p) < 1e-12)
+          {
+            ++on_vertex;
+            break;
+          }
+      }
+    EXPECT_GT(points, 10u);
+    EXPECT_EQ(on_vertex, points) << "every isoline point is a vertex of the cut mesh";
+  }
 }
 
 // corrections: removing a tooth's seeds drops it, a seed for a new tooth brings it back, a

@@ -255,6 +255,23 @@ public:
   }
   /// the harmonic field object (its constraints and factorisation)
   const Field& harmonic_field() const { return *m_state->field; }
+  /// the kept mesh cut exactly along each tooth's chosen isoline (edges split where the field
+  /// reaches the level, faces split along it), written to `out`; returns the label of each face
+  /// of `out`: tooth t's label where the face is in its isoloop region, else 0. These are the
+  /// isoloops' own boundaries, before the refinement (teeth without a valid level get none)
+  std::vector<int> cut_along_isoloops(Kept_mesh& out) const
+  {
+    const State& st = *m_state;
+    std::vector<std::vector<std::size_t> > seeds;
+    std::vector<double> values, levels;
+    for(std::size_t t = 0; t < st.records.size(); ++t)
+    {
+      seeds.push_back(st.records[t].seeds);
+      values.push_back(st.records[t].value);
+      levels.push_back(st.teeth[t].isoloops.method == "isoloop" ? st.teeth[t].isoloops.level : 0.);
+    }
+    return internal::cut_along_isoloops(st.cut.mesh, st.phi, seeds, values, levels, out);
+  }
   /// seconds per stage of the last run
   const Times& times() const { return m_state->times; }
   /// @}

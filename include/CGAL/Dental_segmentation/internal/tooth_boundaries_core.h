@@ -92,6 +92,17 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
                          const std::vector<std::vector<std::size_t> >& seeds, const std::vector<double>& values,
                          const Boundary_options& options, std::vector<Tooth_boundary>& boundaries);
 
+// The kept mesh cut exactly along each tooth's chosen isoline: a copy of `mesh` whose edges
+// crossed by tooth t's level (on its side of the field) are split where the linearly interpolated
+// field reaches it, whose faces are split along the level and triangulated, and whose faces are
+// labelled t + 1 when they lie in t's region at its level (above it, connected to its seeds),
+// else 0. `levels[t]` <= 0 leaves tooth t out (label 0). The copy keeps the vertex indices of
+// `mesh` (new vertices come after). Returns the labels by face of `out`.
+CGAL_DENTAL_SEGMENTATION_DECL std::vector<int>
+cut_along_isoloops(const Gingiva_cut::Mesh& mesh, const std::vector<double>& field,
+                   const std::vector<std::vector<std::size_t> >& seeds, const std::vector<double>& values,
+                   const std::vector<double>& levels, Gingiva_cut::Mesh& out);
+
 } // namespace internal
 } // namespace Dental_segmentation
 } // namespace CGAL

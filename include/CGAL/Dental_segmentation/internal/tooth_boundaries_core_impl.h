@@ -17,6 +17,8 @@
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/iterator.h>
 
 // Boost's max flow trips GCC's -Wmaybe-uninitialized on its own iterators (a false positive)
@@ -601,13 +603,15 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
       }
     }
   }
-  // per side, psi on that side and 0 on the other
+  // per side, the value whose super-level sets are that side's regions (since every level is
+  // above 0.5, the other side's vertices are below it anyway, and the isolines are where the
+  // linearly interpolated field reaches the level, as in cut_along_isoloops())
   std::vector<double> side_field[2];
   for(int s = 0; s < 2; ++s)
   {
     side_field[s].resize(nv);
     for(std::size_t v = 0; v < nv; ++v)
-      side_field[s][v] = side[v] == s ? psi[v] : 0.;
+      side_field[s][v] = side_value(field[v], s);
   }
   for(std::size_t t = 0; t < T; ++t)
   {
@@ -640,6 +644,109 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
   for(std::size_t t = 0; t < T; ++t)
     boundaries[t].loops = o.refinement_band > 0 ? label_loops(mesh, face_label, int(t) + 1) : boundaries[t].level_loops;
   return face_label;
+}
+
+CGAL_DENTAL_SEGMENTATION_DECL std::vector<int>
+cut_along_isoloops(const Gingiva_cut::Mesh& mesh, const std::vector<double>& field,
+                   const std::vector<std::vector<std::size_t> >& seeds, const std::vector<double>& values,
+                   const std::vector<double>& levels, Gingiva_cut::Mesh& out)
+{
+  using namespace boundaries;
+  typedef Mesh::Halfedge_index Halfedge;
+  const std::size_t T = seeds.size();
+  if(mesh.has_garbage() || field.size() != mesh.number_of_vertices() || values.size() != T || levels.size() != T)
+    throw Parameter_error("cut_along_isoloops(): the field, seeds, values and levels do not match the mesh");
+  out = mesh;
+  std::vector<double> phi(field);
+  std::vector<int> label(out.number_of_faces(), 0);
+  for(std::size_t t = 0; t < T; ++t)
+  {
+    const double c = levels[t];
+    if(!(c > 0.5 && c < 1.))
+      continue;
+    const bool high = values[t] > 0.5;
+    const auto x = [&](Vertex v) { return high ? phi[v] : 1. - phi[v]; };
+    // the vertices on the level: those exactly at it, and the ones made on the crossed edges
+    std::vector<char> on_level(out.number_of_vertices(), 0);
+    for(Vertex v : out.vertices())
+      on_level[v] = x(v) == c ? 1 : 0;
+    // split every edge whose ends are strictly on both sides, where the interpolated field is c
+    std::vector<Halfedge> crossed;
+    for(auto e : out.edges())
+    {
+      const Halfedge h = out.halfedge(e);
+      const double xa = x(out.source(h)), xb = x(out.target(h));
+      if((xa < c && xb > c) || (xa > c && xb < c))
+        crossed.push_back(h);
+    }
+    for(Halfedge h : crossed)
+    {
+      const Vertex a = out.source(h), b = out.target(h);
+      const double w = (c - x(a)) / (x(b) - x(a));
+      const Epick::Point_3 p = out.point(a) + w * (out.point(b) - out.point(a));
+      const Vertex v = out.target(CGAL::Euler::split_edge(h, out)); // the new vertex, between a and b
+      out.point(v) = p;
+      phi.resize((std::max)(phi.size(), std::size_t(v) + 1));
+      on_level.resize((std::max)(on_level.size(), std::size_t(v) + 1), 0);
+      phi[v] = high ? c : 1. - c;
+      on_level[v] = 1;
+    }
+    // split each face through its two vertices on the level, unless they share an edge
+    std::vector<Face> faces(out.faces().begin(), out.faces().end());
+    for(Face f : faces)
+    {
+      std::vector<Halfedge> at_new;
+      for(Halfedge h : CGAL::halfedges_around_face(out.halfedge(f), out))
+        if(on_level[out.target(h)])
+          at_new.push_back(h);
+      if(at_new.size() == 2 && out.next(at_new[0]) != at_new[1] && out.next(at_new[1]) != at_new[0])
+        CGAL::Euler::split_face(at_new[0], at_new[1], out);
+    }
+  }
+  CGAL::Polygon_mesh_processing::triangulate_faces(out);
+  // the labels: per tooth, the faces above its level that are connected to its seeds
+  label.assign(out.number_of_faces(), 0);
+  for(std::size_t t = 0; t < T; ++t)
+  {
+    const double c = levels[t];
+    if(!(c > 0.5 && c < 1.))
+      continue;
+    const bool high = values[t] > 0.5;
+    const auto face_above = [&](Face f) {
+      double x = 0;
+      for(Vertex v : CGAL::vertices_around_face(out.halfedge(f), out))
+        x += (high ? phi[v] : 1. - phi[v]) / 3.;
+      return x > c;
+    };
+    std::vector<char> seed(out.number_of_vertices(), 0);
+    for(std::size_t v : seeds[t])
+      seed[v] = 1;
+    std::vector<Face> stack;
+    for(Face f : out.faces())
+      if(label[f] == 0 && face_above(f))
+        for(Vertex v : CGAL::vertices_around_face(out.halfedge(f), out))
+          if(seed[v])
+          {
+            label[f] = int(t) + 1;
+            stack.push_back(f);
+            break;
+          }
+    while(!stack.empty())
+    {
+      const Face f = stack.back();
+      stack.pop_back();
+      for(Halfedge h : CGAL::halfedges_around_face(out.halfedge(f), out))
+      {
+        const Face g = out.face(out.opposite(h));
+        if(g != Mesh::null_face() && label[g] == 0 && face_above(g))
+        {
+          label[g] = int(t) + 1;
+          stack.push_back(g);
+        }
+      }
+    }
+  }
+  return label;
 }
 
 } // namespace internal
