@@ -15,7 +15,9 @@ add_executable(test_dental_segmentation
   test_harmonic_field.cpp
   test_tooth_detection.cpp
   test_gingiva_cut.cpp
-  test_segment_teeth.cpp)
+  test_segment_teeth.cpp
+  test_invariance.cpp
+  test_bad_input.cpp)
 target_link_libraries(test_dental_segmentation PRIVATE dental_segmentation_compiled
                       nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_options(test_dental_segmentation PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})

@@ -21,6 +21,7 @@
 #include <CGAL/Real_timer.h>
 
 #include <algorithm>
+#include <limits>
 #include <cmath>
 #include <iostream>
 #include <map>
@@ -366,6 +367,31 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
     for(face_descriptor f : below)
       CGAL::Euler::remove_face(band.halfedge(f), band);
     band.collect_garbage();
+    // PMP::clip requires non-degenerate faces where it cuts (it crashed on zero-area and needle
+    // triangles there): a plane through such a face is moved half a step lower
+    std::size_t flat = 0;
+    for(face_descriptor f : band.faces())
+    {
+      double lo = std::numeric_limits<double>::infinity(), hi = -lo, longest = 0;
+      for(auto e : CGAL::halfedges_around_face(band.halfedge(f), band))
+        longest = (std::max)(longest, CGAL::squared_distance(band.point(band.source(e)), band.point(band.target(e))));
+      // heights from the points: `band` was compacted, so `h` (by vertex of `m`) does not apply
+      for(vertex_descriptor v : CGAL::vertices_around_face(band.halfedge(f), band))
+      {
+        const double x = frame.height(band.point(v));
+        lo = (std::min)(lo, x);
+        hi = (std::max)(hi, x);
+      }
+      if(lo <= c + 1e-6 && hi >= c - 1e-6 && PMP::face_area(f, band) <= 1e-10 * longest)
+        ++flat;
+    }
+    if(flat > 0)
+    {
+      failure = std::to_string(flat) + " degenerate face(s) on the plane";
+      if(o.verbose)
+        std::cerr << "gingiva cut: " << failure << " at " << c << " mm\n";
+      continue;
+    }
     Face_origin_visitor visitor;
     visitor.target = &band;
     visitor.origin = origin;

@@ -607,6 +607,29 @@ CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arr
   for(const auto& p : s.p)
     if(!std::isfinite(p[0]) || !std::isfinite(p[1]) || !std::isfinite(p[2]))
       throw Input_error("tooth detection: the mesh has a non-finite coordinate");
+  // the units: a dental arch is some 40 to 120 mm across; a scan far smaller or larger is in
+  // other units (metres, micrometres) and would give no or nonsensical teeth
+  {
+    double lo[3] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity(),
+                    std::numeric_limits<double>::infinity()};
+    double hi[3] = {-lo[0], -lo[0], -lo[0]};
+    for(const auto& t : s.tri)
+      for(std::size_t v : t)
+        if(v < n)
+          for(int k = 0; k < 3; ++k)
+          {
+            lo[k] = std::min(lo[k], s.p[v][std::size_t(k)]);
+            hi[k] = std::max(hi[k], s.p[v][std::size_t(k)]);
+          }
+    const double size = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
+                                  (hi[2] - lo[2]) * (hi[2] - lo[2]));
+    if(size < 5.)
+      throw Input_error("tooth detection: the scan is " + std::to_string(size) +
+                        " mm across, too small for a dental arch (40-120 mm): if it is in metres, scale it by 1000");
+    if(size > 1000.)
+      throw Input_error("tooth detection: the scan is " + std::to_string(size) +
+                        " mm across, too large for a dental arch (40-120 mm): if it is in micrometres, scale it by 0.001");
+  }
   std::vector<std::pair<std::size_t, std::size_t> > edges;
   edges.reserve(3 * s.tri.size());
   s.face_area.resize(s.tri.size());
