@@ -59,6 +59,31 @@ Mesh scaled(const Mesh& mesh, double s)
 
 } // namespace
 
+// debris: small closed pieces beside the arch are left out of steps 1-2 and labelled gingiva, and
+// the teeth are unchanged
+TEST(BadInput, DebrisComponentsAreGingiva)
+{
+  Mesh m = jaw().mesh;
+  CGAL::Bbox_3 box;
+  for(auto v : m.vertices())
+    box += m.point(v).bbox();
+  for(int k = 0; k < 3; ++k)
+  {
+    const Vector at(box.xmax() + 5. + 6. * k, box.ymin(), box.zmin());
+    CGAL::make_tetrahedron(Point(0, 0, 0) + at, Point(2, 0, 0) + at, Point(0, 2, 0) + at, Point(0, 0, 2) + at, m);
+  }
+  std::vector<int> truth = jaw().face_labels;
+  truth.resize(m.number_of_faces(), 0);
+  std::vector<int> labels(m.number_of_faces(), -1);
+  const auto s = DS::segment_teeth(m, CGAL::make_property_map(labels));
+  for(std::size_t f = jaw().face_labels.size(); f < labels.size(); ++f)
+    EXPECT_EQ(labels[f], 0) << "debris face " << f;
+  const DS::Segmentation_scores sc = scores(m, truth, labels);
+  std::cout << "with debris: " << sc.found << " teeth found, TSA_binary " << sc.tsa_binary << "\n";
+  EXPECT_EQ(sc.found, jaw().teeth.size());
+  EXPECT_GE(sc.tsa_binary, 0.98);
+}
+
 // a scan in metres or in micrometres: a clear error that names the size and the likely unit
 TEST(BadInput, WrongUnitsAreRejected)
 {

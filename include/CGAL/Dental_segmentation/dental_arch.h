@@ -110,7 +110,7 @@ Dental_arch fit_dental_arch(
     const NamedParameters& np = parameters::default_values())
 {
   const auto m = internal::mesh_arrays(mesh, np);
-  return internal::fit_dental_arch(internal::prepare_surface(m.arrays), frame, internal::to_indices(mesh, features),
+  return internal::fit_dental_arch(internal::prepare_surface(m.arrays), frame, internal::to_indices(mesh, m, features),
                                    internal::detection_options(np));
 }
 

@@ -62,7 +62,7 @@ std::vector<Tooth_seed<typename boost::graph_traits<TriangleMesh>::vertex_descri
 {
   const auto m = internal::mesh_arrays(mesh, np);
   const auto seeds = internal::compute_tooth_seeds(internal::prepare_surface(m.arrays), frame,
-                                                   internal::to_indices(mesh, features), arch,
+                                                   internal::to_indices(mesh, m, features), arch,
                                                    internal::detection_options(np));
   std::vector<Tooth_seed<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> > out;
   for(const auto& s : seeds)

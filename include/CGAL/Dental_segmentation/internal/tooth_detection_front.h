@@ -21,6 +21,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/properties.h>
 
+#include <cmath>
 #include <vector>
 
 namespace CGAL {
@@ -33,8 +34,83 @@ struct Mesh_arrays
 {
   typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
   Surface_arrays arrays;
-  std::vector<vertex_descriptor> vertex_of;
+  std::vector<vertex_descriptor> vertex_of;     // by array index
+  std::vector<std::size_t> index_of;            // by the mesh's vertex index; npos when left out
+  std::size_t left_out_faces = 0;               // faces of parts under 2 % of the largest one (debris)
 };
+
+// Leaves out of `m` the connected parts (faces sharing a vertex) smaller than 2 % of the largest
+// one's area: scan debris and floating pieces would otherwise take part in the frame, the features
+// and the arch.
+template <typename TriangleMesh>
+void keep_largest_part(Mesh_arrays<TriangleMesh>& m)
+{
+  auto& a = m.arrays;
+  const std::size_t n = a.points.size();
+  std::vector<std::size_t> parent(n);
+  for(std::size_t i = 0; i < n; ++i)
+    parent[i] = i;
+  const auto find = [&](std::size_t x) {
+    while(parent[x] != x)
+      x = parent[x] = parent[parent[x]];
+    return x;
+  };
+  for(const auto& t : a.triangles)
+    for(int k = 1; k < 3; ++k)
+    {
+      const std::size_t x = find(t[0]), y = find(t[std::size_t(k)]);
+      if(x != y)
+        parent[(std::max)(x, y)] = (std::min)(x, y);
+    }
+  std::vector<double> area(n, 0.);
+  for(const auto& t : a.triangles)
+  {
+    const auto& p = a.points[t[0]];
+    const auto& q = a.points[t[1]];
+    const auto& r = a.points[t[2]];
+    const double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, v[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
+    const double c[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
+    const double x = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    area[find(t[0])] += std::isfinite(x) ? x : 0.;
+  }
+  // the parts of at least 2 % of the largest one's area: a tooth scanned apart from the arch is
+  // 5 % or more (measured on the real scans), debris far less
+  double largest = 0;
+  std::size_t parts = 0;
+  for(std::size_t i = 0; i < n; ++i)
+    if(find(i) == i && area[i] > 0)
+    {
+      ++parts;
+      largest = (std::max)(largest, area[i]);
+    }
+  m.index_of.assign(n, std::size_t(-1));
+  const auto kept_part = [&](std::size_t v) { return area[find(v)] >= 0.02 * largest; };
+  std::size_t kept_parts = 0;
+  for(std::size_t i = 0; i < n; ++i)
+    kept_parts += find(i) == i && area[i] > 0 && kept_part(i) ? 1 : 0;
+  if(parts == kept_parts)
+  {
+    for(std::size_t i = 0; i < n; ++i)
+      m.index_of[i] = i;
+    return;
+  }
+  Surface_arrays kept;
+  std::vector<typename Mesh_arrays<TriangleMesh>::vertex_descriptor> vertex_of;
+  for(std::size_t i = 0; i < n; ++i)
+    if(kept_part(i))
+    {
+      m.index_of[i] = kept.points.size();
+      kept.points.push_back(a.points[i]);
+      vertex_of.push_back(m.vertex_of[i]);
+    }
+  for(const auto& t : a.triangles)
+    if(kept_part(t[0]))
+      kept.triangles.push_back({{m.index_of[t[0]], m.index_of[t[1]], m.index_of[t[2]]}});
+    else
+      ++m.left_out_faces;
+  a = std::move(kept);
+  m.vertex_of = std::move(vertex_of);
+}
 
 template <typename TriangleMesh, typename NamedParameters>
 Mesh_arrays<TriangleMesh> mesh_arrays(const TriangleMesh& mesh, const NamedParameters& np)
@@ -68,6 +144,7 @@ Mesh_arrays<TriangleMesh> mesh_arrays(const TriangleMesh& mesh, const NamedParam
       throw Input_error("tooth detection: the mesh has a face that is not a triangle");
     m.arrays.triangles.push_back(t);
   }
+  keep_largest_part(m);
   return m;
 }
 
@@ -130,16 +207,20 @@ std::vector<Tooth_feature<Descriptor> > to_descriptors(const std::vector<Tooth_f
   return out;
 }
 
+// the features by array index of `m` (features on a part that `m` left out are dropped)
 template <typename TriangleMesh, typename Descriptor>
-std::vector<Tooth_feature<std::size_t> > to_indices(const TriangleMesh& mesh,
+std::vector<Tooth_feature<std::size_t> > to_indices(const TriangleMesh& mesh, const Mesh_arrays<TriangleMesh>& m,
                                                     const std::vector<Tooth_feature<Descriptor> >& in)
 {
   const auto vim = CGAL::get_initialized_vertex_index_map(mesh);
   std::vector<Tooth_feature<std::size_t> > out;
   for(const auto& f : in)
   {
+    const std::size_t i = m.index_of[get(vim, f.vertex)];
+    if(i == std::size_t(-1))
+      continue;
     Tooth_feature<std::size_t> r;
-    r.vertex = get(vim, f.vertex);
+    r.vertex = i;
     r.point = f.point;
     r.height = f.height;
     r.sharpness = f.sharpness;
