@@ -41,6 +41,54 @@
 namespace DS = CGAL::Dental_segmentation;
 namespace fs = std::filesystem;
 
+// the ground truth's mesh with one colour per face: right (pale yellow and pale green for teeth by
+// the parity of their label, grey for gingiva), a tooth's face called gingiva (red), gingiva called
+// tooth (orange), or a tooth's face given to another tooth (blue); teeth are matched as in the scores
+static void write_error_map(const std::string& file, const DS::IO::Triangle_soup& gt, const std::vector<int>& predicted,
+                            const DS::Segmentation_scores& sc)
+{
+  std::map<int, int> match; // ground-truth label -> predicted label
+  for(const DS::Tooth_score& t : sc.teeth)
+    match[t.ground_truth_label] = t.predicted_label;
+  std::ofstream out(file, std::ios::binary);
+  if(!out)
+    throw DS::Input_error(file + ": cannot write");
+  out << "ply\nformat binary_little_endian 1.0\ncomment evaluate_segmentation --errors: grey, pale yellow, pale green right, "
+         "red tooth called gingiva, orange gingiva called tooth, blue another tooth\nelement vertex "
+      << gt.points.size() << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << gt.triangles.size()
+      << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
+         "end_header\n";
+  for(const auto& p : gt.points)
+    for(double x : p)
+    {
+      const float f = float(x);
+      out.write(reinterpret_cast<const char*>(&f), sizeof f);
+    }
+  for(std::size_t f = 0; f < gt.triangles.size(); ++f)
+  {
+    const int g = gt.face_labels[f], q = predicted[f];
+    std::array<unsigned char, 3> c;
+    if(g == 0)
+      c = q == 0 ? std::array<unsigned char, 3>{{200, 190, 185}} : std::array<unsigned char, 3>{{255, 140, 0}};
+    else if(q == 0)
+      c = {{230, 0, 0}};
+    else if(match[g] == q)
+      c = g % 2 ? std::array<unsigned char, 3>{{235, 235, 165}} : std::array<unsigned char, 3>{{165, 220, 165}};
+    else
+      c = {{0, 60, 255}};
+    const unsigned char n = 3;
+    out.write(reinterpret_cast<const char*>(&n), 1);
+    for(std::size_t v : gt.triangles[f])
+    {
+      const std::int32_t i = std::int32_t(v);
+      out.write(reinterpret_cast<const char*>(&i), sizeof i);
+    }
+    out.write(reinterpret_cast<const char*>(c.data()), 3);
+  }
+  if(!out)
+    throw DS::Input_error(file + ": cannot write");
+}
+
 struct Row
 {
   std::string name;
@@ -49,7 +97,9 @@ struct Row
   DS::Segmentation_scores scores;
 };
 
-static Row evaluate_pair(const std::string& name, const std::string& gt_file, const std::string& pred_file)
+// scores `pred_file` against `gt_file`, and writes the error map to `errors_file` unless it is empty
+static Row evaluate_pair(const std::string& name, const std::string& gt_file, const std::string& pred_file,
+                         const std::string& errors_file = "")
 {
   Row row;
   row.name = name;
@@ -71,59 +121,9 @@ static Row evaluate_pair(const std::string& name, const std::string& gt_file, co
     predicted = pred.face_labels;
   }
   row.scores = DS::evaluate_segmentation(gt, gt.face_labels, predicted);
+  if(!errors_file.empty() && !row.missing_prediction)
+    write_error_map(errors_file, gt, predicted, row.scores);
   return row;
-}
-
-// the ground truth's mesh with one colour per face: right (pale yellow and pale green for teeth by
-// the parity of their label, grey for gingiva), a tooth's face called gingiva (red), gingiva called
-// tooth (orange), or a tooth's face given to another tooth (blue); teeth are matched as in the scores
-static void write_error_map(const std::string& file, const std::string& gt_file, const std::string& pred_file)
-{
-  const DS::IO::Triangle_soup gt = DS::IO::read_triangle_soup(gt_file);
-  const DS::IO::Triangle_soup pred = DS::IO::read_triangle_soup(pred_file);
-  if(gt.face_labels.empty() || pred.face_labels.size() != gt.triangles.size())
-    throw DS::Input_error(pred_file + ": no labels on the ground truth's faces");
-  const DS::Segmentation_scores sc = DS::evaluate_segmentation(gt, gt.face_labels, pred.face_labels);
-  std::map<int, int> match; // ground-truth label -> predicted label
-  for(const DS::Tooth_score& t : sc.teeth)
-    match[t.ground_truth_label] = t.predicted_label;
-  std::ofstream out(file, std::ios::binary);
-  if(!out)
-    throw DS::Input_error(file + ": cannot write");
-  out << "ply\nformat binary_little_endian 1.0\ncomment evaluate_segmentation --errors: grey, pale yellow, pale green right, "
-         "red tooth called gingiva, orange gingiva called tooth, blue another tooth\nelement vertex "
-      << gt.points.size() << "\nproperty float x\nproperty float y\nproperty float z\nelement face " << gt.triangles.size()
-      << "\nproperty list uchar int vertex_indices\nproperty uchar red\nproperty uchar green\nproperty uchar blue\n"
-         "end_header\n";
-  for(const auto& p : gt.points)
-    for(double x : p)
-    {
-      const float f = float(x);
-      out.write(reinterpret_cast<const char*>(&f), sizeof f);
-    }
-  for(std::size_t f = 0; f < gt.triangles.size(); ++f)
-  {
-    const int g = gt.face_labels[f], q = pred.face_labels[f];
-    std::array<unsigned char, 3> c;
-    if(g == 0)
-      c = q == 0 ? std::array<unsigned char, 3>{{200, 190, 185}} : std::array<unsigned char, 3>{{255, 140, 0}};
-    else if(q == 0)
-      c = {{230, 0, 0}};
-    else if(match[g] == q)
-      c = g % 2 ? std::array<unsigned char, 3>{{235, 235, 165}} : std::array<unsigned char, 3>{{165, 220, 165}};
-    else
-      c = {{0, 60, 255}};
-    const unsigned char n = 3;
-    out.write(reinterpret_cast<const char*>(&n), 1);
-    for(std::size_t v : gt.triangles[f])
-    {
-      const std::int32_t i = std::int32_t(v);
-      out.write(reinterpret_cast<const char*>(&i), sizeof i);
-    }
-    out.write(reinterpret_cast<const char*>(c.data()), 3);
-  }
-  if(!out)
-    throw DS::Input_error(file + ": cannot write");
 }
 
 static std::string fmt(double x, int prec = 3)
@@ -264,9 +264,7 @@ int main(int argc, char** argv)
     {
       if(!fs::exists(pred_file))
         throw DS::Input_error(pred_file + ": no such file");
-      rows.push_back(evaluate_pair(fs::path(gt_file).filename().string(), gt_file, pred_file));
-      if(!errors_file.empty())
-        write_error_map(errors_file, gt_file, pred_file);
+      rows.push_back(evaluate_pair(fs::path(gt_file).filename().string(), gt_file, pred_file, errors_file));
     }
     else
     {

@@ -264,12 +264,9 @@ public:
     const State& st = *m_state;
     std::vector<std::vector<std::size_t> > seeds;
     std::vector<double> values, levels;
-    for(std::size_t t = 0; t < st.records.size(); ++t)
-    {
-      seeds.push_back(st.records[t].seeds);
-      values.push_back(st.records[t].value);
-      levels.push_back(st.teeth[t].isoloops.method == "isoloop" ? st.teeth[t].isoloops.level : 0.);
-    }
+    seeds_and_values(seeds, values);
+    for(const Segmented_tooth& t : st.teeth)
+      levels.push_back(t.isoloops.method == "isoloop" ? t.isoloops.level : 0.);
     return internal::cut_along_isoloops(st.cut.mesh, st.phi, seeds, values, levels, out);
   }
   /// seconds per stage of the last run
@@ -452,6 +449,16 @@ private:
         f.add_constraint(kept_index(s), r.value);
   }
 
+  // each tooth's seeds (kept vertices) and constraint value, in arch order
+  void seeds_and_values(std::vector<std::vector<std::size_t> >& seeds, std::vector<double>& values) const
+  {
+    for(const auto& r : m_state->records)
+    {
+      seeds.push_back(r.seeds);
+      values.push_back(r.value);
+    }
+  }
+
   void solve_and_extract()
   {
     CGAL::Real_timer timer;
@@ -464,11 +471,7 @@ private:
     timer.reset();
     std::vector<std::vector<std::size_t> > seeds;
     std::vector<double> values;
-    for(const auto& r : st.records)
-    {
-      seeds.push_back(r.seeds);
-      values.push_back(r.value);
-    }
+    seeds_and_values(seeds, values);
     std::vector<Tooth_boundary> boundaries;
     const std::vector<int> kept_labels =
         internal::extract_tooth_boundaries(st.cut.mesh, st.phi, seeds, values, st.options, boundaries);

@@ -55,6 +55,15 @@ typedef Mesh::Face_index Face;
 // the value whose super-level sets are the regions of a tooth on `side` (1: field, 0: 1 - field)
 inline double side_value(double field, int side) { return side == 1 ? field : 1. - field; }
 
+// the mean over the face's corners of `side_value()`
+inline double face_side_value(const Mesh& mesh, const std::vector<double>& field, Face f, int side)
+{
+  double x = 0;
+  for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+    x += side_value(field[v], side) / 3.;
+  return x;
+}
+
 // the vertices of tooth t's region at level c: flood from its seeds over {side value > c}
 inline std::vector<char> region_at(const Mesh& mesh, const std::vector<double>& field,
                                    const std::vector<std::size_t>& seeds, int side, double c)
@@ -187,13 +196,8 @@ inline void refine_labels(const Mesh& mesh, const std::vector<double>& field,
     if(chosen_level[t] <= 0)
       continue;
     const int tooth = int(t) + 1;
-    const bool high = values[t] > 0.5;
-    const auto face_psi = [&](Face f) {
-      double x = 0;
-      for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-        x += (high ? field[v] : 1. - field[v]) / 3.;
-      return x;
-    };
+    const int side = values[t] > 0.5 ? 1 : 0;
+    const auto face_psi = [&](Face f) { return face_side_value(mesh, field, f, side); };
     // the band: faces within `band` of the tooth's boundary (Dijkstra over face centroids), but
     // not the tooth's core, whose field is more than `refinement_core` above the chosen level
     std::vector<std::size_t> band;
@@ -245,15 +249,13 @@ inline void refine_labels(const Mesh& mesh, const std::vector<double>& field,
     for(std::size_t i = 0; i < band.size(); ++i)
     {
       const Face f(static_cast<Mesh::size_type>(band[i]));
-      double psi = 0;
       bool own_seed = false, other_seed = false;
       for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
       {
-        psi += (high ? field[v] : 1. - field[v]) / 3.;
         own_seed = own_seed || seed_owner[v] == long(t);
         other_seed = other_seed || (seed_owner[v] != -1 && seed_owner[v] != long(t));
       }
-      const double d = (psi - chosen_level[t]) / 0.1;
+      const double d = (face_psi(f) - chosen_level[t]) / 0.1;
       cost[i][1] += o.refinement_field * face_area[f] * (std::max)(0., -d);
       cost[i][0] += o.refinement_field * face_area[f] * (std::max)(0., d);
       if(own_seed)
@@ -658,14 +660,13 @@ cut_along_isoloops(const Gingiva_cut::Mesh& mesh, const std::vector<double>& fie
     throw Parameter_error("cut_along_isoloops(): the field, seeds, values and levels do not match the mesh");
   out = mesh;
   std::vector<double> phi(field);
-  std::vector<int> label(out.number_of_faces(), 0);
   for(std::size_t t = 0; t < T; ++t)
   {
     const double c = levels[t];
     if(!(c > 0.5 && c < 1.))
       continue;
-    const bool high = values[t] > 0.5;
-    const auto x = [&](Vertex v) { return high ? phi[v] : 1. - phi[v]; };
+    const int side = values[t] > 0.5 ? 1 : 0;
+    const auto x = [&](Vertex v) { return side_value(phi[v], side); };
     // the vertices on the level: those exactly at it, and the ones made on the crossed edges
     std::vector<char> on_level(out.number_of_vertices(), 0);
     for(Vertex v : out.vertices())
@@ -688,7 +689,7 @@ cut_along_isoloops(const Gingiva_cut::Mesh& mesh, const std::vector<double>& fie
       out.point(v) = p;
       phi.resize((std::max)(phi.size(), std::size_t(v) + 1));
       on_level.resize((std::max)(on_level.size(), std::size_t(v) + 1), 0);
-      phi[v] = high ? c : 1. - c;
+      phi[v] = side_value(c, side);
       on_level[v] = 1;
     }
     // split each face through its two vertices on the level, unless they share an edge
@@ -705,19 +706,14 @@ cut_along_isoloops(const Gingiva_cut::Mesh& mesh, const std::vector<double>& fie
   }
   CGAL::Polygon_mesh_processing::triangulate_faces(out);
   // the labels: per tooth, the faces above its level that are connected to its seeds
-  label.assign(out.number_of_faces(), 0);
+  std::vector<int> label(out.number_of_faces(), 0);
   for(std::size_t t = 0; t < T; ++t)
   {
     const double c = levels[t];
     if(!(c > 0.5 && c < 1.))
       continue;
-    const bool high = values[t] > 0.5;
-    const auto face_above = [&](Face f) {
-      double x = 0;
-      for(Vertex v : CGAL::vertices_around_face(out.halfedge(f), out))
-        x += (high ? phi[v] : 1. - phi[v]) / 3.;
-      return x > c;
-    };
+    const int side = values[t] > 0.5 ? 1 : 0;
+    const auto face_above = [&](Face f) { return face_side_value(out, phi, f, side) > c; };
     std::vector<char> seed(out.number_of_vertices(), 0);
     for(std::size_t v : seeds[t])
       seed[v] = 1;

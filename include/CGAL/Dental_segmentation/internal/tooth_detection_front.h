@@ -43,7 +43,7 @@ struct Mesh_arrays
 // one's area: scan debris and floating pieces would otherwise take part in the frame, the features
 // and the arch.
 template <typename TriangleMesh>
-void keep_largest_part(Mesh_arrays<TriangleMesh>& m)
+void leave_out_small_parts(Mesh_arrays<TriangleMesh>& m)
 {
   auto& a = m.arrays;
   const std::size_t n = a.points.size();
@@ -144,7 +144,7 @@ Mesh_arrays<TriangleMesh> mesh_arrays(const TriangleMesh& mesh, const NamedParam
       throw Input_error("tooth detection: the mesh has a face that is not a triangle");
     m.arrays.triangles.push_back(t);
   }
-  keep_largest_part(m);
+  leave_out_small_parts(m);
   return m;
 }
 
