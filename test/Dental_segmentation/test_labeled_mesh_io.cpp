@@ -4,6 +4,10 @@
 #include "test_helpers.h"
 
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/IO/polygon_soup_io.h>
+
+#include <iostream>
+#include <iterator>
 
 namespace DS = CGAL::Dental_segmentation;
 typedef CGAL::Surface_mesh<CGAL::Epick::Point_3> Mesh;
@@ -199,4 +203,128 @@ TEST(LabeledMeshIO, ClearErrors)
   // writing: wrong label count, unwritable path
   EXPECT_THROW(DS::IO::write_labeled_PLY(test_helpers::temp_path("w.ply"), soup, {1}), DS::Parameter_error);
   EXPECT_THROW(DS::IO::write_labeled_PLY("/no/such/folder/w.ply", soup, soup.face_labels), DS::Input_error);
+}
+
+namespace {
+
+std::string file_bytes(const std::string& path)
+{
+  std::ifstream is(path, std::ios::binary);
+  return std::string((std::istreambuf_iterator<char>(is)), std::istreambuf_iterator<char>());
+}
+
+// the message of the Input_error that reading `path` throws, or "" when it reads
+std::string read_error(const std::string& path)
+{
+  try
+  {
+    DS::IO::read_triangle_soup(path);
+  }
+  catch(const DS::Input_error& e)
+  {
+    return e.what();
+  }
+  return "";
+}
+
+std::string replaced(std::string s, const std::string& from, const std::string& to)
+{
+  const std::size_t at = s.find(from);
+  EXPECT_NE(at, std::string::npos) << from;
+  return at == std::string::npos ? s : s.replace(at, from.size(), to);
+}
+
+} // namespace
+
+// the bad-input matrix's file rows: binary and ASCII STL, truncated and zero-byte files, a PLY
+// whose header names the other encoding, a wrong extension, a header that does not fit the file
+TEST(LabeledMeshIO, FormatMismatchesAndBrokenFiles)
+{
+  const auto soup = square_soup();
+  std::vector<CGAL::Epick::Point_3> points;
+  for(const auto& p : soup.points)
+    points.emplace_back(p[0], p[1], p[2]);
+  std::vector<std::vector<std::size_t> > polygons;
+  for(const auto& t : soup.triangles)
+    polygons.push_back({t[0], t[1], t[2]});
+  const std::string binary_stl = test_helpers::temp_path("binary.stl"), ascii_stl = test_helpers::temp_path("ascii.stl");
+  ASSERT_TRUE(CGAL::IO::write_polygon_soup(binary_stl, points, polygons, CGAL::parameters::use_binary_mode(true)));
+  ASSERT_TRUE(CGAL::IO::write_polygon_soup(ascii_stl, points, polygons, CGAL::parameters::use_binary_mode(false)));
+  EXPECT_EQ(DS::IO::read_triangle_soup(binary_stl).triangles.size(), 3u);
+  EXPECT_EQ(DS::IO::read_triangle_soup(ascii_stl).triangles.size(), 3u);
+  const std::string stl = file_bytes(binary_stl);
+  // a binary STL whose 80-byte header starts with "solid", as some exporters write it, still reads
+  EXPECT_EQ(DS::IO::read_triangle_soup(test_helpers::write_text("solid_binary.stl", "solid" + stl.substr(5))).triangles.size(), 3u);
+  // zero bytes, truncated
+  EXPECT_NE(read_error(test_helpers::write_text("zero.stl", "")).find("empty"), std::string::npos);
+  EXPECT_NE(read_error(test_helpers::write_text("zero.ply", "")).find("empty"), std::string::npos);
+  const std::string truncated_stl = read_error(test_helpers::write_text("truncated.stl", stl.substr(0, stl.size() - 30)));
+  std::cout << "truncated binary STL: " << truncated_stl << "\n";
+  EXPECT_NE(truncated_stl, "");
+  // ASCII/binary mismatch: the header names the other encoding
+  const std::string ascii_ply = test_helpers::temp_path("ascii.ply"), binary_ply = test_helpers::temp_path("binary.ply");
+  ASSERT_TRUE(CGAL::IO::write_polygon_soup(ascii_ply, points, polygons, CGAL::parameters::use_binary_mode(false)));
+  DS::IO::write_labeled_PLY(binary_ply, soup, soup.face_labels);
+  const std::string says_binary = read_error(test_helpers::write_text(
+      "says_binary.ply", replaced(file_bytes(ascii_ply), "format ascii", "format binary_little_endian")));
+  const std::string says_ascii = read_error(test_helpers::write_text(
+      "says_ascii.ply", replaced(file_bytes(binary_ply), "format binary_little_endian", "format ascii")));
+  std::cout << "ASCII body, binary header: " << says_binary << "\nbinary body, ASCII header: " << says_ascii << "\n";
+  EXPECT_NE(says_binary, "");
+  EXPECT_NE(says_ascii, "");
+  // a wrong extension: named after another format than its content
+  EXPECT_NE(read_error(test_helpers::write_text("ply_named.stl", file_bytes(binary_ply))).find("named .stl but its content is ply"),
+            std::string::npos);
+  EXPECT_NE(read_error(test_helpers::write_text("stl_named.ply", file_bytes(ascii_stl))).find("named .ply but its content is stl"),
+            std::string::npos);
+  EXPECT_NE(read_error(test_helpers::write_text("stl_named.obj", stl)).find("named .obj but its content is stl"),
+            std::string::npos);
+  // a header that the file cannot hold, a property before any element (CGAL's PLY reader trusted
+  // both: it allocated without bound, or crashed)
+  const std::string huge = read_error(test_helpers::write_text(
+      "huge.ply", replaced(file_bytes(binary_ply), "element vertex 5", "element vertex 4000000000")));
+  EXPECT_NE(huge.find("do not fit"), std::string::npos) << huge;
+  const std::string orphan = read_error(test_helpers::write_text(
+      "orphan.ply", replaced(file_bytes(ascii_ply), "element vertex", "elemXnt vertex")));
+  EXPECT_NE(orphan.find("not a valid PLY"), std::string::npos) << orphan;
+  // an OFF header with 2^31 - 1 vertices in a 40-byte file (found by the fuzzer: CGAL's reader
+  // allocated 16 GB for it)
+  const std::string off = read_error(test_helpers::write_text("huge.off", "OFF\n2147483647 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n"));
+  EXPECT_NE(off.find("do not fit"), std::string::npos) << off;
+  // a face with 2^32 - 1 vertices, in OFF and in PLY (also found by the fuzzer)
+  const std::string off_face =
+      read_error(test_helpers::write_text("huge_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4294967295 0 1 2\n"));
+  EXPECT_NE(off_face.find("only triangle meshes"), std::string::npos) << off_face;
+  const std::string ply_face = read_error(test_helpers::write_text(
+      "huge_face.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                       "element face 1\nproperty list int int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
+                       "2147483647 0 1 2\n"));
+  EXPECT_NE(ply_face.find("only triangle meshes"), std::string::npos) << ply_face;
+  const std::string ply_negative = read_error(test_helpers::write_text(
+      "negative_face.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
+                           "element face 1\nproperty list int int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
+                           "-1 0 1 2\n"));
+  EXPECT_NE(ply_negative.find("only triangle meshes"), std::string::npos) << ply_negative;
+}
+
+// a soup with the same triangle twice (in either orientation): the copy is left out of the mesh
+// (PMP's clip ran for minutes on the coincident faces) and takes its twin's label
+TEST(LabeledMeshIO, DuplicateFacesAreLeftOut)
+{
+  DS::IO::Triangle_soup s = square_soup();
+  s.triangles.push_back({{2, 1, 0}});
+  s.face_labels.push_back(5);
+  const DS::IO::Repaired_soup r = DS::IO::repair_triangle_soup(s);
+  EXPECT_EQ(r.triangles.size(), 3u);
+  EXPECT_EQ(r.report.duplicate_faces, 1u);
+  EXPECT_NE(r.report.summary().find("1 duplicate face left out"), std::string::npos) << r.report.summary();
+  DS::IO::Scan<Mesh> scan;
+  scan.input = s;
+  DS::IO::build_scan_mesh(r, scan);
+  std::vector<int> mesh_labels(scan.mesh.number_of_faces());
+  for(std::size_t f = 0; f < mesh_labels.size(); ++f)
+    mesh_labels[f] = s.face_labels[scan.input_face[f]];
+  const std::vector<int> back = scan.labels_on_input_faces(CGAL::make_property_map(mesh_labels));
+  EXPECT_EQ(back.size(), 4u);
+  EXPECT_EQ(back[3], 0); // its twin's
 }

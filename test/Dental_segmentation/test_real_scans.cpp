@@ -54,7 +54,8 @@ TEST(RealScans, EveryScanLoadsWithAllFacesAndLabels)
     ASSERT_EQ(scan.input.face_labels.size(), scan.input.triangles.size());
     ASSERT_GT(scan.input.triangles.size(), 1000u);
     // every input face is in the mesh unless it is degenerate, and maps back to itself
-    EXPECT_EQ(scan.mesh.number_of_faces() + scan.report.degenerate_faces, scan.input.triangles.size());
+    EXPECT_EQ(scan.mesh.number_of_faces() + scan.report.degenerate_faces + scan.report.duplicate_faces,
+              scan.input.triangles.size());
     EXPECT_TRUE(CGAL::is_valid_polygon_mesh(scan.mesh));
     std::size_t i = 0;
     for(auto fd : faces(scan.mesh))

@@ -102,6 +102,7 @@ struct Repair_report
   std::size_t merged_points = 0;          ///< points removed by welding points at equal positions
   std::size_t unused_points = 0;          ///< points referenced by no face (not in the mesh)
   std::size_t degenerate_faces = 0;       ///< faces with a repeated vertex after welding (not in the mesh)
+  std::size_t duplicate_faces = 0;        ///< faces on the same three points as an earlier face (not in the mesh)
   std::size_t non_manifold_edges = 0;     ///< edges with more than two faces, cut apart
   std::size_t non_manifold_vertices = 0;  ///< vertices whose faces do not form one fan, duplicated
   std::size_t duplicated_points = 0;      ///< points added to resolve non-manifoldness or orientation
@@ -110,10 +111,29 @@ struct Repair_report
   std::size_t connected_components = 0;
   /// faces in the largest connected component
   std::size_t faces_in_largest_component = 0;
+  /// what was changed, in words (for example "2 points welded, 1 duplicate face left out"); empty
+  /// when nothing was.
+  std::string summary() const
+  {
+    std::string out;
+    auto add = [&out](std::size_t n, const char* one, const char* many) {
+      if(n == 0)
+        return;
+      out += (out.empty() ? "" : ", ") + std::to_string(n) + " " + (n == 1 ? one : many);
+    };
+    add(merged_points, "point welded", "points welded");
+    add(unused_points, "unused point left out", "unused points left out");
+    add(degenerate_faces, "degenerate face left out", "degenerate faces left out");
+    add(duplicate_faces, "duplicate face left out", "duplicate faces left out");
+    add(non_manifold_edges, "non-manifold edge cut apart", "non-manifold edges cut apart");
+    add(non_manifold_vertices, "non-manifold vertex split", "non-manifold vertices split");
+    add(reoriented_faces, "face reoriented", "faces reoriented");
+    return out;
+  }
   /// `true` when the mesh is the input as it was (no change at all).
   bool unchanged() const
   {
-    return merged_points == 0 && unused_points == 0 && degenerate_faces == 0 &&
+    return merged_points == 0 && unused_points == 0 && degenerate_faces == 0 && duplicate_faces == 0 &&
            non_manifold_edges == 0 && non_manifold_vertices == 0 && duplicated_points == 0 &&
            reoriented_faces == 0;
   }
@@ -141,7 +161,8 @@ struct Repaired_soup
   dropped or reordered.
 
   \throws Input_error, with the file name and the problem, when the file cannot be opened, is
-  empty, cannot be parsed, has no face, has a face that is not a triangle, has an index out of
+  empty, shows another format than its extension (a PLY, OFF or STL signature), has a PLY header
+  that its size cannot hold, cannot be parsed, has no face, has a face that is not a triangle, has an index out of
   range, or has a coordinate that is not finite.
 */
 CGAL_DENTAL_SEGMENTATION_DECL Triangle_soup read_triangle_soup(const std::string& filename);
@@ -151,7 +172,8 @@ CGAL_DENTAL_SEGMENTATION_DECL Triangle_soup read_triangle_soup(const std::string
   \brief makes a valid oriented 2-manifold polygon soup of `soup`.
 
   In this order: points at equal positions are welded (when `merge_duplicate_points` is `true`),
-  faces that then repeat a vertex are left out, unused points are left out, and
+  faces that then repeat a vertex or lie on the same three points as an earlier face (in either
+  orientation) are left out, unused points are left out, and
   `CGAL::Polygon_mesh_processing::orient_polygon_soup()` orients the faces and duplicates the
   points at non-manifold edges and vertices. No face is reordered, and every kept face remembers
   its input face in `Repaired_soup::input_face`.

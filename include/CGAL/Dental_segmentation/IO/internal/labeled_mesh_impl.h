@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <set>
 #include <sstream>
 #include <unordered_map>
 
@@ -92,7 +93,275 @@ inline bool read_index_list(CGAL::IO::internal::PLY_element& element, std::vecto
   return false;
 }
 
-inline void read_PLY_soup(const std::string& filename, std::istream& is, Triangle_soup& soup)
+// the format that the first bytes of a file of `size` bytes show ("ply", "off", "stl"), or "" when
+// they show none (OBJ has no signature)
+inline std::string format_from_content(std::istream& is, std::streamoff size)
+{
+  char head[84] = {0};
+  is.read(head, sizeof(head));
+  const std::streamsize got = is.gcount();
+  is.clear();
+  is.seekg(0, std::ios::beg);
+  const std::string text(head, static_cast<std::size_t>(got));
+  auto starts = [&text](const char* word) {
+    const std::size_t n = std::strlen(word);
+    return text.size() > n && text.compare(0, n, word) == 0 &&
+           std::isspace(static_cast<unsigned char>(text[n])) != 0;
+  };
+  if(starts("ply"))
+    return "ply";
+  if(starts("OFF") || starts("COFF") || starts("NOFF") || starts("CNOFF"))
+    return "off";
+  if(got == 84)
+  {
+    std::uint32_t count = 0; // a binary STL: an 80-byte header, a count, 50 bytes per triangle
+    std::memcpy(&count, head + 80, 4);
+    if(84 + 50 * static_cast<unsigned long long>(count) == static_cast<unsigned long long>(size))
+      return "stl";
+  }
+  if(starts("solid"))
+    return "stl";
+  return "";
+}
+
+// the bytes one value of a PLY scalar type takes in a binary file, 0 for an unknown type
+inline std::size_t PLY_type_size(const std::string& type)
+{
+  static const std::pair<const char*, std::size_t> types[] = {
+      {"char", 1},  {"uchar", 1},  {"int8", 1},   {"uint8", 1},   {"short", 2},   {"ushort", 2},
+      {"int16", 2}, {"uint16", 2}, {"int", 4},    {"uint", 4},    {"int32", 4},   {"uint32", 4},
+      {"float", 4}, {"float32", 4}, {"double", 8}, {"float64", 8}};
+  for(const auto& t : types)
+    if(type == t.first)
+      return t.second;
+  return 0;
+}
+
+// What the reading loop needs to know of a PLY header: the encoding and, per element and property,
+// the size in bytes of a list's count (0 for a scalar property) and whether the count is signed.
+struct PLY_layout
+{
+  bool ascii = false;
+  bool big_endian = false;
+  std::vector<std::vector<std::pair<std::size_t, bool> > > lists;
+};
+
+// Checks a PLY header before CGAL's reader sees it (which trusts it: a property before any
+// element crashes it, and an absurd element count makes it allocate without bound): the magic
+// word, one known format, every property inside an element and of a known type, and element
+// counts that the file's size can hold. Leaves `is` at the start of the file.
+inline PLY_layout check_PLY_header(const std::string& filename, std::istream& is, std::streamoff file_size)
+{
+  PLY_layout layout;
+  auto fail = [&](const std::string& why) {
+    throw Input_error(filename + ": not a valid PLY file (" + why + ")");
+  };
+  std::string line;
+  bool magic = false, ended = false, ascii = false, has_format = false;
+  struct Element
+  {
+    std::string name;
+    unsigned long long count = 0;
+    std::size_t min_bytes = 0; // the fewest bytes one item can take in the file
+  };
+  std::vector<Element> elements;
+  std::size_t header_bytes = 0;
+  while(!ended && header_bytes < (1u << 20) && std::getline(is, line))
+  {
+    header_bytes += line.size() + 1;
+    if(!line.empty() && line.back() == '\r')
+      line.pop_back();
+    std::istringstream words(line);
+    std::string keyword;
+    words >> keyword;
+    if(!magic)
+    {
+      if(keyword != "ply")
+        fail("it does not start with 'ply'");
+      magic = true;
+      continue;
+    }
+    if(keyword == "format")
+    {
+      std::string format;
+      words >> format;
+      if(format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
+        fail("unknown format '" + format + "'");
+      ascii = format == "ascii";
+      layout.ascii = ascii;
+      layout.big_endian = format == "binary_big_endian";
+      has_format = true;
+    }
+    else if(keyword == "element")
+    {
+      Element e;
+      std::string count;
+      words >> e.name >> count;
+      if(count.empty() || count.size() > 19 ||
+         !std::all_of(count.begin(), count.end(), [](unsigned char c) { return std::isdigit(c) != 0; }))
+        fail("element '" + e.name + "' has no valid count");
+      e.count = std::stoull(count);
+      elements.push_back(e);
+      layout.lists.emplace_back();
+    }
+    else if(keyword == "property")
+    {
+      if(elements.empty())
+        fail("a property comes before any element");
+      std::string type;
+      words >> type;
+      std::size_t bytes = 0;
+      if(type == "list")
+      {
+        std::string count_type, item_type;
+        words >> count_type >> item_type;
+        bytes = PLY_type_size(count_type);
+        if(bytes == 0 || PLY_type_size(item_type) == 0)
+          fail("a list property has an unknown type '" + count_type + " " + item_type + "'");
+        if(count_type.find("float") != std::string::npos || count_type == "double")
+          fail("a list's count has a floating-point type '" + count_type + "'");
+        const bool is_signed = count_type == "char" || count_type == "int8" || count_type == "short" ||
+                               count_type == "int16" || count_type == "int" || count_type == "int32";
+        layout.lists.back().push_back({bytes, is_signed});
+      }
+      else if((bytes = PLY_type_size(type)) == 0)
+        fail("a property has an unknown type '" + type + "'");
+      else
+        layout.lists.back().push_back({0, false});
+      elements.back().min_bytes += ascii ? 2 : bytes; // ASCII: at least one digit and a separator
+    }
+    else if(keyword == "end_header")
+      ended = true;
+    else if(keyword != "comment" && keyword != "obj_info" && !keyword.empty())
+      fail("unknown header line '" + line.substr(0, 40) + "'");
+  }
+  if(!ended)
+    fail("no 'end_header'");
+  if(!has_format)
+    fail("no 'format' line");
+  const unsigned long long body = static_cast<unsigned long long>(std::max<std::streamoff>(0, file_size - static_cast<std::streamoff>(header_bytes)));
+  unsigned long long needed = 0;
+  for(const Element& e : elements)
+  {
+    const unsigned long long per_item = std::max<std::size_t>(e.min_bytes, 1);
+    if(e.count > body / per_item || needed + e.count * per_item > body + 1)
+      throw Input_error(filename + ": the PLY file is truncated or corrupt (its header declares " +
+                        std::to_string(e.count) + " '" + e.name + "' items, which do not fit in its " +
+                        std::to_string(body) + " bytes of data)");
+    needed += e.count * per_item;
+  }
+  is.clear();
+  is.seekg(0, std::ios::beg);
+  return layout;
+}
+
+// The count of the list that `is` is at, read ahead and put back (CGAL's reader allocates what a
+// list's count says: 2^32 - 1 values for a corrupt face).
+inline long long peek_list_count(std::istream& is, const PLY_layout& layout, std::size_t bytes, bool is_signed)
+{
+  const std::streampos at = is.tellg();
+  long long count = -1;
+  if(layout.ascii)
+  {
+    std::string token;
+    is >> token;
+    try
+    {
+      std::size_t used = 0;
+      count = std::stoll(token, &used);
+      if(used != token.size())
+        count = -1;
+    }
+    catch(const std::exception&)
+    {
+      count = -1;
+    }
+  }
+  else
+  {
+    unsigned char b[4] = {0, 0, 0, 0};
+    is.read(reinterpret_cast<char*>(b), static_cast<std::streamsize>(bytes));
+    unsigned long long u = 0;
+    for(std::size_t k = 0; k < bytes; ++k)
+      u |= static_cast<unsigned long long>(b[layout.big_endian ? bytes - 1 - k : k]) << (8 * k);
+    count = static_cast<long long>(u);
+    if(is_signed && bytes < 8 && (u >> (8 * bytes - 1)) != 0)
+      count -= static_cast<long long>(1ull << (8 * bytes));
+  }
+  is.clear();
+  is.seekg(at);
+  return count;
+}
+
+// Checks the counts of an OFF header against the file's size before CGAL's reader sees them (it
+// allocates what they declare: 2^31 vertices in a 2 kB file took 16 GB). Leaves `is` at the start.
+inline void check_OFF_header(const std::string& filename, std::istream& is, std::streamoff file_size)
+{
+  std::string word, line;
+  std::vector<std::string> tokens;
+  while(tokens.size() < 4 && std::getline(is, line))
+  {
+    line = line.substr(0, line.find('#'));
+    std::istringstream words(line);
+    while(tokens.size() < 4 && words >> word)
+      tokens.push_back(word);
+  }
+  is.clear();
+  is.seekg(0, std::ios::beg);
+  const bool binary = tokens.size() > 1 && tokens[1] == "BINARY";
+  // (binary OFF and the nOFF / 4OFF variants, whose header has more tokens, are left to CGAL)
+  if(binary || tokens.size() < 3 || tokens[0].find("OFF") == std::string::npos ||
+     tokens[0].find_first_of("n4") != std::string::npos)
+    return; // CGAL's reader decides
+  unsigned long long count[2] = {0, 0};
+  for(int k = 0; k < 2; ++k)
+  {
+    const std::string& t = tokens[std::size_t(k + 1)];
+    if(t.empty() || t.size() > 19 || !std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c) != 0; }))
+      return;
+    count[k] = std::stoull(t);
+  }
+  // at least "0 0 0\n" per vertex and "3 0 1 2\n" per face
+  if(count[0] > static_cast<unsigned long long>(file_size) / 6 ||
+     count[1] > static_cast<unsigned long long>(file_size) / 8 ||
+     6 * count[0] + 8 * count[1] > static_cast<unsigned long long>(file_size))
+    throw Input_error(filename + ": the OFF file is truncated or corrupt (its header declares " + std::to_string(count[0]) +
+                      " vertices and " + std::to_string(count[1]) + " faces, which do not fit in its " +
+                      std::to_string(file_size) + " bytes)");
+  // each face's vertex count (CGAL's reader allocates what it says: 2^32 - 1 for a corrupt face),
+  // with one vertex and one face per line, as OFF writers do; the header is skipped by its tokens
+  std::size_t header_tokens = 0, vertex_lines = 0;
+  unsigned long long face = 0;
+  while(face < count[1] && std::getline(is, line))
+  {
+    line = line.substr(0, line.find('#'));
+    std::istringstream words(line);
+    std::string first;
+    if(!(words >> first))
+      continue;
+    if(header_tokens < 4)
+    {
+      header_tokens += 1;
+      while(header_tokens < 4 && words >> word)
+        ++header_tokens;
+      continue;
+    }
+    if(vertex_lines < count[0])
+    {
+      ++vertex_lines;
+      continue;
+    }
+    if(first.size() > 6 || !std::all_of(first.begin(), first.end(), [](unsigned char c) { return std::isdigit(c) != 0; }) ||
+       std::stoull(first) > 1000)
+      throw Input_error(filename + ": the OFF file is corrupt (face " + std::to_string(face) + " has '" + first.substr(0, 20) +
+                        "' vertices; only triangle meshes are supported)");
+    ++face;
+  }
+  is.clear();
+  is.seekg(0, std::ios::beg);
+}
+
+inline void read_PLY_soup(const std::string& filename, std::istream& is, const PLY_layout& layout, Triangle_soup& soup)
 {
   CGAL::IO::internal::PLY_reader reader(false);
   if(!reader.init(is))
@@ -137,6 +406,16 @@ inline void read_PLY_soup(const std::string& filename, std::istream& is, Triangl
     {
       for(std::size_t k = 0; k < element.number_of_properties(); ++k)
       {
+        const std::pair<std::size_t, bool> list =
+            e < layout.lists.size() && k < layout.lists[e].size() ? layout.lists[e][k] : std::make_pair(std::size_t(0), false);
+        if(list.first > 0)
+        {
+          const long long count = peek_list_count(is, layout, list.first, list.second);
+          if(count < 0 || count > 1000)
+            throw Input_error(filename + ": the PLY file is corrupt (element '" + element.name() + "', item " +
+                              std::to_string(j) + ": a list of " + std::to_string(count) +
+                              " values; only triangle meshes are supported)");
+        }
         element.property(k)->get(is);
         if(is.fail())
           throw Input_error(filename + ": the PLY file is truncated or corrupt (element '" +
@@ -249,10 +528,20 @@ CGAL_DENTAL_SEGMENTATION_DECL Triangle_soup read_triangle_soup(const std::string
   if(size <= 0)
     throw Input_error(filename + ": the file is empty");
   const std::string ext = internal::lower_extension(filename);
+  // a wrong extension: the content shows another format than the name
+  const std::string content = internal::format_from_content(is, size);
+  if(!content.empty() && content != ext && (ext == "ply" || ext == "stl" || ext == "obj" || ext == "off"))
+    throw Input_error(filename + ": the file is named ." + ext + " but its content is " + content +
+                      " (rename it to ." + content + ")");
   if(ext == "ply")
-    internal::read_PLY_soup(filename, is, soup);
+  {
+    const internal::PLY_layout layout = internal::check_PLY_header(filename, is, size);
+    internal::read_PLY_soup(filename, is, layout, soup);
+  }
   else if(ext == "stl" || ext == "obj" || ext == "off")
   {
+    if(ext == "off")
+      internal::check_OFF_header(filename, is, size);
     is.close();
     internal::read_generic_soup(filename, soup);
   }
@@ -297,7 +586,8 @@ CGAL_DENTAL_SEGMENTATION_DECL Repaired_soup repair_triangle_soup(const Triangle_
     for(std::size_t i = 0; i < soup.points.size(); ++i)
       representative[i] = i;
 
-  // 2. faces that repeat a vertex are left out
+  // 2. faces that repeat a vertex, and faces on the same three points as an earlier face, are left out
+  std::set<std::array<std::size_t, 3> > corners;
   std::vector<std::vector<std::size_t> > polygons;
   polygons.reserve(soup.triangles.size());
   std::vector<std::size_t> input_face;
@@ -310,6 +600,13 @@ CGAL_DENTAL_SEGMENTATION_DECL Repaired_soup repair_triangle_soup(const Triangle_
     if(a == b || b == c || a == c)
     {
       ++report.degenerate_faces;
+      continue;
+    }
+    std::array<std::size_t, 3> key{{a, b, c}};
+    std::sort(key.begin(), key.end());
+    if(!corners.insert(key).second)
+    {
+      ++report.duplicate_faces;
       continue;
     }
     polygons.push_back({a, b, c});
