@@ -33,7 +33,8 @@ namespace Dental_segmentation {
   of Liao et al. 2015 (section 3.2), and returns the kept part with a map to the input's faces and
   the vertices that take the value 0.5 in the harmonic field.
 
-  The sweep starts at the occlusal plane of `frame` and moves down in steps of `cut_step`. Each
+  The sweep starts at the occlusal plane of `frame` and moves down in steps of `cut_step`, at most
+  150 mm (to the scan's lowest point when that is higher). Each
   plane's section is traced as the level set of the height (curves shorter than
   `minimum_loop_length` are ignored). A plane is *admissible* when its section is one loop: one
   closed loop (a plaster cast, or a scan closed below the plane), or only curves that run from the
@@ -45,10 +46,13 @@ namespace Dental_segmentation {
   normalised energy is below `cut_energy_threshold` and does not decrease at the next admissible
   plane, or, when there is none, the lowest admissible plane. The section's points are taken
   1 mm apart along it, so that the energy does not depend on the mesh's resolution. The mesh is
-  clipped with `CGAL::Polygon_mesh_processing::clip()` `cut_margin` below the chosen plane, and at
-  least `minimum_cut_depth` below the occlusal plane; pieces with less than 1 % of the largest
-  piece's faces are removed with the cut part. A clip that fails (self-intersections on the
-  plane) is tried again half a step lower, twice; then nothing is clipped.
+  split along a plane `cut_margin` below the chosen plane, and at least `minimum_cut_depth` below
+  the occlusal plane (every edge that crosses it is split where it meets it, and the faces
+  through these points), and the faces below it are removed; pieces with less than 1 % of the
+  largest piece's faces are removed with them. (`CGAL::Polygon_mesh_processing::clip()` did this
+  first; on scan data it crashed on degenerate faces and on faces crossing each other on the
+  plane, and ran for minutes on coincident faces. The split uses no predicate, and takes a few
+  milliseconds.)
 
   The 0.5 set is the cut loop's vertices and, on an open scan, the vertices of the scan's rim that
   remain (border loops of 30 mm or more: small holes on the teeth are not rim). When no plane is
@@ -66,7 +70,7 @@ namespace Dental_segmentation {
       \cgalParamDefault{`get(CGAL::vertex_point, mesh)`}
     \cgalParamNEnd
     \cgalParamNBegin{cut_step}
-      \cgalParamDescription{the distance d between two planes of the sweep, mm}
+      \cgalParamDescription{the distance d between two planes of the sweep, mm (at least 0.05)}
       \cgalParamDefault{1.0 (the paper's)}
     \cgalParamNEnd
     \cgalParamNBegin{cut_energy_threshold}

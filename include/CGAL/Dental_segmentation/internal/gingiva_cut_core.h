@@ -10,8 +10,8 @@
 #ifndef CGAL_DENTAL_SEGMENTATION_INTERNAL_GINGIVA_CUT_CORE_H
 #define CGAL_DENTAL_SEGMENTATION_INTERNAL_GINGIVA_CUT_CORE_H
 
-// The gingiva cut on a CGAL::Surface_mesh (plane sweep, curvature energy, PMP clip), compiled once
-// into the package's library: PMP::clip and jet fitting are the slowest headers to compile.
+// The gingiva cut on a CGAL::Surface_mesh (plane sweep, curvature energy, split along the plane), compiled once
+// into the package's library: jet fitting is among the slowest headers to compile.
 // The public front (gingiva_cut.h) copies any FaceListGraph into this mesh type.
 
 #include <CGAL/Dental_segmentation/internal/config.h>
@@ -85,7 +85,7 @@ struct Gingiva_cut
   std::size_t chosen_plane = 0;    ///< index in `planes` of the chosen one (when `clipped`)
   double time_sweep = 0;      ///< seconds: heights, sections and loop counts
   double time_curvature = 0;  ///< seconds: jet fits at the sections' vertices
-  double time_clip = 0;       ///< seconds: `PMP::clip()`, small pieces, face map, constraints
+  double time_clip = 0;       ///< seconds: the split along the plane, small pieces, face map, constraints
 
   /// the vertices given 0.5: `cut_vertices` then `rim_vertices`
   std::vector<Mesh::Vertex_index> constraint_vertices() const

@@ -15,7 +15,6 @@
 #include <CGAL/Dental_segmentation/internal/level_sets.h>
 #include <CGAL/Dental_segmentation/Error.h>
 
-#include <CGAL/Polygon_mesh_processing/clip.h>
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Real_timer.h>
@@ -69,24 +68,6 @@ typedef Mesh::Vertex_index vertex_descriptor;
 typedef Mesh::Face_index face_descriptor;
 typedef Mesh::Halfedge_index halfedge_descriptor;
 
-// keeps the input face of every face the clip creates (the clipper's own faces are ignored)
-struct Face_origin_visitor : public CGAL::Polygon_mesh_processing::Corefinement::Default_visitor<Mesh>
-{
-  const Mesh* target = nullptr;
-  Mesh::Property_map<face_descriptor, std::size_t> origin;
-  std::size_t current = 0;
-  void before_subface_creations(face_descriptor f, Mesh& m)
-  {
-    if(&m == target)
-      current = origin[f];
-  }
-  void after_subface_created(face_descriptor f, Mesh& m)
-  {
-    if(&m == target)
-      origin[f] = current;
-  }
-};
-
 // border cycles: each as its halfedges
 inline std::vector<std::vector<halfedge_descriptor> > border_cycles(const Mesh& m)
 {
@@ -132,9 +113,9 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
 {
   using namespace gingiva;
   namespace PMP = CGAL::Polygon_mesh_processing;
-  if(!(o.step > 0) || !(o.energy_threshold > 0 && o.energy_threshold <= 1) || !(o.margin >= 0) ||
+  if(!(o.step >= 0.05) || !(o.energy_threshold > 0 && o.energy_threshold <= 1) || !(o.margin >= 0) ||
      !(o.minimum_loop_length >= 0) || o.curvature_rings < 1 || o.curvature_rings > 4)
-    throw Parameter_error("cut_gingiva: need cut_step > 0, 0 < cut_energy_threshold <= 1, cut_margin >= 0, "
+    throw Parameter_error("cut_gingiva: need cut_step >= 0.05, 0 < cut_energy_threshold <= 1, cut_margin >= 0, "
                           "minimum_loop_length >= 0 and 1 <= curvature_rings <= 4");
   Mesh& m = cut.mesh;
   if(m.number_of_faces() == 0)
@@ -157,8 +138,11 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
   // the planes c_k = -k step above the lowest point, and for each the faces it crosses: those whose
   // lowest corner is below c_k and whose highest is at or above it, in the order of their lowest
   // corner (one pass over the faces; a face spans few planes)
+  // (at most 150 mm down: a dental model is far less deep, and a stray point far below, on debris
+  // that detection left out, must not make the sweep endless)
   std::size_t levels = 0;
-  while(-double(levels) * o.step > hmin)
+  const double sweep_floor = std::max(hmin, -150.);
+  while(-double(levels) * o.step > sweep_floor)
     ++levels;
   std::vector<std::vector<std::pair<double, face_descriptor> > > crossing(levels);
   for(face_descriptor f : m.faces())
@@ -339,83 +323,33 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
     return;
   }
 
-  // clip with PMP, on a copy without the faces wholly below the plane (they cannot be kept, and
-  // PMP's cost grows with the faces it is given). PMP keeps the side opposite the plane's normal.
-  // A clip that fails (self-intersections on the plane) is tried again half a step lower, twice.
-  std::string failure;
-  bool done = false;
-  for(int attempt = 0; attempt < 3 && !done; ++attempt)
+  // the cut: the mesh is split along the plane (the level set of the height, see
+  // split_along_level()) and the faces below it are removed. PMP::clip() did this before; on scan
+  // data it crashed on zero-area and needle triangles on the plane, ran for minutes on coincident
+  // faces and crashed on faces crossing each other there (found by fuzzing), and it took half of
+  // the whole segmentation's time. The split uses no predicate, so none of this can happen.
   {
-    const double c = cut.cut_height - 0.5 * o.step * attempt;
-    Mesh band = m;
-    auto origin = band.add_property_map<face_descriptor, std::size_t>("f:ds_input_face", 0).first;
-    for(face_descriptor f : band.faces())
+    const double c = cut.cut_height;
+    auto origin = m.add_property_map<face_descriptor, std::size_t>("f:ds_input_face", 0).first;
+    for(face_descriptor f : m.faces())
       origin[f] = cut.input_face[f];
     auto vertex_origin =
-        band.add_property_map<vertex_descriptor, std::size_t>("v:ds_input_vertex", Gingiva_cut::no_input_vertex).first;
-    for(vertex_descriptor v : band.vertices())
+        m.add_property_map<vertex_descriptor, std::size_t>("v:ds_input_vertex", Gingiva_cut::no_input_vertex).first;
+    for(vertex_descriptor v : m.vertices())
       vertex_origin[v] = cut.input_vertex[v];
+    std::vector<double> x(h);
+    split_along_level(m, x, c, [&](face_descriptor g, face_descriptor f) { origin[g] = origin[f]; });
     std::vector<face_descriptor> below;
-    for(face_descriptor f : band.faces())
+    for(face_descriptor f : m.faces())
     {
       bool above = false;
-      for(vertex_descriptor v : CGAL::vertices_around_face(band.halfedge(f), band))
-        above = above || h[v] >= c - 1e-6;
+      for(vertex_descriptor v : CGAL::vertices_around_face(m.halfedge(f), m))
+        above = above || x[v] > c;
       if(!above)
         below.push_back(f);
     }
     for(face_descriptor f : below)
-      CGAL::Euler::remove_face(band.halfedge(f), band);
-    band.collect_garbage();
-    // PMP::clip requires non-degenerate faces where it cuts (it crashed on zero-area and needle
-    // triangles there): a plane through such a face is moved half a step lower
-    std::size_t flat = 0;
-    for(face_descriptor f : band.faces())
-    {
-      double lo = std::numeric_limits<double>::infinity(), hi = -lo, longest = 0;
-      for(auto e : CGAL::halfedges_around_face(band.halfedge(f), band))
-        longest = (std::max)(longest, CGAL::squared_distance(band.point(band.source(e)), band.point(band.target(e))));
-      // heights from the points: `band` was compacted, so `h` (by vertex of `m`) does not apply
-      for(vertex_descriptor v : CGAL::vertices_around_face(band.halfedge(f), band))
-      {
-        const double x = frame.height(band.point(v));
-        lo = (std::min)(lo, x);
-        hi = (std::max)(hi, x);
-      }
-      if(lo <= c + 1e-6 && hi >= c - 1e-6 && PMP::face_area(f, band) <= 1e-10 * longest)
-        ++flat;
-    }
-    if(flat > 0)
-    {
-      failure = std::to_string(flat) + " degenerate face(s) on the plane";
-      if(o.verbose)
-        std::cerr << "gingiva cut: " << failure << " at " << c << " mm\n";
-      continue;
-    }
-    Face_origin_visitor visitor;
-    visitor.target = &band;
-    visitor.origin = origin;
-    const Epick::Point_3 on_plane = frame.origin + c * up;
-    try
-    {
-      PMP::clip(band, Epick::Plane_3(on_plane, -up), CGAL::parameters::visitor(visitor).clip_volume(false));
-    }
-    catch(const std::exception& e)
-    {
-      failure = e.what();
-      if(o.verbose)
-        std::cerr << "gingiva cut: PMP::clip failed at " << c << " mm (" << failure << ")\n";
-      continue;
-    }
-    cut.cut_height = c;
-    cut.plane = Epick::Plane_3(on_plane, up);
-    m = std::move(band);
-    done = true;
-  }
-  if(!done)
-  {
-    leave_unclipped("PMP::clip failed three times (" + failure + ")");
-    return;
+      CGAL::Euler::remove_face(m.halfedge(f), m);
   }
   auto origin = m.property_map<face_descriptor, std::size_t>("f:ds_input_face").first;
   // keep the pieces with at least 1 % of the largest one's faces

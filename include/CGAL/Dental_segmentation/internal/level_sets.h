@@ -12,9 +12,11 @@
 
 // Level sets of a piecewise-linear vertex function on a triangle mesh: the curves {f = c}, traced
 // face to face through the edges they cross. Used for the plane sweep of the gingiva cut (the
-// planes are level sets of the height) and for the isolines of the harmonic field.
+// planes are level sets of the height) and for the isolines of the harmonic field; and the split
+// of a Surface_mesh along one level set (the gingiva cut, the exact cut along the isoloops).
 
 #include <boost/graph/graph_traits.hpp>
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/property_map.h>
@@ -173,6 +175,82 @@ level_curve_points(const Level_curve<HalfedgeDescriptor>& curve, const TriangleM
     points.push_back(a + t * (get(vpm, target(h, mesh)) - a));
   }
   return points;
+}
+
+
+// Splits `mesh` (a triangle Surface_mesh) along the level set {x = c} of the vertex values `x`
+// (linear on each face): every edge whose ends are strictly on both sides of c is split where x
+// reaches c, every face through its two vertices on the level (unless they share an edge), and the
+// quadrangles this leaves along their shorter diagonal, so that every face is a triangle wholly on
+// one side (all its values >= c or all <= c). `x` gets the value c for each new vertex, and
+// `on_new_face(new_face, old_face)` is called for each face made from a face. No predicate and no
+// exact construction is used, so degenerate and self-intersecting faces are no problem.
+template <typename Mesh, typename OnNewFace>
+void split_along_level(Mesh& mesh, std::vector<double>& x, double c, const OnNewFace& on_new_face)
+{
+  typedef typename Mesh::Vertex_index Vertex;
+  typedef typename Mesh::Face_index Face;
+  typedef typename Mesh::Halfedge_index Halfedge;
+  x.resize(mesh.number_of_vertices(), c);
+  std::vector<char> on_level(mesh.number_of_vertices(), 0);
+  for(Vertex v : mesh.vertices())
+    on_level[v] = x[v] == c ? 1 : 0;
+  std::vector<Halfedge> crossed;
+  for(auto e : mesh.edges())
+  {
+    const Halfedge h = mesh.halfedge(e);
+    const double xa = x[mesh.source(h)], xb = x[mesh.target(h)];
+    if((xa < c && xb > c) || (xa > c && xb < c))
+      crossed.push_back(h);
+  }
+  for(Halfedge h : crossed)
+  {
+    const Vertex a = mesh.source(h), b = mesh.target(h);
+    const double w = (c - x[a]) / (x[b] - x[a]);
+    const auto p = mesh.point(a) + w * (mesh.point(b) - mesh.point(a));
+    const Vertex v = mesh.target(CGAL::Euler::split_edge(h, mesh)); // the new vertex, between a and b
+    mesh.point(v) = p;
+    x.resize((std::max)(x.size(), std::size_t(v) + 1), c);
+    on_level.resize((std::max)(on_level.size(), std::size_t(v) + 1), 0);
+    x[v] = c;
+    on_level[v] = 1;
+  }
+  const std::vector<Face> faces(mesh.faces().begin(), mesh.faces().end());
+  for(Face f : faces)
+  {
+    std::vector<Halfedge> at_level;
+    for(Halfedge h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+      if(on_level[mesh.target(h)])
+        at_level.push_back(h);
+    if(at_level.size() == 2 && mesh.next(at_level[0]) != at_level[1] && mesh.next(at_level[1]) != at_level[0])
+    {
+      const Halfedge h1 = at_level[0], h2 = at_level[1];
+      const Halfedge made = CGAL::Euler::split_face(h1, h2, mesh);
+      // `made` runs from target(h1) to target(h2); its face and its opposite's are the two parts
+      const Face a = mesh.face(made), b = mesh.face(mesh.opposite(made));
+      if(a != f)
+        on_new_face(a, f);
+      if(b != f)
+        on_new_face(b, f);
+    }
+  }
+  // the quadrangles, along their shorter diagonal
+  const std::vector<Face> all(mesh.faces().begin(), mesh.faces().end());
+  for(Face f : all)
+  {
+    const Halfedge h0 = mesh.halfedge(f);
+    if(mesh.next(mesh.next(mesh.next(h0))) == h0)
+      continue;
+    const Halfedge h1 = mesh.next(h0), h2 = mesh.next(h1), h3 = mesh.next(h2);
+    const double d02 = CGAL::squared_distance(mesh.point(mesh.target(h0)), mesh.point(mesh.target(h2)));
+    const double d13 = CGAL::squared_distance(mesh.point(mesh.target(h1)), mesh.point(mesh.target(h3)));
+    const Halfedge made = d02 <= d13 ? CGAL::Euler::split_face(h0, h2, mesh) : CGAL::Euler::split_face(h1, h3, mesh);
+    const Face a = mesh.face(made), b = mesh.face(mesh.opposite(made));
+    if(a != f)
+      on_new_face(a, f);
+    if(b != f)
+      on_new_face(b, f);
+  }
 }
 
 } // namespace internal
