@@ -177,6 +177,9 @@ int main(int argc, char** argv)
     {
       throw Failure{UNREADABLE, e.what()};
     }
+    if(!scan.report.unchanged())
+      std::fprintf(stderr, "segment_teeth: warning: %s: the mesh was repaired (%s); every face of the file keeps a label\n",
+                   in.c_str(), scan.report.summary().c_str());
     namespace P = DS::parameters;
     const std::function<void(const std::string&, double)> progress = [&](const std::string& stage, double seconds) {
       if(!quiet)
@@ -208,6 +211,8 @@ int main(int argc, char** argv)
       const std::string why = e.what();
       throw Failure{why.find("no tooth") != std::string::npos ? NO_TEETH : NOT_AN_ARCH, why};
     }
+    for(const std::string& w : s->warnings())
+      std::fprintf(stderr, "segment_teeth: warning: %s: %s\n", in.c_str(), w.c_str());
     if(!seeds_file.empty())
       apply_seeds_file(seeds_file, *s);
 

@@ -5,6 +5,7 @@
 #include <CGAL/Dental_segmentation/segment_teeth.h>
 #include "test_helpers.h"
 
+#include <CGAL/boost/graph/copy_face_graph.h>
 #include <CGAL/boost/graph/generators.h>
 
 #include <gtest/gtest.h>
@@ -137,4 +138,55 @@ TEST(BadInput, DegenerateTrianglesInside)
   std::cout << "degenerate triangles: " << sc.found << " teeth found, TSA_binary " << sc.tsa_binary << "\n";
   EXPECT_EQ(sc.found, jaw().teeth.size());
   EXPECT_GE(sc.tsa_binary, 0.97);
+}
+
+namespace {
+
+DS::Synthetic_jaw plain_jaw(DS::Jaw j, std::vector<int> missing = {})
+{
+  DS::Synthetic_jaw_options o;
+  o.jaw = j;
+  o.number_of_faces = 20000;
+  o.missing_teeth = missing;
+  return DS::make_synthetic_jaw(o);
+}
+
+std::vector<std::string> warnings_of(const Mesh& mesh)
+{
+  std::vector<int> labels(mesh.number_of_faces());
+  return DS::segment_teeth(mesh, CGAL::make_property_map(labels)).warnings();
+}
+
+} // namespace
+
+// both jaws in one file, facing each other as in occlusion: a clear error that says so
+TEST(BadInput, BothJawsInOneFileAreRejected)
+{
+  Mesh both = plain_jaw(DS::Jaw::LOWER).mesh;
+  Mesh upper = plain_jaw(DS::Jaw::UPPER).mesh;
+  for(auto v : upper.vertices()) // turned over (180 degrees about x) and lifted to face the lower jaw
+  {
+    const Point& p = upper.point(v);
+    upper.point(v) = Point(p.x(), -p.y(), 25. - p.z());
+  }
+  CGAL::copy_face_graph(upper, both);
+  const std::string e = error_of(both);
+  std::cout << "both jaws: " << e << "\n";
+  EXPECT_NE(e.find("both jaws in one file"), std::string::npos) << e;
+}
+
+// a single tooth, and an arch of front teeth only with long toothless ridges: the segmentation
+// runs but warns that it is unreliable; a full arch gets no warning
+TEST(BadInput, FewTeethAreFlaggedAsUnreliable)
+{
+  const std::vector<std::string> full = warnings_of(plain_jaw(DS::Jaw::UPPER).mesh);
+  EXPECT_TRUE(full.empty()) << full.front();
+  const std::vector<std::string> single =
+      warnings_of(plain_jaw(DS::Jaw::UPPER, {11, 12, 13, 14, 15, 16, 17, 22, 23, 24, 25, 26, 27}).mesh);
+  ASSERT_FALSE(single.empty());
+  std::cout << "single tooth: " << single.front() << "\n";
+  EXPECT_NE(single.back().find("unreliable"), std::string::npos);
+  const std::vector<std::string> front = warnings_of(plain_jaw(DS::Jaw::LOWER, {34, 35, 36, 37, 44, 45, 46, 47}).mesh);
+  ASSERT_FALSE(front.empty());
+  std::cout << "front teeth only: " << front.front() << "\n";
 }

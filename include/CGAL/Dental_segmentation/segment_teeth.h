@@ -27,6 +27,8 @@
 #include <CGAL/boost/graph/iterator.h>
 
 #include <functional>
+#include <algorithm>
+#include <cstdio>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -65,6 +67,8 @@ namespace internal {
 // exceeds 0.25 (measured on the real scans, see the user manual)
 constexpr double segmentation_concavity_factor = 0.001;
 constexpr double segmentation_concavity_threshold = 0.25;
+// a segmentation whose teeth's median confidence is below this gets a warning
+constexpr double segmentation_minimum_median_confidence = 0.15;
 
 template <typename WeightTraits, typename NamedParameters>
 struct Segmentation_weights
@@ -196,8 +200,16 @@ public:
         if(k != no_vertex)
           r.seeds.push_back(k);
       }
-      m_state->records.push_back(r);
+      if(!r.seeds.empty())
+        m_state->records.push_back(r);
+      else if(m_state->verbose)
+        std::cerr << "segment_teeth: tooth " << t.fdi << " left out: the gingiva cut removed all its seeds\n";
     }
+    if(m_state->records.empty())
+      throw Input_error("segment_teeth(): no tooth is left above the gingiva cut");
+    // the values alternate along the arch again when a tooth was left out
+    for(std::size_t t = 1; t < m_state->records.size(); ++t)
+      m_state->records[t].value = 1. - m_state->records[t - 1].value;
     for(auto v : m_state->cut.constraint_vertices())
       m_state->gingiva_seeds.push_back(std::size_t(v));
     apply_constraints();
@@ -205,6 +217,32 @@ public:
     m_state->times.factor = timer.time();
     report("field factorisation", m_state->times.factor);
     solve_and_extract();
+    // a detected tooth left without a face (its seeds inside another tooth's region: one tooth
+    // detected twice) is left out, and the field is factored and solved again
+    std::vector<std::size_t> faces_of(m_state->records.size() + 1, 0);
+    for(int l : m_state->face_labels)
+      ++faces_of[std::size_t(l)];
+    if(std::find(faces_of.begin() + 1, faces_of.end(), std::size_t(0)) != faces_of.end())
+    {
+      std::vector<Tooth_record> kept;
+      for(std::size_t t = 0; t < m_state->records.size(); ++t)
+        if(faces_of[t + 1] > 0)
+          kept.push_back(m_state->records[t]);
+        else if(m_state->verbose)
+          std::cerr << "segment_teeth: tooth " << m_state->records[t].fdi
+                    << " left out: no face of its own (its seeds are inside another tooth's region)\n";
+      if(kept.empty())
+        throw Input_error("segment_teeth(): no tooth found (no seed patch has a face of its own)");
+      for(std::size_t t = 1; t < kept.size(); ++t)
+        kept[t].value = 1. - kept[t - 1].value;
+      m_state->records = std::move(kept);
+      timer.reset();
+      apply_constraints();
+      m_state->field->precompute();
+      m_state->times.factor += timer.time();
+      solve_and_extract();
+    }
+    check_plausibility();
     m_state->times.total = total.time();
   }
 
@@ -215,6 +253,10 @@ public:
   const std::vector<Segmented_tooth>& teeth() const { return m_state->teeth; }
   /// the label of each face of the scan, in the order of `faces(mesh)` (0 = gingiva)
   const std::vector<int>& face_labels() const { return m_state->face_labels; }
+  /// why the automatic result may be unreliable, in words (empty when nothing looks wrong): more
+  /// teeth than an arch holds, or teeth whose median confidence is low (a scan with few teeth, an
+  /// arch with long toothless stretches, or no dental arch). Set by the constructor only.
+  const std::vector<std::string>& warnings() const { return m_state->warnings; }
   /// writes the label of each face of the scan into `face_label_map` (writable, value `int`)
   template <typename FaceLabelMap>
   void face_labels(FaceLabelMap face_label_map) const
@@ -391,12 +433,40 @@ private:
     std::vector<double> phi;
     std::vector<Segmented_tooth> teeth;
     std::vector<int> face_labels;
+    std::vector<std::string> warnings;
     internal::Boundary_options options;
     Times times;
     bool constraints_changed = false; // by a correction, since the field's constraints were set
     bool verbose = false;
     std::function<void(const std::string&, double)> progress;
   };
+
+  // the warnings of warnings()
+  void check_plausibility()
+  {
+    State& st = *m_state;
+    st.warnings.clear();
+    const std::size_t n = st.teeth.size();
+    if(n > 16)
+      st.warnings.push_back(std::to_string(n) + " teeth found, more than the 16 of a full arch: the scan may not be "
+                            "one dental arch, or teeth were split");
+    std::vector<double> confidence;
+    for(const Segmented_tooth& t : st.teeth)
+      confidence.push_back(t.confidence);
+    std::sort(confidence.begin(), confidence.end());
+    const double median = confidence.empty() ? 0. : confidence[confidence.size() / 2];
+    if(median < internal::segmentation_minimum_median_confidence)
+    {
+      char text[64];
+      std::snprintf(text, sizeof(text), "%.2f", median);
+      st.warnings.push_back(std::string("the teeth's median confidence is ") + text +
+                            ": the teeth and boundaries are unreliable (a scan with few teeth, long toothless "
+                            "stretches, or no dental arch?)");
+    }
+    if(st.verbose)
+      for(const std::string& w : st.warnings)
+        std::cerr << "segment_teeth: warning: " << w << "\n";
+  }
 
   void report(const std::string& stage, double seconds) const
   {
@@ -519,7 +589,11 @@ private:
   isoloop around its seeds: the region above a level c (below 1 - c for teeth at 0) that holds its
   seeds and no other tooth's, at the valid level nearest to `boundary_level` among `isoline_count`
   levels in (0.5, 1). A tooth whose seeds share every region with another tooth's is its seed
-  patch alone (confidence 0). Faces cut away with the gingiva are gingiva; an input face split by
+  patch alone (confidence 0), and a tooth left without a face of its own (a seed patch of one
+  vertex on a coarse mesh) takes the gingiva faces around its seeds (confidence 0); a detected tooth still without a face
+  (its seeds inside another tooth's region) or whose seeds the gingiva cut removed is left out,
+  the others' values alternate again and the field is solved again. Faces cut away with the
+  gingiva are gingiva; an input face split by
   the cut takes the label of most of its kept area.
 
   \tparam TriangleMesh a model of `FaceListGraph` with triangle faces

@@ -17,7 +17,6 @@
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
-#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
 #include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/iterator.h>
 
@@ -640,6 +639,23 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
       chosen_level[t] = boundaries[t].level;
     refine_labels(mesh, field, seeds, values, chosen_level, face_area, o, face_label);
   }
+  // a tooth left without a face (a seed patch of one vertex on a coarse mesh, or a region that
+  // the refinement gave away) takes the gingiva faces around its seeds, as a seed-patch fallback
+  std::vector<std::size_t> faces_of(T + 1, 0);
+  for(Face f : mesh.faces())
+    ++faces_of[std::size_t(face_label[f])];
+  for(std::size_t t = 0; t < T; ++t)
+    if(faces_of[t + 1] == 0)
+    {
+      Tooth_boundary& b = boundaries[t];
+      b.method = "seeds";
+      b.chosen = -1;
+      b.level_loops.clear();
+      for(std::size_t v : seeds[t])
+        for(Face f : CGAL::faces_around_target(mesh.halfedge(Vertex(v)), mesh))
+          if(f != Mesh::null_face() && face_label[f] == 0)
+            face_label[f] = int(t) + 1;
+    }
   for(Face f : mesh.faces())
     if(face_label[f] > 0)
       boundaries[std::size_t(face_label[f] - 1)].area += face_area[f];
@@ -666,45 +682,13 @@ cut_along_isoloops(const Gingiva_cut::Mesh& mesh, const std::vector<double>& fie
     if(!(c > 0.5 && c < 1.))
       continue;
     const int side = values[t] > 0.5 ? 1 : 0;
-    const auto x = [&](Vertex v) { return side_value(phi[v], side); };
-    // the vertices on the level: those exactly at it, and the ones made on the crossed edges
-    std::vector<char> on_level(out.number_of_vertices(), 0);
-    for(Vertex v : out.vertices())
-      on_level[v] = x(v) == c ? 1 : 0;
-    // split every edge whose ends are strictly on both sides, where the interpolated field is c
-    std::vector<Halfedge> crossed;
-    for(auto e : out.edges())
-    {
-      const Halfedge h = out.halfedge(e);
-      const double xa = x(out.source(h)), xb = x(out.target(h));
-      if((xa < c && xb > c) || (xa > c && xb < c))
-        crossed.push_back(h);
-    }
-    for(Halfedge h : crossed)
-    {
-      const Vertex a = out.source(h), b = out.target(h);
-      const double w = (c - x(a)) / (x(b) - x(a));
-      const Epick::Point_3 p = out.point(a) + w * (out.point(b) - out.point(a));
-      const Vertex v = out.target(CGAL::Euler::split_edge(h, out)); // the new vertex, between a and b
-      out.point(v) = p;
-      phi.resize((std::max)(phi.size(), std::size_t(v) + 1));
-      on_level.resize((std::max)(on_level.size(), std::size_t(v) + 1), 0);
-      phi[v] = side_value(c, side);
-      on_level[v] = 1;
-    }
-    // split each face through its two vertices on the level, unless they share an edge
-    std::vector<Face> faces(out.faces().begin(), out.faces().end());
-    for(Face f : faces)
-    {
-      std::vector<Halfedge> at_new;
-      for(Halfedge h : CGAL::halfedges_around_face(out.halfedge(f), out))
-        if(on_level[out.target(h)])
-          at_new.push_back(h);
-      if(at_new.size() == 2 && out.next(at_new[0]) != at_new[1] && out.next(at_new[1]) != at_new[0])
-        CGAL::Euler::split_face(at_new[0], at_new[1], out);
-    }
+    // the split along the level of the side value, then the field of the new vertices
+    std::vector<double> x(phi.size());
+    for(std::size_t v = 0; v < phi.size(); ++v)
+      x[v] = side_value(phi[v], side);
+    split_along_level(out, x, c, [](Face, Face) {});
+    phi.resize(x.size(), side_value(c, side));
   }
-  CGAL::Polygon_mesh_processing::triangulate_faces(out);
   // the labels: per tooth, the faces above its level that are connected to its seeds
   std::vector<int> label(out.number_of_faces(), 0);
   for(std::size_t t = 0; t < T; ++t)

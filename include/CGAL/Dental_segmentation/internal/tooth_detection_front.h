@@ -21,7 +21,10 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/properties.h>
 
+#include <boost/pending/disjoint_sets.hpp>
+
 #include <cmath>
+
 #include <vector>
 
 namespace CGAL {
@@ -47,21 +50,13 @@ void leave_out_small_parts(Mesh_arrays<TriangleMesh>& m)
 {
   auto& a = m.arrays;
   const std::size_t n = a.points.size();
-  std::vector<std::size_t> parent(n);
-  for(std::size_t i = 0; i < n; ++i)
-    parent[i] = i;
-  const auto find = [&](std::size_t x) {
-    while(parent[x] != x)
-      x = parent[x] = parent[parent[x]];
-    return x;
-  };
+  boost::disjoint_sets_with_storage<> sets(n);
   for(const auto& t : a.triangles)
-    for(int k = 1; k < 3; ++k)
-    {
-      const std::size_t x = find(t[0]), y = find(t[std::size_t(k)]);
-      if(x != y)
-        parent[(std::max)(x, y)] = (std::min)(x, y);
-    }
+  {
+    sets.union_set(t[0], t[1]);
+    sets.union_set(t[0], t[2]);
+  }
+  const auto find = [&sets](std::size_t x) { return std::size_t(sets.find_set(x)); };
   std::vector<double> area(n, 0.);
   for(const auto& t : a.triangles)
   {
@@ -75,14 +70,21 @@ void leave_out_small_parts(Mesh_arrays<TriangleMesh>& m)
   }
   // the parts of at least 2 % of the largest one's area: a tooth scanned apart from the arch is
   // 5 % or more (measured on the real scans), debris far less
-  double largest = 0;
+  double largest = 0, second = 0;
   std::size_t parts = 0;
   for(std::size_t i = 0; i < n; ++i)
     if(find(i) == i && area[i] > 0)
     {
       ++parts;
+      second = (std::max)(second, (std::min)(largest, area[i]));
       largest = (std::max)(largest, area[i]);
     }
+  // two parts of similar size: both jaws in one file (the real scans' second part is at most 5 %)
+  if(largest > 0 && second >= 0.4 * largest)
+    throw Input_error("tooth detection: the scan has two large separate parts (" + std::to_string(int(largest / 2)) +
+                      " and " + std::to_string(int(second / 2)) +
+                      " mm2): both jaws in one file? Segment each jaw on its own (split them with "
+                      "CGAL::Polygon_mesh_processing::split_connected_components())");
   m.index_of.assign(n, std::size_t(-1));
   const auto kept_part = [&](std::size_t v) { return area[find(v)] >= 0.02 * largest; };
   std::size_t kept_parts = 0;
