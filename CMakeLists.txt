@@ -19,6 +19,13 @@ endif()
 option(DENTAL_SEGMENTATION_BUILD_EXAMPLES   "Build the example executables" ${DENTAL_SEGMENTATION_TOP_LEVEL})
 option(DENTAL_SEGMENTATION_BUILD_TESTS      "Build the test suite" ${DENTAL_SEGMENTATION_TOP_LEVEL})
 option(DENTAL_SEGMENTATION_BUILD_BENCHMARKS "Build the benchmarks" ${DENTAL_SEGMENTATION_TOP_LEVEL})
+option(DENTAL_SEGMENTATION_SANITIZE
+       "Build the tests, examples and benchmarks with AddressSanitizer and UndefinedBehaviorSanitizer" OFF)
+if(DENTAL_SEGMENTATION_SANITIZE)
+  # every finding is fatal, so that a test fails on it
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=all -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
 set(DENTAL_SEGMENTATION_EVAL_DIR "${PROJECT_SOURCE_DIR}/../shared/data/eval" CACHE PATH
     "Folder of real labelled scans used by data-driven tests (skipped when absent)")
 

@@ -36,6 +36,7 @@ LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a f3d "$tmp/seeds.ply" --output "$fig/tooth_se
   --style plaster --jaw upper --missing 15 --crowding 0.6 --random-pose >/dev/null
 "$build"/examples/Dental_segmentation/cut_gingiva "$tmp/cast.ply" "$tmp/cast_cut.ply" --aligned > "$tmp/cast_sweep.txt" || true
 render "$tmp/cast_cut.ply" "$fig/gingiva_cut_plaster.png" --camera-position=0,-170,25 --camera-focal-point=0,0,-12
+python3 "$top/scripts/plot_sweep_energy.py" "$fig/gingiva_sweep_energy.svg" < "$tmp/cast_sweep.txt"
 "$build"/examples/Dental_segmentation/make_synthetic_jaw -o "$tmp/open.ply" --faces 60000 --seed 3 --random-pose >/dev/null
 "$build"/examples/Dental_segmentation/cut_gingiva "$tmp/open.ply" "$tmp/open_cut.ply" --aligned >/dev/null || true
 render "$tmp/open_cut.ply" "$fig/gingiva_cut_intraoral.png" --camera-position=0,-170,25 --camera-focal-point=0,0,-12

@@ -54,5 +54,16 @@ add_test(NAME user_project_installed_config
           -P ${CMAKE_CURRENT_SOURCE_DIR}/user_project.cmake)
 
 # The README's code example runs.
-add_test(NAME quick_start_example COMMAND quick_start ${CMAKE_CURRENT_BINARY_DIR}/quick_start_upper.ply)
+add_test(NAME quick_start_example COMMAND quick_start WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 add_test(NAME harmonic_field_example COMMAND harmonic_field_with_own_seeds ${CMAKE_CURRENT_BINARY_DIR}/harmonic_field.ply)
+
+# The mutation fuzzer (fuzz_dental_segmentation.cpp): a short bounded pass per target in CI; run
+# it longer by hand (--cases N, no --seconds).
+add_executable(fuzz_dental_segmentation fuzz_dental_segmentation.cpp)
+target_link_libraries(fuzz_dental_segmentation PRIVATE dental_segmentation_compiled)
+target_compile_options(fuzz_dental_segmentation PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
+foreach(target readers segment)
+  add_test(NAME fuzz_${target}_short_pass
+    COMMAND fuzz_dental_segmentation ${target} --cases 100000 --seconds 15 --seed 1 --timeout 60
+            --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${target})
+endforeach()

@@ -91,13 +91,12 @@ std::vector<double> pose_agreements(const Mesh& mesh, int motions, std::uint64_t
 TEST(Invariance, GeneratedJawUnderRigidMotionsAndMirror)
 {
   const DS::Synthetic_jaw g =
-      test_helpers::posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 420, {}, 0., 20000);
-  const std::vector<double> a = pose_agreements(g.mesh, 5, 4200);
+      test_helpers::posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 420, {}, 0., 12000);
+  const std::vector<double> a = pose_agreements(g.mesh, 100, 4200);
   for(std::size_t k = 0; k < a.size(); ++k)
-  {
-    std::cout << (k + 1 == a.size() ? "mirrored: " : "motion: ") << a[k] << " of the faces agree\n";
     EXPECT_GE(a[k], 0.995) << (k + 1 == a.size() ? "mirrored" : "rigid motion ") << k;
-  }
+  std::cout << "100 rigid motions: at worst " << *std::min_element(a.begin(), a.end() - 1)
+            << " of the faces agree; mirrored: " << a.back() << "\n";
   // far from the origin (1e6 mm): the same labels
   const Transformation far(CGAL::TRANSLATION, CGAL::Epick::Vector_3(1e6, -1e6, 1e6));
   const std::vector<int> base = fdi_per_face(DS::Segmentation<Mesh>(g.mesh));
@@ -154,7 +153,7 @@ TEST(Invariance, LabelsFollowShuffledFaces)
   EXPECT_GE(x, 0.995);
 }
 
-// five real scans (every twelfth of the evaluation folder) under two rigid motions and mirrored
+// five real scans (every twelfth of the evaluation folder) under 100 rigid motions each and mirrored
 TEST(RealScans, PoseAndMirrorInvariance)
 {
   const char* dir = std::getenv("DENTAL_SEGMENTATION_EVAL_DIR");
@@ -172,7 +171,7 @@ TEST(RealScans, PoseAndMirrorInvariance)
     SCOPED_TRACE(files[i].string());
     DS::IO::Scan<Mesh> scan;
     DS::IO::read_scan(files[i].string(), scan);
-    const std::vector<double> a = pose_agreements(scan.mesh, 2, 5000 + i);
+    const std::vector<double> a = pose_agreements(scan.mesh, 100, 5000 + i);
     for(std::size_t k = 0; k < a.size(); ++k)
     {
       worst = (std::min)(worst, a[k]);

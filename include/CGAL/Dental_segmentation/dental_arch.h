@@ -51,51 +51,63 @@ namespace Dental_segmentation {
   \cgalNamedParamsBegin
     \cgalParamNBegin{vertex_point_map}
       \cgalParamDescription{the points of the mesh's vertices}
+      \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::vertex_descriptor` as key type and a point type as value type}
       \cgalParamDefault{`get(CGAL::vertex_point, mesh)`}
     \cgalParamNEnd
     \cgalParamNBegin{jaw}
       \cgalParamDescription{a `Jaw`: the jaw, when known}
+      \cgalParamType{`CGAL::Dental_segmentation::Jaw`}
       \cgalParamDefault{none: detected}
     \cgalParamNEnd
     \cgalParamNBegin{arch_smoothing}
       \cgalParamDescription{mm: the width (sigma) of the Gaussian kernel of the arch curve's local-linear fit}
+      \cgalParamType{`double`}
       \cgalParamDefault{6.0}
     \cgalParamNEnd
     \cgalParamNBegin{spoke_width_weight}
       \cgalParamDescription{the weight of the crown's width along a spoke (within 3 mm of its highest
         point) added to that point's height in the depth graph; 0 gives Kondo's height-only graph}
+      \cgalParamType{`double`}
       \cgalParamDefault{0.25}
     \cgalParamNEnd
     \cgalParamNBegin{spoke_spacing}
       \cgalParamDescription{mm between spokes along the arch}
+      \cgalParamType{`double`}
       \cgalParamDefault{0.5}
     \cgalParamNEnd
     \cgalParamNBegin{spoke_half_length}
       \cgalParamDescription{mm each spoke reaches on each side of the arch}
+      \cgalParamType{`double`}
       \cgalParamDefault{7.0}
     \cgalParamNEnd
     \cgalParamNBegin{spoke_rotations}
       \cgalParamDescription{`int`: spokes tried at each position}
+      \cgalParamType{`int`}
       \cgalParamDefault{7}
     \cgalParamNEnd
     \cgalParamNBegin{spoke_angle_step}
       \cgalParamDescription{degrees between the rotated spokes}
+      \cgalParamType{`double`}
       \cgalParamDefault{10.0}
     \cgalParamNEnd
     \cgalParamNBegin{interstice_prominence}
       \cgalParamDescription{mm an interstice lies below the crowns on both sides}
+      \cgalParamType{`double`}
       \cgalParamDefault{0.5}
     \cgalParamNEnd
     \cgalParamNBegin{minimum_tooth_width}
       \cgalParamDescription{mm between interstices, at least}
+      \cgalParamType{`double`}
       \cgalParamDefault{3.5}
     \cgalParamNEnd
     \cgalParamNBegin{maximum_tooth_width}
       \cgalParamDescription{mm: wider groups are split}
+      \cgalParamType{`double`}
       \cgalParamDefault{13.0}
     \cgalParamNEnd
     \cgalParamNBegin{feature_depth}
       \cgalParamDescription{mm below the occlusal plane under which a stretch of the arch is a gap}
+      \cgalParamType{`double`}
       \cgalParamDefault{4.0}
     \cgalParamNEnd
   \cgalNamedParamsEnd

@@ -67,36 +67,44 @@ namespace Dental_segmentation {
   \cgalNamedParamsBegin
     \cgalParamNBegin{vertex_point_map}
       \cgalParamDescription{the points of the mesh's vertices}
+      \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::vertex_descriptor` as key type and a point type as value type}
       \cgalParamDefault{`get(CGAL::vertex_point, mesh)`}
     \cgalParamNEnd
     \cgalParamNBegin{cut_step}
       \cgalParamDescription{the distance d between two planes of the sweep, mm (at least 0.05)}
+      \cgalParamType{`double`}
       \cgalParamDefault{1.0 (the paper's)}
     \cgalParamNEnd
     \cgalParamNBegin{cut_energy_threshold}
       \cgalParamDescription{the normalised energy below which a plane can be chosen}
+      \cgalParamType{`double`}
       \cgalParamDefault{0.5 (the paper's)}
     \cgalParamNEnd
     \cgalParamNBegin{cut_margin}
       \cgalParamDescription{how far below the chosen plane the mesh is clipped, mm}
+      \cgalParamType{`double`}
       \cgalParamDefault{1.0}
     \cgalParamNEnd
     \cgalParamNBegin{minimum_cut_depth}
       \cgalParamDescription{the cut is at least this far below the occlusal plane, mm: an anatomical
         bound (crowns reach 11 to 13 mm below the occlusal plane on the real scans measured) that
         keeps a plane through the cervical parts of the crowns from being chosen on an open scan}
+      \cgalParamType{`double`}
       \cgalParamDefault{13.0}
     \cgalParamNEnd
     \cgalParamNBegin{curvature_rings}
       \cgalParamDescription{the neighbourhood of the jet fits, in rings of vertices (1 to 4)}
+      \cgalParamType{`int`}
       \cgalParamDefault{2}
     \cgalParamNEnd
     \cgalParamNBegin{minimum_loop_length}
       \cgalParamDescription{section curves shorter than this are ignored (noise, small bumps), mm}
+      \cgalParamType{`double`}
       \cgalParamDefault{10.0}
     \cgalParamNEnd
     \cgalParamNBegin{verbose}
       \cgalParamDescription{print the sweep's outcome on `std::cerr`}
+      \cgalParamType{`bool`}
       \cgalParamDefault{false}
     \cgalParamNEnd
   \cgalNamedParamsEnd

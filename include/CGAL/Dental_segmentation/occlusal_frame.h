@@ -36,23 +36,28 @@ namespace Dental_segmentation {
   \cgalNamedParamsBegin
     \cgalParamNBegin{vertex_point_map}
       \cgalParamDescription{the points of the mesh's vertices}
+      \cgalParamType{a model of `ReadablePropertyMap` with `boost::graph_traits<TriangleMesh>::vertex_descriptor` as key type and a point type as value type}
       \cgalParamDefault{`get(CGAL::vertex_point, mesh)`}
     \cgalParamNEnd
     \cgalParamNBegin{up_direction}
       \cgalParamDescription{a hint (`Epick::Vector_3`) for the occlusal direction: it chooses the sign,
         and replaces the axis found when the two are more than 45 degrees apart}
+      \cgalParamType{`CGAL::Epick::Vector_3`}
       \cgalParamDefault{none: found from the data}
     \cgalParamNEnd
     \cgalParamNBegin{feature_radius}
       \cgalParamDescription{a cusp tip is the highest vertex within this distance, mm}
+      \cgalParamType{`double`}
       \cgalParamDefault{2.0}
     \cgalParamNEnd
     \cgalParamNBegin{feature_depth}
       \cgalParamDescription{tips lie at most this far below the occlusal plane, mm}
+      \cgalParamType{`double`}
       \cgalParamDefault{4.0}
     \cgalParamNEnd
     \cgalParamNBegin{verbose}
       \cgalParamDescription{print what was found on `std::cerr`}
+      \cgalParamType{`bool`}
       \cgalParamDefault{false}
     \cgalParamNEnd
   \cgalNamedParamsEnd

@@ -605,50 +605,61 @@ private:
   \cgalNamedParamsBegin
     \cgalParamNBegin{weight_traits}
       \cgalParamDescription{the edge weights of the field, a model of `HarmonicFieldWeights`}
+      \cgalParamType{a model of `HarmonicFieldWeights`}
       \cgalParamDefault{`Concavity_aware_cotangent_weights<>` with the two parameters below}
     \cgalParamNEnd
     \cgalParamNBegin{concavity_factor}
       \cgalParamDescription{gamma on concave edges, for the default weights}
+      \cgalParamType{`double`}
       \cgalParamDefault{0.001}
     \cgalParamNEnd
     \cgalParamNBegin{concavity_threshold}
       \cgalParamDescription{the normal-difference threshold of the default weights' concavity test}
+      \cgalParamType{`double`}
       \cgalParamDefault{0.25}
     \cgalParamNEnd
     \cgalParamNBegin{solver_traits}
       \cgalParamDescription{an object whose type is the sparse solver (a model of
         `SparseLinearAlgebraWithFactorTraits_d`)}
+      \cgalParamType{a model of `SparseLinearAlgebraWithFactorTraits_d`}
       \cgalParamDefault{`Simplicial_LDLT_field_solver`}
     \cgalParamNEnd
     \cgalParamNBegin{isoline_count}
       \cgalParamDescription{the number of levels sampled in (0.5, 1), 2 to 1000}
+      \cgalParamType{`int`}
       \cgalParamDefault{50}
     \cgalParamNEnd
     \cgalParamNBegin{boundary_level}
       \cgalParamDescription{the level, in (0.5, 1), whose nearest valid level is chosen}
+      \cgalParamType{`double`}
       \cgalParamDefault{0.62}
     \cgalParamNEnd
     \cgalParamNBegin{refinement_band}
       \cgalParamDescription{how far, in mm, the refinement may move each tooth's boundary from its
         isoloop; 0 turns the refinement off (the boundary is then the isoloop)}
+      \cgalParamType{`double`}
       \cgalParamDefault{4}
     \cgalParamNEnd
     \cgalParamNBegin{refinement_curvature}
       \cgalParamDescription{the refinement's curvature scale, in 1/mm: cutting an edge costs its length
         times exp(-k / refinement_curvature), k its signed normal curvature (positive in a valley)}
+      \cgalParamType{`double`}
       \cgalParamDefault{0.8}
     \cgalParamNEnd
     \cgalParamNBegin{refinement_field_weight}
       \cgalParamDescription{the weight of the term that keeps a refined boundary near its isoloop:
         per mm² of face and per 0.1 of field beyond the chosen level}
+      \cgalParamType{`double`}
       \cgalParamDefault{0.2}
     \cgalParamNEnd
     \cgalParamNBegin{up_direction}
       \cgalParamDescription{a hint: the direction from the gum towards the biting surfaces}
+      \cgalParamType{`CGAL::Epick::Vector_3`}
       \cgalParamDefault{found from the scan}
     \cgalParamNEnd
     \cgalParamNBegin{jaw}
       \cgalParamDescription{a hint: `Jaw::UPPER` or `Jaw::LOWER`}
+      \cgalParamType{`CGAL::Dental_segmentation::Jaw`}
       \cgalParamDefault{found from the scan}
     \cgalParamNEnd
     \cgalParamNBegin{progress_callback}
@@ -658,6 +669,7 @@ private:
     \cgalParamNEnd
     \cgalParamNBegin{verbose}
       \cgalParamDescription{print each stage's time and outcome on `std::cerr`}
+      \cgalParamType{`bool`}
       \cgalParamDefault{false}
     \cgalParamNEnd
   \cgalNamedParamsEnd
