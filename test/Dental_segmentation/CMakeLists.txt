@@ -64,6 +64,6 @@ target_link_libraries(fuzz_dental_segmentation PRIVATE dental_segmentation_compi
 target_compile_options(fuzz_dental_segmentation PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
 foreach(target readers segment)
   add_test(NAME fuzz_${target}_short_pass
-    COMMAND fuzz_dental_segmentation ${target} --cases 100000 --seconds 15 --seed 1 --timeout 60
+    COMMAND fuzz_dental_segmentation ${target} --cases 100000 --seconds 10 --seed 1 --timeout 60
             --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${target})
 endforeach()

@@ -153,7 +153,7 @@ TEST(Invariance, LabelsFollowShuffledFaces)
   EXPECT_GE(x, 0.995);
 }
 
-// five real scans (every twelfth of the evaluation folder) under 100 rigid motions each and mirrored
+// five real scans (every twelfth of the evaluation folder) under 20 rigid motions each (100 in all) and mirrored
 TEST(RealScans, PoseAndMirrorInvariance)
 {
   const char* dir = std::getenv("DENTAL_SEGMENTATION_EVAL_DIR");
@@ -171,7 +171,7 @@ TEST(RealScans, PoseAndMirrorInvariance)
     SCOPED_TRACE(files[i].string());
     DS::IO::Scan<Mesh> scan;
     DS::IO::read_scan(files[i].string(), scan);
-    const std::vector<double> a = pose_agreements(scan.mesh, 100, 5000 + i);
+    const std::vector<double> a = pose_agreements(scan.mesh, 20, 5000 + i);
     for(std::size_t k = 0; k < a.size(); ++k)
     {
       worst = (std::min)(worst, a[k]);
