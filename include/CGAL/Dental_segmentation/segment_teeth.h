@@ -207,9 +207,7 @@ public:
     }
     if(m_state->records.empty())
       throw Input_error("segment_teeth(): no tooth is left above the gingiva cut");
-    // the values alternate along the arch again when a tooth was left out
-    for(std::size_t t = 1; t < m_state->records.size(); ++t)
-      m_state->records[t].value = 1. - m_state->records[t - 1].value;
+    alternate_values(m_state->records); // again, when a tooth was left out
     for(auto v : m_state->cut.constraint_vertices())
       m_state->gingiva_seeds.push_back(std::size_t(v));
     apply_constraints();
@@ -233,8 +231,7 @@ public:
                     << " left out: no face of its own (its seeds are inside another tooth's region)\n";
       if(kept.empty())
         throw Input_error("segment_teeth(): no tooth found (no seed patch has a face of its own)");
-      for(std::size_t t = 1; t < kept.size(); ++t)
-        kept[t].value = 1. - kept[t - 1].value;
+      alternate_values(kept);
       m_state->records = std::move(kept);
       timer.reset();
       apply_constraints();
@@ -440,6 +437,13 @@ private:
     bool verbose = false;
     std::function<void(const std::string&, double)> progress;
   };
+
+  // the constraint values 1, 0, 1, ... along the arch, from the first tooth's
+  static void alternate_values(std::vector<Tooth_record>& records)
+  {
+    for(std::size_t t = 1; t < records.size(); ++t)
+      records[t].value = 1. - records[t - 1].value;
+  }
 
   // the warnings of warnings()
   void check_plausibility()

@@ -93,6 +93,17 @@ inline bool read_index_list(CGAL::IO::internal::PLY_element& element, std::vecto
   return false;
 }
 
+// the most vertices a face (a PLY list, an OFF face) may declare: only triangles are read, and
+// CGAL's readers allocate whatever a corrupt count says before reading the values
+constexpr long long maximum_face_size = 1000;
+
+// whether `s` is a non-empty string of decimal digits that fits an unsigned 64-bit count
+inline bool is_count(const std::string& s)
+{
+  return !s.empty() && s.size() <= 19 &&
+         std::all_of(s.begin(), s.end(), [](unsigned char c) { return std::isdigit(c) != 0; });
+}
+
 // the format that the first bytes of a file of `size` bytes show ("ply", "off", "stl"), or "" when
 // they show none (OBJ has no signature)
 inline std::string format_from_content(std::istream& is, std::streamoff size)
@@ -157,7 +168,7 @@ inline PLY_layout check_PLY_header(const std::string& filename, std::istream& is
     throw Input_error(filename + ": not a valid PLY file (" + why + ")");
   };
   std::string line;
-  bool magic = false, ended = false, ascii = false, has_format = false;
+  bool magic = false, ended = false, has_format = false;
   struct Element
   {
     std::string name;
@@ -187,8 +198,7 @@ inline PLY_layout check_PLY_header(const std::string& filename, std::istream& is
       words >> format;
       if(format != "ascii" && format != "binary_little_endian" && format != "binary_big_endian")
         fail("unknown format '" + format + "'");
-      ascii = format == "ascii";
-      layout.ascii = ascii;
+      layout.ascii = format == "ascii";
       layout.big_endian = format == "binary_big_endian";
       has_format = true;
     }
@@ -197,8 +207,7 @@ inline PLY_layout check_PLY_header(const std::string& filename, std::istream& is
       Element e;
       std::string count;
       words >> e.name >> count;
-      if(count.empty() || count.size() > 19 ||
-         !std::all_of(count.begin(), count.end(), [](unsigned char c) { return std::isdigit(c) != 0; }))
+      if(!is_count(count))
         fail("element '" + e.name + "' has no valid count");
       e.count = std::stoull(count);
       elements.push_back(e);
@@ -228,7 +237,7 @@ inline PLY_layout check_PLY_header(const std::string& filename, std::istream& is
         fail("a property has an unknown type '" + type + "'");
       else
         layout.lists.back().push_back({0, false});
-      elements.back().min_bytes += ascii ? 2 : bytes; // ASCII: at least one digit and a separator
+      elements.back().min_bytes += layout.ascii ? 2 : bytes; // ASCII: at least one digit and a separator
     }
     else if(keyword == "end_header")
       ended = true;
@@ -297,64 +306,51 @@ inline long long peek_list_count(std::istream& is, const PLY_layout& layout, std
 // allocates what they declare: 2^31 vertices in a 2 kB file took 16 GB). Leaves `is` at the start.
 inline void check_OFF_header(const std::string& filename, std::istream& is, std::streamoff file_size)
 {
-  std::string word, line;
-  std::vector<std::string> tokens;
-  while(tokens.size() < 4 && std::getline(is, line))
+  // one pass over the lines: the header's 4 tokens (keyword and counts, comments skipped), then one
+  // vertex and one face per line, as OFF writers do
+  std::string line, word;
+  std::vector<std::string> header;
+  unsigned long long count[2] = {0, 0}, vertex_lines = 0, face = 0;
+  bool counted = false;
+  while(std::getline(is, line))
   {
     line = line.substr(0, line.find('#'));
     std::istringstream words(line);
-    while(tokens.size() < 4 && words >> word)
-      tokens.push_back(word);
-  }
-  is.clear();
-  is.seekg(0, std::ios::beg);
-  const bool binary = tokens.size() > 1 && tokens[1] == "BINARY";
-  // (binary OFF and the nOFF / 4OFF variants, whose header has more tokens, are left to CGAL)
-  if(binary || tokens.size() < 3 || tokens[0].find("OFF") == std::string::npos ||
-     tokens[0].find_first_of("n4") != std::string::npos)
-    return; // CGAL's reader decides
-  unsigned long long count[2] = {0, 0};
-  for(int k = 0; k < 2; ++k)
-  {
-    const std::string& t = tokens[std::size_t(k + 1)];
-    if(t.empty() || t.size() > 19 || !std::all_of(t.begin(), t.end(), [](unsigned char c) { return std::isdigit(c) != 0; }))
-      return;
-    count[k] = std::stoull(t);
-  }
-  // at least "0 0 0\n" per vertex and "3 0 1 2\n" per face
-  if(count[0] > static_cast<unsigned long long>(file_size) / 6 ||
-     count[1] > static_cast<unsigned long long>(file_size) / 8 ||
-     6 * count[0] + 8 * count[1] > static_cast<unsigned long long>(file_size))
-    throw Input_error(filename + ": the OFF file is truncated or corrupt (its header declares " + std::to_string(count[0]) +
-                      " vertices and " + std::to_string(count[1]) + " faces, which do not fit in its " +
-                      std::to_string(file_size) + " bytes)");
-  // each face's vertex count (CGAL's reader allocates what it says: 2^32 - 1 for a corrupt face),
-  // with one vertex and one face per line, as OFF writers do; the header is skipped by its tokens
-  std::size_t header_tokens = 0, vertex_lines = 0;
-  unsigned long long face = 0;
-  while(face < count[1] && std::getline(is, line))
-  {
-    line = line.substr(0, line.find('#'));
-    std::istringstream words(line);
+    if(header.size() < 4)
+    {
+      while(header.size() < 4 && words >> word)
+        header.push_back(word);
+      if(header.size() < 4)
+        continue;
+      // binary OFF and the nOFF / 4OFF variants, whose header has more tokens, are left to CGAL
+      if(header[1] == "BINARY" || header[0].find("OFF") == std::string::npos ||
+         header[0].find_first_of("n4") != std::string::npos || !is_count(header[1]) || !is_count(header[2]))
+        break;
+      count[0] = std::stoull(header[1]);
+      count[1] = std::stoull(header[2]);
+      // at least "0 0 0\n" per vertex and "3 0 1 2\n" per face
+      const unsigned long long size = static_cast<unsigned long long>(file_size);
+      if(count[0] > size / 6 || count[1] > size / 8 || 6 * count[0] + 8 * count[1] > size)
+        throw Input_error(filename + ": the OFF file is truncated or corrupt (its header declares " +
+                          std::to_string(count[0]) + " vertices and " + std::to_string(count[1]) +
+                          " faces, which do not fit in its " + std::to_string(file_size) + " bytes)");
+      counted = true;
+      continue; // a header line holds no vertex
+    }
+    if(!counted || face >= count[1])
+      break;
     std::string first;
     if(!(words >> first))
       continue;
-    if(header_tokens < 4)
-    {
-      header_tokens += 1;
-      while(header_tokens < 4 && words >> word)
-        ++header_tokens;
-      continue;
-    }
     if(vertex_lines < count[0])
     {
       ++vertex_lines;
       continue;
     }
-    if(first.size() > 6 || !std::all_of(first.begin(), first.end(), [](unsigned char c) { return std::isdigit(c) != 0; }) ||
-       std::stoull(first) > 1000)
-      throw Input_error(filename + ": the OFF file is corrupt (face " + std::to_string(face) + " has '" + first.substr(0, 20) +
-                        "' vertices; only triangle meshes are supported)");
+    // each face's vertex count (CGAL's reader allocates what it says: 2^32 - 1 for a corrupt face)
+    if(first.size() > 6 || !is_count(first) || std::stoll(first) > maximum_face_size)
+      throw Input_error(filename + ": the OFF file is corrupt (face " + std::to_string(face) + " has '" +
+                        first.substr(0, 20) + "' vertices; only triangle meshes are supported)");
     ++face;
   }
   is.clear();
@@ -411,7 +407,7 @@ inline void read_PLY_soup(const std::string& filename, std::istream& is, const P
         if(list.first > 0)
         {
           const long long count = peek_list_count(is, layout, list.first, list.second);
-          if(count < 0 || count > 1000)
+          if(count < 0 || count > maximum_face_size)
             throw Input_error(filename + ": the PLY file is corrupt (element '" + element.name() + "', item " +
                               std::to_string(j) + ": a list of " + std::to_string(count) +
                               " values; only triangle meshes are supported)");
