@@ -14,7 +14,7 @@ cmake --build "$build" --target make_synthetic_jaw harmonic_field_with_own_seeds
 tmp=$(mktemp -d)
 render() { # IN OUT extra-f3d-options...
   local in=$1 out=$2; shift 2
-  LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a f3d "$in" --output "$out" --resolution 900,600 --up=+Z \
+  LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a f3d "$in" --output "$out" --resolution "${RESOLUTION:-900,600}" --up=+Z \
     --scalars=RGB --comp=-2 "$@" >/dev/null 2>&1
 }
 "$build"/examples/Dental_segmentation/make_synthetic_jaw -o "$tmp/lower.ply" --faces 60000 --seed 1 >/dev/null
@@ -28,9 +28,10 @@ render "$tmp/field.ply" "$fig/harmonic_field_concavity_aware.png" --camera-eleva
 render "$tmp/field_plain.ply" "$fig/harmonic_field_cotangent.png" --camera-elevation-angle=50
 "$build"/examples/Dental_segmentation/make_synthetic_jaw -o "$tmp/seeded.ply" --faces 40000 --seed 5 \
   --crowding 0.8 --missing 35 --random-pose >/dev/null
-"$build"/examples/Dental_segmentation/detect_teeth "$tmp/seeded.ply" "$tmp/seeds.ply" --aligned >/dev/null
-LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a f3d "$tmp/seeds.ply" --output "$fig/tooth_seeds_synthetic.png" --resolution 900,600 \
-  --up=+Y --scalars=RGB --comp=-2 >/dev/null 2>&1
+# steps 1 and 2: seed patches, feature points, the arch and its spokes, seen from above in the arch's frame
+"$build"/examples/Dental_segmentation/detect_teeth "$tmp/seeded.ply" --aligned --arch-view "$tmp/arch.ply" >/dev/null
+RESOLUTION=900,750 render "$tmp/arch.ply" "$fig/tooth_arch_spokes.png" --up=+Y --scalars=RGBA \
+  --camera-position=0,-23,112 --camera-focal-point=0,-23,0
 # the gingiva cut: kept (label 1) and cut away (0), in the occlusal frame, from the side
 "$build"/examples/Dental_segmentation/make_synthetic_jaw -o "$tmp/cast.ply" --faces 60000 --seed 2 \
   --style plaster --jaw upper --missing 15 --crowding 0.6 --random-pose >/dev/null
@@ -45,5 +46,11 @@ render "$tmp/open_cut.ply" "$fig/gingiva_cut_intraoral.png" --camera-position=0,
 "$build"/examples/Dental_segmentation/segment_teeth "$tmp/whole.ply" -o "$tmp/whole_labels.ply" --field "$tmp/whole_field.ply" --quiet
 render "$tmp/whole_labels.ply" "$fig/segment_teeth_synthetic.png" --camera-elevation-angle=50
 render "$tmp/whole_field.ply" "$fig/segment_teeth_field.png" --camera-elevation-angle=50 --scalars=RGBA
+# a close-up of the field's isolines and of the isoloops chosen around each tooth
+"$build"/examples/Dental_segmentation/segment_teeth "$tmp/whole.ply" --field "$tmp/isolines.ply" --field-lines isolines --quiet
+"$build"/examples/Dental_segmentation/segment_teeth "$tmp/whole.ply" --field "$tmp/isoloops.ply" --field-lines isoloops --quiet
+for f in isolines isoloops; do
+  render "$tmp/$f.ply" "$fig/segment_teeth_$f.png" --scalars=RGBA --camera-position=-40,-22,40 --camera-focal-point=-12,15,4
+done
 rm -rf "$tmp"
 echo "render_figures: wrote $(ls "$fig" | tr '\n' ' ')"

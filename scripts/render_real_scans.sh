@@ -1,7 +1,8 @@
 #!/bin/sh
 # Renders, on your machine, pictures of segment_teeth's results on real scans: the best, a median
 # and the worst labelled scan of an evaluation folder (by TSA_binary), each as its labels and as
-# an error map (evaluate_segmentation --errors), and the unlabelled plaster casts of
+# an error map (evaluate_segmentation --errors), its features, arch and spokes (detect_teeth
+# --arch-view) and its chosen isoloops on the field (segment_teeth --field-lines), and the unlabelled plaster casts of
 # ../shared/data/real/swayfreeda_dentalmeshproject. The scans' licences do not allow putting
 # these pictures in the repository: they go to OUT_DIR (default build/real_scan_figures).
 #
@@ -27,7 +28,7 @@ render() {
   ox=$3; oy=$4; oz=$5; ux=$6; uy=$7; uz=$8; ax=${12}; ay=${13}; az=${14}
   camera=$(awk -v ox="$ox" -v oy="$oy" -v oz="$oz" -v ux="$ux" -v uy="$uy" -v uz="$uz" \
     'BEGIN { printf "%f,%f,%f", ox + 95 * ux, oy + 95 * uy, oz + 95 * uz }')
-  LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a f3d "$1" --output "$2" --resolution 800,650 --scalars=RGB --comp=-2 \
+  LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a f3d "$1" --output "$2" --resolution 800,650 --scalars=${SCALARS:-RGB} --comp=-2 \
     --camera-position="$camera" --camera-focal-point="$ox,$oy,$oz" --camera-view-up="$ax,$ay,$az" \
     ${CELLS:-} >/dev/null 2>&1
   echo "wrote $2"
@@ -48,6 +49,14 @@ if [ -d "$eval_dir" ]; then
     echo "$which: $scan ($(grep 'against' "$out/$which.txt"))"
     render "$out/$which.ply" "$out/real_$which.png" "$out/$which.txt"
     CELLS=--cells render "$out/${which}_errors.ply" "$out/real_${which}_errors.png" "$out/$which.txt"
+    # steps 1-2 (features, arch, spokes, seeds: false features on the gingiva show here) and the
+    # chosen isoloops on the field
+    "$bin/detect_teeth" "$eval_dir/$scan" --aligned --arch-view "$out/${which}_arch.ply" >/dev/null 2>&1 &&
+      LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a f3d "$out/${which}_arch.ply" --output "$out/real_${which}_arch.png" \
+        --resolution 800,650 --up=+Y --scalars=RGBA --comp=-2 --camera-position=0,-22,105 \
+        --camera-focal-point=0,-22,0 >/dev/null 2>&1 && echo "wrote $out/real_${which}_arch.png"
+    "$bin/segment_teeth" "$eval_dir/$scan" --field "$out/${which}_isoloops.ply" --field-lines isoloops --quiet &&
+      SCALARS=RGBA render "$out/${which}_isoloops.ply" "$out/real_${which}_isoloops.png" "$out/$which.txt"
   done
 else
   echo "render_real_scans: no evaluation folder at $eval_dir; only the casts"

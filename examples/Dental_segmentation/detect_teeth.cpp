@@ -4,15 +4,21 @@
 // feature points' faces 99), which any PLY viewer shows in colour.
 //
 //   detect_teeth IN.(ply|stl|obj|off) [OUT.ply] [--jaw upper|lower] [--up X Y Z] [--aligned] [--verbose]
+//                [--profile FILE.csv] [--arch-view FILE.ply]
 //
 // --profile FILE writes the arch's depth graph as CSV (arc length mm, height of the best spoke's
 // highest point above the occlusal plane mm, that spoke's angle, 1 at interstices).
 // --aligned writes OUT.ply in the occlusal frame: z up (the occlusal direction), y anterior,
 // x = y cross z, origin on the occlusal plane at the midline (a rigid motion: nothing is mirrored).
+// --arch-view FILE writes a picture of steps 1 and 2 as one PLY: the scan (grey) with the seed
+// patches in their labels' colours, the feature points as black balls (white: in no tooth's group),
+// the arch curve (blue), a spoke every 1 mm at its best rotation (thin grey) and the spokes of
+// the interstices (red), 2 mm above the occlusal plane; in the occlusal frame with --aligned.
 //
 // Exit codes: 0 success, 1 bad command line, 2 file error, 3 no dental arch found.
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/tooth_seeds.h>
+#include "figure_overlay.h"
 #include "occlusal_frame_view.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -28,8 +34,70 @@
 namespace DS = CGAL::Dental_segmentation;
 typedef CGAL::Surface_mesh<CGAL::Epick::Point_3> Mesh;
 
+// the scan with the seeds, features, arch and spokes drawn in (see --arch-view)
+template <typename Detection>
+void write_arch_view(const std::string& file, const Mesh& mesh, const Detection& d, bool aligned)
+{
+  Figure_overlay view(mesh);
+  for(const auto& t : d.teeth)
+  {
+    const auto c = DS::IO::label_color(int(t.order) + 1);
+    for(auto v : t.vertices)
+      view.set_colour(v, CGAL::IO::Color(c[0], c[1], c[2]));
+  }
+  const auto& arch = d.arch;
+  const auto& up = d.frame.up;
+  const double lift = 2.;
+  std::vector<CGAL::Epick::Point_3> curve;
+  for(const auto& p : arch.curve)
+    curve.push_back(p + lift * up);
+  view.add_polyline(curve, 0.2, CGAL::IO::Color(30, 60, 220), false);
+  // the spokes' normal side, as the interstices give it (direction = cos a N + sin a T)
+  const std::size_t n = arch.curve.size();
+  auto tangent = [&](std::size_t k) {
+    const auto d = arch.curve[std::min(k + 1, n - 1)] - arch.curve[k > 0 ? k - 1 : 0];
+    return d / std::sqrt(std::max(d.squared_length(), 1e-24));
+  };
+  double side = 1;
+  for(const auto& i : arch.interstices)
+  {
+    const std::size_t k = std::min(n - 1, std::size_t(std::lround(i.arch_position / arch.spacing)));
+    const double a = i.spoke_angle * CGAL_PI / 180.;
+    side = (i.direction - std::sin(a) * tangent(k)) * CGAL::cross_product(up, tangent(k)) < 0 ? -1 : 1;
+    break;
+  }
+  const double half = 7.;
+  auto spoke = [&](std::size_t k, double degrees, double r, CGAL::IO::Color c) {
+    const double a = degrees * CGAL_PI / 180.;
+    const auto t = tangent(k);
+    const auto dir = std::cos(a) * side * CGAL::cross_product(up, t) + std::sin(a) * t;
+    view.add_tube(curve[k] - half * dir, curve[k] + half * dir, r, c);
+  };
+  const std::size_t every = std::max<std::size_t>(1, std::size_t(std::lround(1. / arch.spacing)));
+  for(std::size_t k = 0; k < n && n > 1; k += every)
+    if(k < arch.spoke_angle.size() && !std::isnan(arch.depth_profile[k]))
+      spoke(k, arch.spoke_angle[k], 0.04, CGAL::IO::Color(90, 90, 90));
+  for(const auto& i : arch.interstices)
+    if(n > 1)
+      spoke(std::min(n - 1, std::size_t(std::lround(i.arch_position / arch.spacing))), i.spoke_angle, 0.15,
+            CGAL::IO::Color(220, 30, 30));
+  std::vector<bool> grouped(mesh.number_of_vertices(), false);
+  for(const auto& t : d.teeth)
+    for(const auto& p : t.features)
+      grouped[p.vertex] = true;
+  for(const auto& p : d.features)
+    view.add_ball(mesh.point(p.vertex), 0.45, grouped[p.vertex] ? CGAL::IO::Color(0, 0, 0) : CGAL::IO::Color(255, 255, 255));
+  if(aligned)
+    move_to_arch_frame(view.mesh(), d.frame, arch);
+  std::ofstream os(file, std::ios::binary);
+  CGAL::IO::set_binary_mode(os);
+  if(!os || !CGAL::IO::write_PLY(os, view.mesh(), "detect_teeth --arch-view: seeds, feature points, arch and spokes"))
+    throw DS::Input_error(file + ": cannot write");
+}
+
 template <typename NP>
-int run(const DS::IO::Scan<Mesh>& scan, const std::string& out, bool aligned, const std::string& profile, const NP& np)
+int run(const DS::IO::Scan<Mesh>& scan, const std::string& out, bool aligned, const std::string& profile,
+        const std::string& arch_view, const NP& np)
 {
   const Mesh& mesh = scan.mesh;
   const auto d = DS::detect_teeth(mesh, np);
@@ -63,6 +131,11 @@ int run(const DS::IO::Scan<Mesh>& scan, const std::string& out, bool aligned, co
     if(!os)
       throw DS::Input_error(profile + ": cannot write");
   }
+  if(!arch_view.empty())
+  {
+    write_arch_view(arch_view, mesh, d, aligned);
+    std::cout << "wrote " << arch_view << "\n";
+  }
   if(out.empty())
     return 0;
   std::vector<int> vertex_label(mesh.number_of_vertices(), 0);
@@ -93,7 +166,7 @@ int run(const DS::IO::Scan<Mesh>& scan, const std::string& out, bool aligned, co
 int main(int argc, char** argv)
 {
   CLI::App app{"Find the occlusal frame, tooth feature points, dental arch and one seed patch per tooth of a scan."};
-  std::string in, out, jaw, profile;
+  std::string in, out, jaw, profile, arch_view;
   std::vector<double> up;
   bool verbose = false, aligned = false;
   app.add_option("input", in, "the scan (PLY, STL, OBJ, OFF), in mm")->required();
@@ -103,6 +176,7 @@ int main(int argc, char** argv)
   app.add_flag("--verbose", verbose, "print what each stage found");
   app.add_option("--profile", profile, "write the arch's depth graph as CSV");
   app.add_flag("--aligned", aligned, "write OUT.ply in the occlusal frame (z up, y anterior)");
+  app.add_option("--arch-view", arch_view, "write the scan with the seeds, feature points, arch and spokes drawn in (PLY)");
   try
   {
     app.parse(argc, argv);
@@ -128,12 +202,12 @@ int main(int argc, char** argv)
                                                        : CGAL::Epick::Vector_3(0, 0, 0);
     const DS::Jaw j = jaw == "upper" ? DS::Jaw::UPPER : DS::Jaw::LOWER;
     if(!jaw.empty() && up.size() == 3)
-      return run(scan, out, aligned, profile, DS::parameters::up_direction(hint, DS::parameters::jaw(j, np)));
+      return run(scan, out, aligned, profile, arch_view, DS::parameters::up_direction(hint, DS::parameters::jaw(j, np)));
     if(!jaw.empty())
-      return run(scan, out, aligned, profile, DS::parameters::jaw(j, np));
+      return run(scan, out, aligned, profile, arch_view, DS::parameters::jaw(j, np));
     if(up.size() == 3)
-      return run(scan, out, aligned, profile, DS::parameters::up_direction(hint, np));
-    return run(scan, out, aligned, profile, np);
+      return run(scan, out, aligned, profile, arch_view, DS::parameters::up_direction(hint, np));
+    return run(scan, out, aligned, profile, arch_view, np);
   }
   catch(const DS::Input_error& e)
   {

@@ -18,6 +18,7 @@ int main(int argc, char** argv)
   }
   try
   {
+    //! [segment a scan]
     DS::IO::Scan<CGAL::Surface_mesh<CGAL::Epick::Point_3> > scan; // the file's faces, a repaired mesh, maps
     DS::IO::read_scan(file, scan);                                   // PLY, STL, OBJ or OFF, in mm
     std::vector<int> labels(scan.mesh.number_of_faces());            // 0 = gingiva, 1..K = teeth
@@ -26,6 +27,7 @@ int main(int argc, char** argv)
       std::cout << "tooth " << t.label << ": FDI " << t.fdi << ", " << t.area << " mm2, confidence " << t.confidence << "\n";
     const std::vector<int> on_file = scan.labels_on_input_faces(CGAL::make_property_map(labels));
     DS::IO::write_labeled_PLY("segmented.ply", scan.input, on_file);
+    //! [segment a scan]
     if(scan.has_labels())
     {
       const DS::Segmentation_scores sc = DS::evaluate_segmentation(scan.input, scan.input.face_labels, on_file);

@@ -3,7 +3,8 @@
 // field; applies corrections from a seeds file; prints per-stage times and, when the input carries
 // per-face labels (a ground truth, e.g. a generated jaw), the scores against them.
 //
-//   segment_teeth IN [-o OUT.ply] [--json OUT.json] [--field FIELD.ply] [--seeds SEEDS.json]
+//   segment_teeth IN [-o OUT.ply] [--json OUT.json] [--field FIELD.ply [--field-lines isolines|isoloops]]
+//                 [--seeds SEEDS.json] [--teeth-dir DIR] [--isoloop-cut CUT.ply] [--refinement-band MM]
 //                 [--jaw upper|lower] [--up X Y Z] [--quiet]
 //
 // SEEDS.json: [{"point": [x, y, z], "label": n}, ...]: the scan's vertex nearest to each point is
@@ -16,6 +17,7 @@
 #include <CGAL/Dental_segmentation/evaluation.h>
 #include <CGAL/Dental_segmentation/segment_teeth.h>
 #include <CGAL/Dental_segmentation/tooth_meshes.h>
+#include "figure_overlay.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/Color.h>
@@ -81,19 +83,30 @@ void apply_seeds_file(const std::string& file, Segmentation& s)
   s.update();
 }
 
-// the scan with the field as a vertex property and a blue (0) - white (0.5) - red (1) colour
-void write_field(const std::string& file, const Mesh& mesh, const Segmentation& s)
+// the scan with the field as a vertex property and a blue (0) - white (0.5) - red (1) colour;
+// `lines` draws in the isolines at 0.1, 0.2, 0.3, 0.4, 0.6, ..., 0.9 in yellow ("isolines"; 0.5 is the gingiva's level) or each tooth's chosen isoloop
+// ("isoloops") as thin black tubes
+void write_field(const std::string& file, const Mesh& mesh, const Segmentation& s, const std::string& lines)
 {
-  Mesh m = mesh;
+  Figure_overlay view(mesh);
+  Mesh& m = view.mesh();
   auto field = m.add_property_map<Mesh::Vertex_index, float>("v:field", 0.5f).first;
-  auto colour = m.add_property_map<Mesh::Vertex_index, CGAL::IO::Color>("v:color").first;
-  for(auto v : m.vertices())
+  for(auto v : mesh.vertices())
   {
     const double x = s.field_at(v);
     const double f = std::isnan(x) ? 0.5 : x;
     field[v] = float(f);
     const double r = f > 0.5 ? 1. : 2. * f, b = f < 0.5 ? 1. : 2. * (1. - f), g = std::min(r, b);
-    colour[v] = CGAL::IO::Color((unsigned char)(255 * r), (unsigned char)(255 * g), (unsigned char)(255 * b));
+    view.set_colour(v, CGAL::IO::Color((unsigned char)(255 * r), (unsigned char)(255 * g), (unsigned char)(255 * b)));
+  }
+  const CGAL::IO::Color black(0, 0, 0);
+  if(lines == "isolines")
+    view.add_level_lines(s.gingiva_cut().mesh, s.field(), {0.1, 0.2, 0.3, 0.4, 0.6, 0.7, 0.8, 0.9}, 0.06, CGAL::IO::Color(255, 215, 0), 0.02);
+  else if(lines == "isoloops")
+  {
+    DS::Gingiva_cut::Mesh cut;
+    const std::vector<int> labels = s.cut_along_isoloops(cut);
+    view.add_label_boundaries(cut, labels, 0.09, black, 0.02);
   }
   std::ofstream out(file, std::ios::binary);
   CGAL::IO::set_binary_mode(out);
@@ -139,7 +152,7 @@ void write_tooth_meshes(const std::string& dir, const Mesh& mesh, const Segmenta
 int main(int argc, char** argv)
 {
   CLI::App app{"Segment a dental scan into the gingiva and its teeth (Liao et al. 2015, harmonic fields)."};
-  std::string in, out, json_file, field_file, seeds_file, jaw, teeth_dir, isoloop_cut;
+  std::string in, out, json_file, field_file, field_lines, seeds_file, jaw, teeth_dir, isoloop_cut;
   std::vector<double> up;
   bool quiet = false;
   double refinement_band = 4.;
@@ -150,6 +163,8 @@ int main(int argc, char** argv)
   app.add_option("--isoloop-cut", isoloop_cut,
                  "the kept part of the scan cut exactly along the chosen isolines, with their labels (PLY; before the refinement)");
   app.add_option("--field", field_file, "the harmonic field as a vertex property and colours (PLY)");
+  app.add_option("--field-lines", field_lines, "draw into the field's PLY its isolines (0.1, ..., 0.9 but 0.5) or the chosen isoloops")
+      ->check(CLI::IsMember({"isolines", "isoloops"}));
   app.add_option("--seeds", seeds_file, "corrections: [{\"point\": [x, y, z], \"label\": n}, ...] (0 = gingiva, K + 1 = a new tooth)");
   app.add_option("--jaw", jaw, "a hint: upper or lower")->check(CLI::IsMember({"upper", "lower"}));
   app.add_option("--up", up, "a hint for the occlusal direction (from the gum to the biting surfaces)")->expected(3);
@@ -293,7 +308,7 @@ int main(int argc, char** argv)
     }
     if(!field_file.empty())
     {
-      write_field(field_file, scan.mesh, *s);
+      write_field(field_file, scan.mesh, *s, field_lines);
       if(!quiet)
         std::printf("wrote %s\n", field_file.c_str());
     }

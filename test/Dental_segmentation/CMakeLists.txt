@@ -55,6 +55,8 @@ add_test(NAME user_project_installed_config
 
 # The README's code example runs.
 add_test(NAME quick_start_example COMMAND quick_start WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+# The manual's stage-by-stage example checks each step's result and the correction.
+add_test(NAME stage_by_stage_example COMMAND stage_by_stage)
 add_test(NAME harmonic_field_example COMMAND harmonic_field_with_own_seeds ${CMAKE_CURRENT_BINARY_DIR}/harmonic_field.ply)
 
 # The mutation fuzzer (fuzz_dental_segmentation.cpp): a short bounded pass per target in CI; run

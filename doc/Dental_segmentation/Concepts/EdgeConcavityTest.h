@@ -5,7 +5,8 @@
 Tells which edges of a triangle mesh are concave (lie in a valley of the surface), for
 `CGAL::Dental_segmentation::Concavity_aware_cotangent_weights`.
 
-\cgalHasModel `CGAL::Dental_segmentation::Normal_difference_concavity`
+\cgalHasModel `CGAL::Dental_segmentation::Normal_difference_concavity` (the default)
+\cgalHasModel `CGAL::Dental_segmentation::Minimum_curvature_concavity`
 */
 class EdgeConcavityTest
 {

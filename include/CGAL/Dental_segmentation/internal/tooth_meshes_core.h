@@ -32,7 +32,7 @@ namespace Dental_segmentation {
 */
 struct Tooth_mesh
 {
-  typedef CGAL::Surface_mesh<CGAL::Epick::Point_3> Mesh;
+  typedef CGAL::Surface_mesh<CGAL::Epick::Point_3> Mesh; ///< the mesh type of a tooth
   int label = 0;                  ///< the tooth's label in the segmentation
   Mesh mesh;                      ///< the tooth; closed when `closed` is `true`
   std::size_t scan_faces = 0;     ///< faces taken from the scan (its largest connected part)
