@@ -53,7 +53,7 @@ if [ -d "$eval_dir" ]; then
     # chosen isoloops on the field
     "$bin/detect_teeth" "$eval_dir/$scan" --aligned --arch-view "$out/${which}_arch.ply" >/dev/null 2>&1 &&
       LIBGL_ALWAYS_SOFTWARE=1 xvfb-run -a f3d "$out/${which}_arch.ply" --output "$out/real_${which}_arch.png" \
-        --resolution 800,650 --up=+Y --scalars=RGBA --comp=-2 --camera-position=0,-22,105 \
+        --resolution 800,650 --up=+Y --scalars=RGBA --comp=-2 --camera-position=0,-22,125 \
         --camera-focal-point=0,-22,0 >/dev/null 2>&1 && echo "wrote $out/real_${which}_arch.png"
     "$bin/segment_teeth" "$eval_dir/$scan" --field "$out/${which}_isoloops.ply" --field-lines isoloops --quiet &&
       SCALARS=RGBA render "$out/${which}_isoloops.ply" "$out/real_${which}_isoloops.png" "$out/$which.txt"

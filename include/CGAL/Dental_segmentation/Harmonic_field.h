@@ -117,9 +117,11 @@ public:
 
     \cgalNamedParamsBegin
       \cgalParamNBegin{vertex_point_map}
+        \cgalParamDescription{the points of the mesh's vertices}
         \cgalParamType{`VertexPointMap`} \cgalParamDefault{`get(CGAL::vertex_point, mesh)`}
       \cgalParamNEnd
       \cgalParamNBegin{constraint_form}
+        \cgalParamDescription{how the constraints enter the system: exact (`HARD`), a penalty, or the paper's soft least squares (see the user manual)}
         \cgalParamType{`Constraint_form`} \cgalParamDefault{`Constraint_form::HARD`}
       \cgalParamNEnd
       \cgalParamNBegin{constraint_weight}

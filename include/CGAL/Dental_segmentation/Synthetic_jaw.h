@@ -126,9 +126,11 @@ random_rigid_transformation(std::uint64_t seed, double max_translation = 50.);
 
   \cgalNamedParamsBegin
     \cgalParamNBegin{jaw}
+      \cgalParamDescription{upper or lower jaw}
       \cgalParamType{`Jaw`} \cgalParamDefault{`Jaw::LOWER`}
     \cgalParamNEnd
     \cgalParamNBegin{scan_style}
+      \cgalParamDescription{an open intraoral scan, or a closed plaster model with a base}
       \cgalParamType{`Scan_style`} \cgalParamDefault{`Scan_style::INTRAORAL`}
     \cgalParamNEnd
     \cgalParamNBegin{number_of_faces}
@@ -140,6 +142,7 @@ random_rigid_transformation(std::uint64_t seed, double max_translation = 50.);
       \cgalParamType{`std::vector<int>`} \cgalParamDefault{none}
     \cgalParamNEnd
     \cgalParamNBegin{third_molars}
+      \cgalParamDescription{whether the jaw has its two third molars (16 teeth instead of 14)}
       \cgalParamType{`bool`} \cgalParamDefault{`false`}
     \cgalParamNEnd
     \cgalParamNBegin{crowding}
@@ -151,6 +154,7 @@ random_rigid_transformation(std::uint64_t seed, double max_translation = 50.);
       \cgalParamType{`double`} \cgalParamDefault{0}
     \cgalParamNEnd
     \cgalParamNBegin{random_seed}
+      \cgalParamDescription{the seed of the shape variations, crowding and noise: the same seed gives the same mesh}
       \cgalParamType{`std::uint64_t`} \cgalParamDefault{1}
     \cgalParamNEnd
     \cgalParamNBegin{rigid_transformation}
