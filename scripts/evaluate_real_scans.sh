@@ -7,7 +7,8 @@
 #
 # EVAL_DIR defaults to $DENTAL_SEGMENTATION_EVAL_DIR, then ../shared/data/eval; BUILD_DIR to
 # build; OUT_DIR (the predictions, and scores.json) to BUILD_DIR/evaluation. The scans are never
-# copied into the repository.
+# copied into the repository. SEGMENT_TEETH_OPTIONS adds options to segment_teeth, e.g.
+# SEGMENT_TEETH_OPTIONS="--refinement-band 0" for the isoloops alone.
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 eval_dir=${1:-${DENTAL_SEGMENTATION_EVAL_DIR:-$here/../shared/data/eval}}
@@ -29,7 +30,8 @@ failed=0
 start=$(date +%s)
 for scan in $(cd "$eval_dir" && find . -name '*.ply' | sort); do
   mkdir -p "$out/$(dirname "$scan")"
-  if ! "$bin/segment_teeth" "$eval_dir/$scan" -o "$out/$scan" --quiet; then
+  # shellcheck disable=SC2086 # the options are words
+  if ! "$bin/segment_teeth" "$eval_dir/$scan" -o "$out/$scan" --quiet ${SEGMENT_TEETH_OPTIONS:-}; then
     echo "evaluate_real_scans: segment_teeth failed on $scan" >&2
     failed=$((failed + 1))
   fi

@@ -46,9 +46,11 @@ double iou(const Mesh& mesh, const std::vector<int>& x, int a, const std::vector
 
 // all four kinds of generated jaws in random poses: each segmented tooth covers one generated
 // tooth (IoU >= 0.9) and has its FDI number, binary accuracy and boundaries near the generator's,
-// one label per face, a closed loop per tooth, labels of cut-away faces 0. The jaws have
-// 20000 faces: at 12000, steps 1-2 lose a tooth of every upper plaster jaw tried (seeds 1-3, 303,
-// 403) and shift the FDI numbers after it, an open defect of those steps.
+// one label per face, a closed loop per tooth, labels of cut-away faces 0, every tooth found. The
+// jaws have 20000 faces: at 12000 every tooth is found too (since feature_sharpness went from
+// 0.25 to 0.15; before, steps 1-2 lost a tooth of every upper plaster jaw tried), but the upper
+// plaster jaw is taken for a lower one (its FDI numbers fail) and the boundaries are 0.21-0.22 mm
+// off on the coarser plaster meshes.
 TEST(SegmentTeeth, GeneratedJawsInRandomPoses)
 {
   int k = 0;
@@ -60,7 +62,7 @@ TEST(SegmentTeeth, GeneratedJawsInRandomPoses)
       std::vector<int> labels(g.mesh.number_of_faces(), -1);
       const auto s = DS::segment_teeth(g.mesh, CGAL::make_property_map(labels));
       ASSERT_EQ(s.face_labels(), labels);
-      ASSERT_GE(s.teeth().size() + 1, g.teeth.size());
+      ASSERT_EQ(s.teeth().size(), g.teeth.size());
       for(int l : labels)
       {
         ASSERT_GE(l, 0);

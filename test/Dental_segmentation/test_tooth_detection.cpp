@@ -38,8 +38,9 @@ std::map<int, int> fdi_of(const DS::Synthetic_jaw& jaw)
 } // namespace
 
 // upper and lower, intraoral and plaster, in random poses: the occlusal direction within 10
-// degrees, every seed vertex inside its own tooth, every tooth found once (the end molars of a
-// generated arch may be split or missed at most once per jaw), values alternating
+// degrees, every seed vertex inside its own tooth, every tooth found exactly once, no other group,
+// values alternating (before feature_sharpness went from 0.25 to 0.15, blunt generated cusps were
+// missed and an end molar could be split or lost)
 TEST(ToothDetection, GeneratedJawsInRandomPoses)
 {
   const struct
@@ -60,10 +61,11 @@ TEST(ToothDetection, GeneratedJawsInRandomPoses)
     EXPECT_TRUE(d.frame.refined_from_features);
     const DS::Seed_scores s = DS::evaluate_seeds(jaw.mesh, CGAL::make_property_map(jaw.face_labels), d.teeth, fdi_of(jaw));
     EXPECT_EQ(s.on_gingiva, 0u);
-    EXPECT_GE(s.precision(), 0.99);
+    EXPECT_GE(s.precision(), 0.995);
     EXPECT_EQ(s.merged, 0u);
-    EXPECT_LE(s.spurious, 1u);
-    EXPECT_GE(s.correct + 1, s.ground_truth_teeth);
+    EXPECT_EQ(s.spurious, 0u);
+    EXPECT_EQ(s.correct, s.ground_truth_teeth);
+    EXPECT_EQ(d.teeth.size(), s.ground_truth_teeth);
     for(std::size_t k = 0; k < d.teeth.size(); ++k)
     {
       EXPECT_EQ(d.teeth[k].order, k);

@@ -36,8 +36,10 @@ namespace Dental_segmentation {
   \param frame its occlusal frame, from `compute_occlusal_frame()`
   \param np optional named parameters: `vertex_point_map`, `feature_radius` (default 2.0 mm),
          `feature_depth` (default 4.0 mm), `verbose`, as in `compute_occlusal_frame()`, and
-         `feature_sharpness` (default 0.25 mm): a feature stands at least this much above the mean
-         height of the surface within `feature_radius` of it (`Tooth_feature::sharpness`), and
+         `feature_sharpness` (default 0.15 mm): a feature stands at least this much above the mean
+         height of the surface within `feature_radius` of it (`Tooth_feature::sharpness`; 0.25 missed
+         blunt cusps, and lost or split 22 of the 541 teeth of 40 generated 12k-face jaws, 0.15 none,
+         with the same teeth right on the real scans), and
          `feature_rim_margin` (default 3.0 mm): a feature lies at least this far (along the mesh's
          edges) from the rim of an open scan, where cut-off gum and cheek make false maxima
   \returns the features, in no particular order

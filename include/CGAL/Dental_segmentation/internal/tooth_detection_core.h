@@ -166,7 +166,7 @@ struct Detection_options
   Jaw jaw_hint = Jaw::LOWER;
   double feature_radius = 2.0;        // a feature is the highest vertex within this distance
   double feature_depth = 4.0;         // features lie at most this far below the occlusal plane
-  double feature_sharpness = 0.25;    // and stand at least this much above their surroundings
+  double feature_sharpness = 0.15;    // and stand at least this much above their surroundings
   double feature_rim_margin = 3.0;    // and lie at least this far (graph distance) from the scan's rim
   bool seed_erosion = true;           // drop the rim of each patch (one ring)
   double seed_radius = 3.0;           // and within this geodesic distance of the tooth's feature points
