@@ -34,7 +34,9 @@ namespace Dental_segmentation {
     between two overlapping or rotated teeth.
   - **Interstices** are the graph's minima at least `interstice_prominence` mm lower than its
     maxima within 6 mm on both sides, at least `minimum_tooth_width` apart; a group wider than
-    `maximum_tooth_width` is split at its most prominent inner minimum. A stretch whose highest
+    `maximum_tooth_width` (9.8 mm near the arch's apex) is split at its most prominent inner
+    minimum. When the jaw turns out to be a lower one and a group near the midline is wider than
+    8 mm (lower incisors are 5.4-5.9 mm wide), the arch is fitted again with 8 mm there. A stretch whose highest
     point is more than `feature_depth` below the occlusal plane is a gap (a missing tooth).
   - **Orientation.** The midline is the arch's apex (the point farthest from the chord between the
     outermost teeth), moved onto an interstice within 3.5 mm. The jaw is the `jaw` hint if given,

@@ -181,6 +181,7 @@ struct Detection_options
   double minimum_tooth_width = 3.5;   // interstices at least this far apart along the arch
   double maximum_tooth_width = 13.0;  // wider groups are split at their deepest inner minimum
   double maximum_incisor_width = 9.8; // the same near the arch's apex
+  double maximum_lower_incisor_width = 8.0; // the same near the apex of a lower arch
   bool verbose = false;
 };
 

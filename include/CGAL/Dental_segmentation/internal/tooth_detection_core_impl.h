@@ -918,8 +918,9 @@ detect_tooth_features(const Prepared_surface& s, const Occlusal_frame& frame, co
   return features;
 }
 
-CGAL_DENTAL_SEGMENTATION_DECL Dental_arch
-fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
+namespace detection {
+
+inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusal_frame& frame,
                 const std::vector<Tooth_feature<std::size_t> >& features, const Detection_options& o)
 {
   using namespace detection;
@@ -1426,6 +1427,43 @@ fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
               << arch.central_incisor_width << " (molars " << molar_width << "), palate " << arch.palate_coverage << " -> " << to_string(arch.jaw)
               << " (" << arch.jaw_source << ", " << arch.jaw_confidence << ")\n";
   return arch;
+}
+
+} // namespace detection
+
+// the arch, fitted once; for a lower jaw fitted again with the narrower limit on the front groups
+// (lower incisors are 5.4-5.9 mm wide, upper central ones 8.5: the first fit cannot use the
+// lower limit before it knows the jaw, which it reads off these widths), keeping the first
+// fit's jaw vote
+CGAL_DENTAL_SEGMENTATION_DECL Dental_arch
+fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
+                const std::vector<Tooth_feature<std::size_t> >& features, const Detection_options& o)
+{
+  Dental_arch arch = detection::fit_dental_arch_once(s, frame, features, o);
+  if(arch.jaw != Jaw::LOWER || !(o.maximum_lower_incisor_width < o.maximum_incisor_width) || arch.curve.size() < 2)
+    return arch;
+  // only when a group near the midline is wider than that limit
+  bool wide = false;
+  for(const detection::Tooth_interval& t : detection::tooth_intervals(arch, o))
+    wide = wide || (t.width() > o.maximum_lower_incisor_width &&
+                    std::min(std::abs(t.begin - arch.midline_position), std::abs(t.end - arch.midline_position)) < 12.);
+  if(!wide)
+    return arch;
+  Detection_options lower = o;
+  lower.maximum_incisor_width = o.maximum_lower_incisor_width;
+  lower.has_jaw_hint = true;
+  lower.jaw_hint = Jaw::LOWER;
+  Dental_arch again = detection::fit_dental_arch_once(s, frame, features, lower);
+  if(again.interstices.size() == arch.interstices.size())
+    return arch;
+  again.jaw_confidence = arch.jaw_confidence;
+  again.jaw_source = arch.jaw_source;
+  again.central_incisor_width = arch.central_incisor_width;
+  again.palate_coverage = arch.palate_coverage;
+  if(o.verbose)
+    std::cerr << "dental arch: a lower jaw, fitted again with front groups of at most "
+              << o.maximum_lower_incisor_width << " mm: " << again.interstices.size() << " interstices\n";
+  return again;
 }
 
 CGAL_DENTAL_SEGMENTATION_DECL std::vector<Tooth_seed<std::size_t> >
