@@ -20,6 +20,7 @@
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/Synthetic_jaw.h>
 #include <CGAL/Dental_segmentation/segment_teeth.h>
+#include "generated_jaw.h"
 
 #include <CGAL/IO/polygon_soup_io.h>
 
@@ -101,33 +102,18 @@ DS::IO::Triangle_soup tetrahedron()
   return s;
 }
 
-DS::Synthetic_jaw small_jaw(DS::Jaw jaw, DS::Scan_style style, std::size_t faces, std::uint64_t seed)
-{
-  DS::Synthetic_jaw_options o;
-  o.jaw = jaw;
-  o.style = style;
-  o.number_of_faces = faces;
-  o.seed = seed;
-  o.has_pose = true;
-  o.pose = DS::random_rigid_transformation(seed);
-  return DS::make_synthetic_jaw(o);
-}
-
 std::vector<Seed_file> make_corpus(const std::string& work)
 {
   std::vector<DS::IO::Triangle_soup> soups;
   soups.push_back(tetrahedron());
-  soups.push_back(DS::IO::triangle_soup_of_mesh(small_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 1000, 1).mesh));
+  soups.push_back(DS::IO::triangle_soup_of_mesh(test_helpers::posed_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 1, {}, 0., 1000).mesh));
   std::vector<Seed_file> corpus;
   for(std::size_t s = 0; s < soups.size(); ++s)
   {
     const DS::IO::Triangle_soup& soup = soups[s];
     std::vector<CGAL::Epick::Point_3> points;
-    for(const auto& p : soup.points)
-      points.emplace_back(p[0], p[1], p[2]);
     std::vector<std::vector<std::size_t> > polygons;
-    for(const auto& t : soup.triangles)
-      polygons.push_back({t[0], t[1], t[2]});
+    DS::IO::internal::to_polygon_soup(soup.points, soup.triangles, points, polygons);
     const std::string base = work + "/seed" + std::to_string(s);
     DS::IO::write_labeled_PLY(base + ".ply", soup, soup.face_labels.empty() ? std::vector<int>(soup.triangles.size(), 0)
                                                                               : soup.face_labels);
@@ -503,9 +489,9 @@ int main(int argc, char** argv)
     corpus = make_corpus(o.work);
   else
   {
-    bases.push_back(DS::IO::triangle_soup_of_mesh(small_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 2500, 11).mesh));
-    bases.push_back(DS::IO::triangle_soup_of_mesh(small_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 2500, 12).mesh));
-    bases.push_back(DS::IO::triangle_soup_of_mesh(small_jaw(DS::Jaw::LOWER, DS::Scan_style::PLASTER, 2500, 13).mesh));
+    bases.push_back(DS::IO::triangle_soup_of_mesh(test_helpers::posed_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 11, {}, 0., 2500).mesh));
+    bases.push_back(DS::IO::triangle_soup_of_mesh(test_helpers::posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 12, {}, 0., 2500).mesh));
+    bases.push_back(DS::IO::triangle_soup_of_mesh(test_helpers::posed_jaw(DS::Jaw::LOWER, DS::Scan_style::PLASTER, 13, {}, 0., 2500).mesh));
   }
 
   const auto start = std::chrono::steady_clock::now();

@@ -3,6 +3,7 @@
 #define CGAL_DENTAL_SEGMENTATION_TEST_HELPERS_H
 
 #include <CGAL/Dental_segmentation/Synthetic_jaw.h>
+#include "generated_jaw.h"
 
 #include <gtest/gtest.h>
 
@@ -48,25 +49,6 @@ inline std::vector<int> fdi_of_labels(const CGAL::Dental_segmentation::Synthetic
   for(const auto& t : jaw.teeth)
     fdi[t.label] = t.fdi;
   return fdi;
-}
-
-// a generated jaw of `faces` faces in the random pose of `seed`
-inline CGAL::Dental_segmentation::Synthetic_jaw posed_jaw(CGAL::Dental_segmentation::Jaw jaw,
-                                                          CGAL::Dental_segmentation::Scan_style style, std::uint64_t seed,
-                                                          std::vector<int> missing = {}, double crowding = 0.,
-                                                          std::size_t faces = 12000)
-{
-  namespace DS = CGAL::Dental_segmentation;
-  DS::Synthetic_jaw_options o;
-  o.jaw = jaw;
-  o.style = style;
-  o.number_of_faces = faces;
-  o.seed = seed;
-  o.missing_teeth = missing;
-  o.crowding = crowding;
-  o.has_pose = true;
-  o.pose = DS::random_rigid_transformation(seed);
-  return DS::make_synthetic_jaw(o);
 }
 
 } // namespace test_helpers

@@ -242,11 +242,8 @@ TEST(LabeledMeshIO, FormatMismatchesAndBrokenFiles)
 {
   const auto soup = square_soup();
   std::vector<CGAL::Epick::Point_3> points;
-  for(const auto& p : soup.points)
-    points.emplace_back(p[0], p[1], p[2]);
   std::vector<std::vector<std::size_t> > polygons;
-  for(const auto& t : soup.triangles)
-    polygons.push_back({t[0], t[1], t[2]});
+  DS::IO::internal::to_polygon_soup(soup.points, soup.triangles, points, polygons);
   const std::string binary_stl = test_helpers::temp_path("binary.stl"), ascii_stl = test_helpers::temp_path("ascii.stl");
   ASSERT_TRUE(CGAL::IO::write_polygon_soup(binary_stl, points, polygons, CGAL::parameters::use_binary_mode(true)));
   ASSERT_TRUE(CGAL::IO::write_polygon_soup(ascii_stl, points, polygons, CGAL::parameters::use_binary_mode(false)));

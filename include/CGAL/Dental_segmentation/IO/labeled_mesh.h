@@ -72,6 +72,23 @@ inline std::vector<std::size_t> weld_by_position(const std::vector<std::array<do
   return representative;
 }
 
+// a soup's points as `Point`s and its triangles as polygons of three indices, the form of CGAL's
+// polygon-soup functions (write_polygon_soup(), polygon_soup_to_polygon_mesh())
+template <typename Point>
+void to_polygon_soup(const std::vector<std::array<double, 3> >& soup_points,
+                     const std::vector<std::array<std::size_t, 3> >& soup_triangles, std::vector<Point>& points,
+                     std::vector<std::vector<std::size_t> >& polygons)
+{
+  points.clear();
+  polygons.clear();
+  points.reserve(soup_points.size());
+  for(const auto& p : soup_points)
+    points.emplace_back(p[0], p[1], p[2]);
+  polygons.reserve(soup_triangles.size());
+  for(const auto& t : soup_triangles)
+    polygons.push_back({t[0], t[1], t[2]});
+}
+
 } // namespace internal
 /// \endcond
 

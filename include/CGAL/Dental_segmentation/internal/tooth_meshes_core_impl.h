@@ -66,11 +66,8 @@ tooth_meshes_core(const IO::Triangle_soup& soup, const std::vector<int>& labels,
     Tooth_mesh tooth;
     tooth.label = label;
     std::vector<CGAL::Epick::Point_3> points;
-    for(const auto& p : repaired.points)
-      points.emplace_back(p[0], p[1], p[2]);
     std::vector<std::vector<std::size_t> > polygons;
-    for(const auto& t : repaired.triangles)
-      polygons.push_back({t[0], t[1], t[2]});
+    IO::internal::to_polygon_soup(repaired.points, repaired.triangles, points, polygons);
     if(polygons.empty())
       continue;
     PMP::polygon_soup_to_polygon_mesh(points, polygons, tooth.mesh);
