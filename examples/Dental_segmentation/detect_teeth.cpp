@@ -52,35 +52,38 @@ void write_arch_view(const std::string& file, const Mesh& mesh, const Detection&
   for(const auto& p : arch.curve)
     curve.push_back(p + lift * up);
   view.add_polyline(curve, 0.2, CGAL::IO::Color(30, 60, 220), false);
-  // the spokes' normal side, as the interstices give it (direction = cos a N + sin a T)
   const std::size_t n = arch.curve.size();
-  auto tangent = [&](std::size_t k) {
-    const auto d = arch.curve[std::min(k + 1, n - 1)] - arch.curve[k > 0 ? k - 1 : 0];
-    return d / std::sqrt(std::max(d.squared_length(), 1e-24));
-  };
-  double side = 1;
-  for(const auto& i : arch.interstices)
+  if(n > 1)
   {
-    const std::size_t k = std::min(n - 1, std::size_t(std::lround(i.arch_position / arch.spacing)));
-    const double a = i.spoke_angle * CGAL_PI / 180.;
-    side = (i.direction - std::sin(a) * tangent(k)) * CGAL::cross_product(up, tangent(k)) < 0 ? -1 : 1;
-    break;
+    auto tangent = [&](std::size_t k) {
+      const auto d = arch.curve[std::min(k + 1, n - 1)] - arch.curve[k > 0 ? k - 1 : 0];
+      return d / std::sqrt(std::max(d.squared_length(), 1e-24));
+    };
+    auto bin_of = [&](const DS::Interstice& i) {
+      return std::min(n - 1, std::size_t(std::lround(i.arch_position / arch.spacing)));
+    };
+    // the spokes' normal side, as the first interstice gives it (direction = cos a N + sin a T)
+    double side = 1;
+    if(!arch.interstices.empty())
+    {
+      const DS::Interstice& i = arch.interstices.front();
+      const auto t = tangent(bin_of(i));
+      side = (i.direction - std::sin(i.spoke_angle * CGAL_PI / 180.) * t) * CGAL::cross_product(up, t) < 0 ? -1 : 1;
+    }
+    const double half = 7.;
+    auto spoke = [&](std::size_t k, double degrees, double r, CGAL::IO::Color c) {
+      const double a = degrees * CGAL_PI / 180.;
+      const auto t = tangent(k);
+      const auto dir = std::cos(a) * side * CGAL::cross_product(up, t) + std::sin(a) * t;
+      view.add_tube(curve[k] - half * dir, curve[k] + half * dir, r, c);
+    };
+    const std::size_t every = std::max<std::size_t>(1, std::size_t(std::lround(1. / arch.spacing)));
+    for(std::size_t k = 0; k < n; k += every)
+      if(k < arch.spoke_angle.size() && !std::isnan(arch.depth_profile[k]))
+        spoke(k, arch.spoke_angle[k], 0.04, CGAL::IO::Color(90, 90, 90));
+    for(const auto& i : arch.interstices)
+      spoke(bin_of(i), i.spoke_angle, 0.15, CGAL::IO::Color(220, 30, 30));
   }
-  const double half = 7.;
-  auto spoke = [&](std::size_t k, double degrees, double r, CGAL::IO::Color c) {
-    const double a = degrees * CGAL_PI / 180.;
-    const auto t = tangent(k);
-    const auto dir = std::cos(a) * side * CGAL::cross_product(up, t) + std::sin(a) * t;
-    view.add_tube(curve[k] - half * dir, curve[k] + half * dir, r, c);
-  };
-  const std::size_t every = std::max<std::size_t>(1, std::size_t(std::lround(1. / arch.spacing)));
-  for(std::size_t k = 0; k < n && n > 1; k += every)
-    if(k < arch.spoke_angle.size() && !std::isnan(arch.depth_profile[k]))
-      spoke(k, arch.spoke_angle[k], 0.04, CGAL::IO::Color(90, 90, 90));
-  for(const auto& i : arch.interstices)
-    if(n > 1)
-      spoke(std::min(n - 1, std::size_t(std::lround(i.arch_position / arch.spacing))), i.spoke_angle, 0.15,
-            CGAL::IO::Color(220, 30, 30));
   std::vector<bool> grouped(mesh.number_of_vertices(), false);
   for(const auto& t : d.teeth)
     for(const auto& p : t.features)
