@@ -183,7 +183,7 @@ int main(int argc, char** argv)
   app.add_option("--faces", synthetic_faces, "with --synthetic: faces per generated jaw")->check(CLI::Range(5000, 5000000));
   app.add_flag("--verbose", verbose, "with --seeds or --cut: print what each stage found");
   bool jaw_hint = false;
-  app.add_flag("--jaw-hint", jaw_hint, "with --synthetic: give the detection the generated jaw (scores the numbering alone)");
+  app.add_flag("--jaw-hint", jaw_hint, "give the detection the jaw (the generated one, or the one a file name says): scores the rest alone");
   std::string dump_dir;
   app.add_option("--dump", dump_dir, "with --seeds: write per scan DIR/NAME.seeds.ply in the occlusal frame "
                                      "(gingiva, teeth, seeds in their tooth, seeds on the gingiva or a neighbour); "

@@ -23,6 +23,7 @@
 #include <fstream>
 #include <iostream>
 #include <regex>
+#include <map>
 #include <set>
 
 namespace DS = CGAL::Dental_segmentation;
@@ -172,7 +173,9 @@ Seed_row evaluate_file(const fs::path& file, const std::string& name, bool verbo
   timer.start();
   try
   {
-    const auto d = detect(scan.mesh, verbose);
+    DS::Jaw hint = row.expected_jaw == "upper" ? DS::Jaw::UPPER : DS::Jaw::LOWER;
+    const bool give_jaw = current.jaw_hint && !row.expected_jaw.empty();
+    const auto d = detect(scan.mesh, verbose, give_jaw ? &hint : nullptr);
     row.seconds = timer.time();
     score_detection(row, scan.mesh, labels, d, {});
     dump_seeds(name, scan.mesh, labels, d, row.scores);
@@ -186,9 +189,19 @@ Seed_row evaluate_file(const fs::path& file, const std::string& name, bool verbo
         std::cerr << " " << l;
         lost.erase(l);
       }
-      std::cerr << "\n  lost labels     ";
+      // a lost tooth with feature points on it lost them to a neighbour's group or to the
+      // filters; one without any was never seen by the feature detector
+      std::map<int, int> features_on;
+      for(const auto& f : d.features)
+        for(auto fd : CGAL::faces_around_target(halfedge(f.vertex, scan.mesh), scan.mesh))
+          if(fd != Mesh::null_face() && labels[fd] > 0)
+          {
+            ++features_on[labels[fd]];
+            break;
+          }
+      std::cerr << "\n  lost labels (feature points on them)";
       for(int l : lost)
-        std::cerr << " " << l;
+        std::cerr << " " << l << "(" << features_on[l] << ")";
       std::cerr << "\n";
     }
     if(std::getenv("DS_DUMP_FEATURES"))

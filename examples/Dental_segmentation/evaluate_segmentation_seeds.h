@@ -17,7 +17,7 @@ struct Seed_evaluation_options
   int synthetic = 0;                  // generated jaws instead of files
   std::size_t synthetic_faces = 30000;
   bool verbose = false;
-  bool jaw_hint = false;              // generated jaws: give the detection their jaw as a hint
+  bool jaw_hint = false;              // give the detection the jaw (generated, or from the file name) as a hint
   std::map<std::string, double> parameters; // detection thresholds by named-parameter name
 };
 

@@ -949,6 +949,7 @@ inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusa
   std::vector<V2> dense;
   std::vector<double> cum; // arc length along `dense`
   const int m = 2000;
+  const int coarse_passes = 2;
   for(int it = 0; it < 5; ++it)
   {
     const double lo = *std::min_element(u.begin(), u.end()), hi = *std::max_element(u.begin(), u.end());
@@ -956,8 +957,12 @@ inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusa
     if(smoother)
     {
       // Gaussian kernel, sigma arch_smoothing mm: it follows a U-shaped arch's apex and its
-      // straight sides alike
-      const double sigma = o.arch_smoothing;
+      // straight sides alike. The first `coarse_passes` use a kernel twice as wide: the feature
+      // points are buccal and lingual cusps in turn, and the spanning tree's path may end on a
+      // last molar's lingual cusps after its buccal ones; a narrow kernel follows that order
+      // into a hook back across the molar, which the spokes then miss. The wide kernel averages
+      // the two rows of cusps, and the projection onto it orders them along the arch.
+      const double sigma = o.arch_smoothing * (it < coarse_passes ? 2. : 1.);
       for(int k = 0; k <= m; k += 4)
       {
         const double u0 = lo + (hi - lo) * double(k) / m;
@@ -1011,7 +1016,9 @@ inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusa
       }
       u[i] = cum[best];
       const double r = std::sqrt(bd);
-      w[i] = 1. / (1. + (r / 2.5) * (r / 2.5));
+      // the wide kernel cuts the apex: its distances would weigh the incisors down, so the
+      // fine passes start from equal weights
+      w[i] = it + 1 == coarse_passes ? 1. : 1. / (1. + (r / 2.5) * (r / 2.5));
     }
   }
   // resample by arc length, extended along the end tangents
