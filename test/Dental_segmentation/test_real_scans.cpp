@@ -134,7 +134,7 @@ TEST(RealScans, HarmonicFieldKeepsTheMaximumPrinciple)
   }
 }
 
-// Steps 1 and 2 on every real scan: floors under the measured scores (95.8 % of teeth with exactly
+// Steps 1 and 2 on every real scan: floors under the measured scores (96.4 % of teeth with exactly
 // one group, 0.2 % spurious groups, 99.1 % of seed vertices in their own tooth; see the manual),
 // so that a change that loses teeth fails here.
 TEST(RealScans, ToothSeedsFindTheTeeth)
@@ -156,7 +156,7 @@ TEST(RealScans, ToothSeedsFindTheTeeth)
   }
   std::cout << total.correct << " of " << total.ground_truth_teeth << " teeth with one group, " << total.spurious
             << " spurious of " << total.groups << " groups, seed precision " << total.precision() << "\n";
-  EXPECT_GE(double(total.correct), 0.945 * double(total.ground_truth_teeth));
+  EXPECT_GE(double(total.correct), 0.955 * double(total.ground_truth_teeth));
   EXPECT_LE(double(total.spurious), 0.01 * double(total.groups));
   EXPECT_GE(total.precision(), 0.985);
 }

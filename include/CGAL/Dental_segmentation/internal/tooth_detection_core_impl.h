@@ -1509,7 +1509,13 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
       }
     }
   }
-  std::vector<double> seed_width, seed_centre; // the crown width and centre of each seed's tooth
+  std::vector<Tooth_interval> seed_interval; // each seed's tooth along the arch
+  // a seed's confidence: the weaker of its two interstices' prominences (an end counts 1 mm), over 1 mm
+  auto interstice_confidence = [](const Tooth_interval& t) {
+    const double pb = t.begin_prominence > 0 ? t.begin_prominence : 1.;
+    const double pe = t.end_prominence > 0 ? t.end_prominence : 1.;
+    return clamp01(std::min(pb, pe) / 1.0);
+  };
   // the feature points of each interval
   std::vector<std::vector<std::size_t> > features_of(teeth.size());
   for(std::size_t i = 0; i < features.size(); ++i)
@@ -1661,12 +1667,9 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
       sc += ac.s[v];
     seed.arch_position = sc / double(seed.vertices.size());
     seed.tip = to_point(v3(s.p[tip]));
-    const double pb = teeth[k].begin_prominence > 0 ? teeth[k].begin_prominence : 1.;
-    const double pe = teeth[k].end_prominence > 0 ? teeth[k].end_prominence : 1.;
-    seed.confidence = clamp01(std::min(pb, pe) / 1.0);
+    seed.confidence = interstice_confidence(teeth[k]);
     seeds.push_back(seed);
-    seed_width.push_back(teeth[k].width());
-    seed_centre.push_back(0.5 * (teeth[k].crown_begin + teeth[k].crown_end));
+    seed_interval.push_back(teeth[k]);
   }
   // the outermost groups are the last molars, with several cusps and as high as their
   // neighbours; a group there with a single feature point that is narrow or lower than its
@@ -1674,9 +1677,9 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
   const V3 up3 = v3(frame.up);
   auto gum_fold = [&](std::size_t k, std::size_t neighbour) {
     const double above = (v3(seeds[k].tip) - v3(seeds[neighbour].tip)).dot(up3);
-    const bool fold = seeds[k].features.size() < 2 && (seed_width[k] < 6. || above < -1.);
+    const bool fold = seeds[k].features.size() < 2 && (seed_interval[k].width() < 6. || above < -1.);
     if(fold && o.verbose)
-      std::cerr << "tooth seeds: the end group at " << seeds[k].arch_position << " mm (width " << seed_width[k]
+      std::cerr << "tooth seeds: the end group at " << seeds[k].arch_position << " mm (width " << seed_interval[k].width()
                 << ", " << seeds[k].features.size() << " feature point, " << above
                 << " mm above its neighbour) is dropped as a gum fold\n";
     return fold;
@@ -1684,14 +1687,70 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
   while(seeds.size() > 2 && gum_fold(0, 1))
   {
     seeds.erase(seeds.begin());
-    seed_width.erase(seed_width.begin());
-    seed_centre.erase(seed_centre.begin());
+    seed_interval.erase(seed_interval.begin());
   }
   while(seeds.size() > 2 && gum_fold(seeds.size() - 1, seeds.size() - 2))
   {
     seeds.pop_back();
-    seed_width.pop_back();
-    seed_centre.pop_back();
+    seed_interval.pop_back();
+  }
+  // two outermost groups whose centres are closer than any two molars' (their widths are 8.6 mm
+  // or more) and whose interstice is weaker than interstice_prominence are one last molar, split
+  // at its fossa (an end group made wide by the arch's extension past the molar, then split as
+  // wider than maximum_tooth_width): they are merged
+  auto split_molar = [&](std::size_t outer, std::size_t inner) {
+    const Tooth_interval& a = seed_interval[std::min(outer, inner)];
+    const Tooth_interval& b = seed_interval[std::max(outer, inner)];
+    const double prominence = std::min(a.end_prominence, b.begin_prominence);
+    const bool split = a.end == b.begin && prominence < o.interstice_prominence &&
+                       std::abs(seeds[outer].arch_position - seeds[inner].arch_position) < 6.;
+    if(split && o.verbose)
+      std::cerr << "tooth seeds: the end groups at " << seeds[outer].arch_position << " and "
+                << seeds[inner].arch_position << " mm (interstice " << prominence
+                << " mm deep) are one molar\n";
+    return split;
+  };
+  auto merge_into = [&](std::size_t from, std::size_t into) {
+    Tooth_seed<std::size_t>& t = seeds[into];
+    const Tooth_seed<std::size_t>& f = seeds[from];
+    const double n0 = double(t.vertices.size()), n1 = double(f.vertices.size());
+    t.arch_position = (n0 * t.arch_position + n1 * f.arch_position) / (n0 + n1);
+    t.vertices.insert(t.vertices.end(), f.vertices.begin(), f.vertices.end());
+    t.features.insert(t.features.end(), f.features.begin(), f.features.end());
+    t.arch_begin = std::min(t.arch_begin, f.arch_begin);
+    t.arch_end = std::max(t.arch_end, f.arch_end);
+    if((v3(f.tip) - v3(t.tip)).dot(up3) > 0)
+      t.tip = f.tip;
+    Tooth_interval& ti = seed_interval[into];
+    const Tooth_interval& fi = seed_interval[from];
+    if(from < into)
+    {
+      ti.begin = fi.begin;
+      ti.begin_angle = fi.begin_angle;
+      ti.begin_prominence = fi.begin_prominence;
+    }
+    else
+    {
+      ti.end = fi.end;
+      ti.end_angle = fi.end_angle;
+      ti.end_prominence = fi.end_prominence;
+    }
+    ti.crown_begin = std::min(ti.crown_begin, fi.crown_begin);
+    ti.crown_end = std::max(ti.crown_end, fi.crown_end);
+    ti.top = std::max(ti.top, fi.top);
+    t.confidence = interstice_confidence(ti);
+  };
+  if(seeds.size() > 2 && split_molar(0, 1))
+  {
+    merge_into(0, 1);
+    seeds.erase(seeds.begin());
+    seed_interval.erase(seed_interval.begin());
+  }
+  if(seeds.size() > 2 && split_molar(seeds.size() - 1, seeds.size() - 2))
+  {
+    merge_into(seeds.size() - 1, seeds.size() - 2);
+    seeds.pop_back();
+    seed_interval.pop_back();
   }
   // alternate values along the arch
   for(std::size_t k = 0; k < seeds.size(); ++k)
@@ -1709,18 +1768,19 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
     std::vector<double> dl, wl, dr, wr;
     for(std::size_t k = 0; k < seeds.size(); ++k)
     {
-      const bool after = seed_centre[k] > sm;
+      const double centre = 0.5 * (seed_interval[k].crown_begin + seed_interval[k].crown_end);
+      const bool after = centre > sm;
       if(after == increasing_is_left)
       {
         il.push_back(k);
-        dl.push_back(std::abs(seed_centre[k] - sm));
-        wl.push_back(seed_width[k]);
+        dl.push_back(std::abs(centre - sm));
+        wl.push_back(seed_interval[k].width());
       }
       else
       {
         ir.push_back(k);
-        dr.push_back(std::abs(seed_centre[k] - sm));
-        wr.push_back(seed_width[k]);
+        dr.push_back(std::abs(centre - sm));
+        wr.push_back(seed_interval[k].width());
       }
     }
     for(int side = 0; side < 2; ++side)
