@@ -122,6 +122,30 @@ TEST(ToothDetection, MissingTeethAreSkippedInTheNumbering)
   }
 }
 
+// a missing central incisor leaves a gap at the midline: one end of it is the midline, so with
+// the jaw given every tooth keeps its FDI number (before the gap's ends were midline candidates,
+// the gap's middle or the next interstice was chosen and one side was numbered one tooth off)
+TEST(ToothDetection, MissingCentralIncisorKeepsTheNumbering)
+{
+  const struct
+  {
+    DS::Jaw jaw;
+    std::uint64_t seed;
+    std::vector<int> missing;
+    double crowding;
+  } cases[] = {{DS::Jaw::LOWER, 1010, {31}, 0.}, {DS::Jaw::UPPER, 1013, {21}, 0.6}, {DS::Jaw::UPPER, 1005, {14, 21}, 0.}};
+  for(const auto& c : cases)
+  {
+    SCOPED_TRACE(DS::to_string(c.jaw) + " seed " + std::to_string(c.seed));
+    const DS::Synthetic_jaw jaw = posed_jaw(c.jaw, DS::Scan_style::INTRAORAL, c.seed, c.missing, c.crowding, 20000);
+    const auto d = DS::detect_teeth(jaw.mesh, DS::parameters::jaw(c.jaw));
+    const DS::Seed_scores s = DS::evaluate_seeds(jaw.mesh, CGAL::make_property_map(jaw.face_labels), d.teeth, fdi_of(jaw));
+    EXPECT_EQ(s.correct, s.ground_truth_teeth);
+    EXPECT_EQ(s.fdi_checked, s.ground_truth_teeth);
+    EXPECT_EQ(s.fdi_correct, s.fdi_checked);
+  }
+}
+
 // hints: an up direction hint sets the sign, a jaw hint the FDI quadrants
 TEST(ToothDetection, HintsAreFollowed)
 {

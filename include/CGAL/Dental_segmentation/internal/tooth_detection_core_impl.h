@@ -1393,8 +1393,10 @@ inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusa
   // the patient's superior direction is `up` for a lower jaw, `-up` for an upper one
   const V3 superior = arch.jaw == Jaw::LOWER ? up : V3(-up);
   arch.patient_left = to_vector(superior.cross(anterior).normalized());
-  // the midline among the apex, the interstices and the gaps within 9 mm of it: the one whose
-  // numbering of both sides costs least (a missing central incisor moves the apex off the midline)
+  // the midline among the apex, the interstices and the gaps within 9 mm of it (their middles
+  // and both their ends: a missing central incisor leaves a gap whose one end is the midline):
+  // the one whose numbering of both sides costs least (a missing central incisor moves the apex
+  // off the midline)
   if(!teeth.empty())
   {
     const double s_apex = arch.midline_position;
@@ -1406,7 +1408,11 @@ inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusa
     {
       const double g = 0.5 * (teeth[k].crown_end + teeth[k + 1].crown_begin);
       if(teeth[k + 1].crown_begin - teeth[k].crown_end > 3. && std::abs(g - s_apex) < 9.)
+      {
         candidates.push_back(g);
+        candidates.push_back(teeth[k].crown_end);
+        candidates.push_back(teeth[k + 1].crown_begin);
+      }
     }
     double best_cost = std::numeric_limits<double>::infinity();
     for(double c : candidates)
