@@ -24,8 +24,12 @@ namespace Dental_segmentation {
   with inspection spokes (after Kondo et al. 2004), then orients the arch.
 
   - **Curve.** The features are ordered along the longest path of their minimum spanning tree in
-    the occlusal plane, and a parametric polynomial (degree 4; 2 or 1 for short partial arches) is
-    fitted to them with robust weights, reparametrised by projection five times; it is resampled
+    the occlusal plane, and a local-linear Gaussian kernel smoother (width `arch_smoothing`; a
+    parabola or a line for short partial arches) is fitted to them with robust weights,
+    reparametrised by projection five times. The first two passes use a kernel twice as wide: the
+    tree's path may end on a last molar's lingual cusps after its buccal ones, which a narrow
+    kernel follows into a hook back across the molar; the fine passes start from the wide one's
+    order with equal weights. The curve is resampled
     every `spoke_spacing` mm and extended 6 mm past both ends.
   - **Spokes.** At every sample, `spoke_rotations` spokes `spoke_angle_step` degrees apart (around
     the arch's normal) reach `spoke_half_length` mm to both sides. The surface is sampled about
@@ -38,8 +42,10 @@ namespace Dental_segmentation {
     minimum. When the jaw turns out to be a lower one and a group near the midline is wider than
     8 mm (lower incisors are 5.4-5.9 mm wide), the arch is fitted again with 8 mm there. A stretch whose highest
     point is more than `feature_depth` below the occlusal plane is a gap (a missing tooth).
-  - **Orientation.** The midline is the arch's apex (the point farthest from the chord between the
-    outermost teeth), moved onto an interstice within 3.5 mm. The jaw is the `jaw` hint if given,
+  - **Orientation.** The midline is, among the arch's apex (the point farthest from the chord
+    between the outermost teeth), the interstices and the gaps within 9 mm of it (a gap's middle
+    and both its ends: a missing central incisor leaves a gap with the midline at one end), the one
+    whose FDI numbering of both sides costs least. The jaw is the `jaw` hint if given,
     else a vote of two cues: the width of the teeth next to the midline (upper central incisors
     are about 8.5 mm wide, lower ones about 5.4 mm; threshold 7 mm) and a palate (the share of the
     plan area inside the arch, 8 mm away from it, that the surface covers; threshold 0.35). The

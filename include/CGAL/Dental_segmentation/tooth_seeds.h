@@ -35,7 +35,9 @@ namespace Dental_segmentation {
   with a feature point at least a fifth of the largest, minus the patch's rim (one ring); so a
   molar's cusps form one patch or a few large ones, never isolated points. An outermost group with
   a single feature point that is narrower than 6 mm or more than 1 mm lower than its neighbour is
-  dropped as a fold of gum or cheek past the arch's end.
+  dropped as a fold of gum or cheek past the arch's end; then the two outermost groups are merged
+  when their centres are less than 6 mm apart (closer than two molars can be) and the interstice
+  between them is shallower than `interstice_prominence`: a last molar split at its fossa.
   Values alternate along the arch: 1 for the first, third, ... tooth (Liao's Omega_1),
   0 for the others (Omega_2).
 
