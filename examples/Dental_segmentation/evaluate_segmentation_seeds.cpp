@@ -158,6 +158,16 @@ void score_detection(Seed_row& row, const Mesh& mesh, const std::vector<int>& la
   row.jaw_confidence = d.arch.jaw_confidence;
 }
 
+// the tooth a vertex lies on: the ground-truth label of its first incident face on a tooth, 0 when
+// all of them are gingiva
+int tooth_label_at(Mesh::Vertex_index v, const Mesh& mesh, const std::vector<int>& labels)
+{
+  for(auto fd : CGAL::faces_around_target(halfedge(v, mesh), mesh))
+    if(fd != Mesh::null_face() && labels[fd] > 0)
+      return labels[fd];
+  return 0;
+}
+
 Seed_row evaluate_file(const fs::path& file, const std::string& name, bool verbose)
 {
   Seed_row row;
@@ -193,12 +203,7 @@ Seed_row evaluate_file(const fs::path& file, const std::string& name, bool verbo
       // filters; one without any was never seen by the feature detector
       std::map<int, int> features_on;
       for(const auto& f : d.features)
-        for(auto fd : CGAL::faces_around_target(halfedge(f.vertex, scan.mesh), scan.mesh))
-          if(fd != Mesh::null_face() && labels[fd] > 0)
-          {
-            ++features_on[labels[fd]];
-            break;
-          }
+        ++features_on[tooth_label_at(f.vertex, scan.mesh, labels)];
       std::cerr << "\n  lost labels (feature points on them)";
       for(int l : lost)
         std::cerr << " " << l << "(" << features_on[l] << ")";
@@ -207,11 +212,7 @@ Seed_row evaluate_file(const fs::path& file, const std::string& name, bool verbo
     if(std::getenv("DS_DUMP_FEATURES"))
       for(const auto& f : d.features)
       {
-        bool gum = true;
-        for(auto fd : CGAL::faces_around_target(halfedge(f.vertex, scan.mesh), scan.mesh))
-          if(fd != Mesh::null_face() && labels[fd] > 0)
-            gum = false;
-        std::printf("FEATURE %d %.3f %.3f\n", gum ? 0 : 1, f.sharpness, f.height);
+        std::printf("FEATURE %d %.3f %.3f\n", tooth_label_at(f.vertex, scan.mesh, labels) > 0 ? 1 : 0, f.sharpness, f.height);
       }
     const std::set<int> expected = expected_fdi_from_name(file.string(), row.expected_jaw);
     std::set<int> gt_teeth(labels.begin(), labels.end());
