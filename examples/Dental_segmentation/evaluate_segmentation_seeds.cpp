@@ -172,6 +172,8 @@ Seed_row evaluate_file(const fs::path& file, const std::string& name, bool verbo
 {
   Seed_row row;
   row.name = name;
+  if(verbose)
+    std::cerr << "== " << name << "\n";
   DS::IO::Scan<Mesh> scan;
   DS::IO::read_scan(file.string(), scan);
   if(!scan.has_labels())

@@ -135,14 +135,25 @@ TEST(RealScans, HarmonicFieldKeepsTheMaximumPrinciple)
 }
 
 // Steps 1 and 2 on every real scan: floors under the measured scores (96.4 % of teeth with exactly
-// one group, 0.2 % spurious groups, 99.1 % of seed vertices in their own tooth; see the manual),
-// so that a change that loses teeth fails here.
+// one group, 0.2 % spurious groups, 99.1 % of seed vertices in their own tooth, 33 of the 38 full
+// arches numbered 7-7; see the manual), so that a change that loses or misnumbers teeth fails here.
 TEST(RealScans, ToothSeedsFindTheTeeth)
 {
   const auto files = eval_files();
   if(files.empty())
     GTEST_SKIP() << "no real scans: set DENTAL_SEGMENTATION_EVAL_DIR; skipped";
   DS::Seed_scores total;
+  // the scans whose 14 teeth all have one group each and no group is spurious: most are full
+  // arches of second molar to second molar, which the numbering should give as one full set
+  // (17-27 or 37-47) rather than skip a position next to a last molar
+  std::size_t full_arches = 0, numbered_as_full_set = 0;
+  std::set<int> upper_set, lower_set;
+  for(int q : {1, 2})
+    for(int p = 1; p <= 7; ++p)
+    {
+      upper_set.insert(10 * q + p);
+      lower_set.insert(10 * (q + 2) + p);
+    }
   for(const auto& f : files)
   {
     SCOPED_TRACE(f.string());
@@ -153,12 +164,25 @@ TEST(RealScans, ToothSeedsFindTheTeeth)
     const DS::Seed_scores s = DS::evaluate_seeds(scan.mesh, CGAL::make_property_map(face_label), d.teeth);
     EXPECT_GE(s.correct, s.ground_truth_teeth / 2) << "fewer than half the teeth found";
     total += s;
+    if(s.ground_truth_teeth == 14 && s.correct == 14 && s.groups == 14)
+    {
+      std::set<int> fdi;
+      for(const auto& t : d.teeth)
+        fdi.insert(t.fdi);
+      ++full_arches;
+      numbered_as_full_set += fdi == upper_set || fdi == lower_set;
+    }
   }
   std::cout << total.correct << " of " << total.ground_truth_teeth << " teeth with one group, " << total.spurious
-            << " spurious of " << total.groups << " groups, seed precision " << total.precision() << "\n";
+            << " spurious of " << total.groups << " groups, seed precision " << total.precision() << "; "
+            << numbered_as_full_set << " of " << full_arches << " arches of 14 numbered 7-7\n";
   EXPECT_GE(double(total.correct), 0.955 * double(total.ground_truth_teeth));
   EXPECT_LE(double(total.spurious), 0.01 * double(total.groups));
   EXPECT_GE(total.precision(), 0.985);
+  // measured 33 of 38 (30 before a skipped position had a cost); the other 5 skip a premolar on
+  // both sides or a canine, with third molars (orthodontic extractions, most likely), and keep
+  // that numbering at any gap cost up to 3
+  EXPECT_GE(double(numbered_as_full_set), 0.8 * double(full_arches));
 }
 
 // the whole method on every real scan: floors a little below what it reaches (see the user

@@ -39,7 +39,10 @@ namespace Dental_segmentation {
   - **Interstices** are the graph's minima at least `interstice_prominence` mm lower than its
     maxima within 6 mm on both sides, at least `minimum_tooth_width` apart; a group wider than
     `maximum_tooth_width` (9.8 mm near the arch's apex) is split at its most prominent inner
-    minimum. When the jaw turns out to be a lower one and a group near the midline is wider than
+    minimum, except, at an end of the arch, where the two parts' feature points would be centred
+    less than 6 mm apart (closer than two molars can be: they are 8.6 mm wide or more): that group
+    is a last molar made wide by the curve's reach past it, and such a split would cut it at its
+    fossa. When the jaw turns out to be a lower one and a group near the midline is wider than
     8 mm (lower incisors are 5.4-5.9 mm wide), the arch is fitted again with 8 mm there. A stretch whose highest
     point is more than `feature_depth` below the occlusal plane is a gap (a missing tooth).
   - **Orientation.** The midline is, among the arch's apex (the point farthest from the chord

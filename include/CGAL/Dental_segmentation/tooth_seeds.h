@@ -35,16 +35,16 @@ namespace Dental_segmentation {
   with a feature point at least a fifth of the largest, minus the patch's rim (one ring); so a
   molar's cusps form one patch or a few large ones, never isolated points. An outermost group with
   a single feature point that is narrower than 6 mm or more than 1 mm lower than its neighbour is
-  dropped as a fold of gum or cheek past the arch's end; then the two outermost groups are merged
-  when their centres are less than 6 mm apart (closer than two molars can be) and the interstice
-  between them is shallower than `interstice_prominence`: a last molar split at its fossa.
+  dropped as a fold of gum or cheek past the arch's end.
   Values alternate along the arch: 1 for the first, third, ... tooth (Liao's Omega_1),
   0 for the others (Omega_2).
 
   FDI numbers: on each side of the midline the teeth, in order from it, are matched to positions
   1 (central incisor) to 8 (third molar) by a dynamic programme on their distance from the midline
   and their width, against typical crown widths of the jaw; positions may be skipped, so a missing
-  tooth leaves a gap in the numbers instead of shifting them. The class follows from the position.
+  tooth leaves a gap in the numbers instead of shifting them. Each skipped position costs as much
+  as a tooth one standard deviation off in both place and width, so a last molar that fits
+  positions 7 and 8 about equally is numbered 7. The class follows from the position.
 
   \tparam TriangleMesh a model of `FaceListGraph` with triangle faces
   \param mesh the scan, in mm

@@ -552,6 +552,10 @@ inline Side_numbering number_side(const std::vector<double>& dist, const std::ve
     return a * a + b * b;
   };
   const double inf = std::numeric_limits<double>::infinity();
+  // a skipped position (a missing tooth) costs as much as a tooth one standard deviation off in
+  // both place and width: teeth are present more often than not, so a tooth whose place and width
+  // fit two positions about equally well takes the one that leaves no gap
+  const double skip = 1.;
   std::vector<std::array<double, 9> > cost(m);
   std::vector<std::array<int, 9> > from(m);
   for(std::size_t i = 0; i < m; ++i)
@@ -561,13 +565,13 @@ inline Side_numbering number_side(const std::vector<double>& dist, const std::ve
       from[i][p] = 0;
       if(i == 0)
       {
-        cost[i][p] = unit(i, p);
+        cost[i][p] = unit(i, p) + skip * double(p - 1);
         continue;
       }
       for(int q = 1; q < p; ++q)
-        if(cost[i - 1][q] + unit(i, p) < cost[i][p])
+        if(cost[i - 1][q] + unit(i, p) + skip * double(p - q - 1) < cost[i][p])
         {
-          cost[i][p] = cost[i - 1][q] + unit(i, p);
+          cost[i][p] = cost[i - 1][q] + unit(i, p) + skip * double(p - q - 1);
           from[i][p] = q;
         }
     }
@@ -1217,13 +1221,41 @@ inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusa
           top = std::max(top, H[x]);
       if(top < -o.feature_depth)
         continue; // a gap, not a tooth
+      // an end group made wide by the curve's reach past the last molar: a split whose two parts'
+      // feature points are centred closer than any two molars can be (their widths are 8.6 mm
+      // or more) cuts that molar at its fossa, and is refused
+      bool before = false, after = false;
+      for(const auto& f : features)
+        if(ac.valid[f.vertex])
+        {
+          before = before || ac.s[f.vertex] < arch.spacing * double(a);
+          after = after || ac.s[f.vertex] > arch.spacing * double(b);
+        }
+      const bool end_group = !before || !after;
+      auto halves_one_molar = [&](long x) {
+        double sum[2] = {0, 0};
+        int count[2] = {0, 0};
+        for(const auto& f : features)
+        {
+          const std::size_t v = f.vertex;
+          if(!ac.valid[v])
+            continue;
+          const double bf = ac.s[v] / arch.spacing;
+          if(bf < double(a) || bf > double(b))
+            continue;
+          const int side = bf < double(x) ? 0 : 1;
+          sum[side] += ac.s[v];
+          ++count[side];
+        }
+        return count[0] > 0 && count[1] > 0 && std::abs(sum[0] / count[0] - sum[1] / count[1]) < 6.;
+      };
       Candidate best{-1, 0.05};
       for(long x = a + long(min_bins); x <= b - long(min_bins); ++x)
       {
         if(std::isnan(D[x]) || std::isnan(D[x - 1]) || std::isnan(D[x + 1]) || !(D[x] <= D[x - 1] && D[x] < D[x + 1]))
           continue;
         const double p = prominence(x, a, b);
-        if(p > best.prominence)
+        if(p > best.prominence && !(end_group && halves_one_molar(x)))
           best = {x, p};
       }
       if(best.bin >= 0)
@@ -1697,64 +1729,6 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
   }
   while(seeds.size() > 2 && gum_fold(seeds.size() - 1, seeds.size() - 2))
   {
-    seeds.pop_back();
-    seed_interval.pop_back();
-  }
-  // two outermost groups whose centres are closer than any two molars' (their widths are 8.6 mm
-  // or more) and whose interstice is weaker than interstice_prominence are one last molar, split
-  // at its fossa (an end group made wide by the arch's extension past the molar, then split as
-  // wider than maximum_tooth_width): they are merged
-  auto split_molar = [&](std::size_t outer, std::size_t inner) {
-    const Tooth_interval& a = seed_interval[std::min(outer, inner)];
-    const Tooth_interval& b = seed_interval[std::max(outer, inner)];
-    const double prominence = std::min(a.end_prominence, b.begin_prominence);
-    const bool split = a.end == b.begin && prominence < o.interstice_prominence &&
-                       std::abs(seeds[outer].arch_position - seeds[inner].arch_position) < 6.;
-    if(split && o.verbose)
-      std::cerr << "tooth seeds: the end groups at " << seeds[outer].arch_position << " and "
-                << seeds[inner].arch_position << " mm (interstice " << prominence
-                << " mm deep) are one molar\n";
-    return split;
-  };
-  auto merge_into = [&](std::size_t from, std::size_t into) {
-    Tooth_seed<std::size_t>& t = seeds[into];
-    const Tooth_seed<std::size_t>& f = seeds[from];
-    const double n0 = double(t.vertices.size()), n1 = double(f.vertices.size());
-    t.arch_position = (n0 * t.arch_position + n1 * f.arch_position) / (n0 + n1);
-    t.vertices.insert(t.vertices.end(), f.vertices.begin(), f.vertices.end());
-    t.features.insert(t.features.end(), f.features.begin(), f.features.end());
-    t.arch_begin = std::min(t.arch_begin, f.arch_begin);
-    t.arch_end = std::max(t.arch_end, f.arch_end);
-    if((v3(f.tip) - v3(t.tip)).dot(up3) > 0)
-      t.tip = f.tip;
-    Tooth_interval& ti = seed_interval[into];
-    const Tooth_interval& fi = seed_interval[from];
-    if(from < into)
-    {
-      ti.begin = fi.begin;
-      ti.begin_angle = fi.begin_angle;
-      ti.begin_prominence = fi.begin_prominence;
-    }
-    else
-    {
-      ti.end = fi.end;
-      ti.end_angle = fi.end_angle;
-      ti.end_prominence = fi.end_prominence;
-    }
-    ti.crown_begin = std::min(ti.crown_begin, fi.crown_begin);
-    ti.crown_end = std::max(ti.crown_end, fi.crown_end);
-    ti.top = std::max(ti.top, fi.top);
-    t.confidence = interstice_confidence(ti);
-  };
-  if(seeds.size() > 2 && split_molar(0, 1))
-  {
-    merge_into(0, 1);
-    seeds.erase(seeds.begin());
-    seed_interval.erase(seed_interval.begin());
-  }
-  if(seeds.size() > 2 && split_molar(seeds.size() - 1, seeds.size() - 2))
-  {
-    merge_into(seeds.size() - 1, seeds.size() - 2);
     seeds.pop_back();
     seed_interval.pop_back();
   }
