@@ -1,9 +1,10 @@
 // The procedural jaw's surfaces are free of self-intersections; the plaster one is closed and
-// bounds a volume with outward normals.
+// bounds a volume with outward normals; an upper intraoral one covers its palate.
 #include <CGAL/Dental_segmentation/Synthetic_jaw.h>
 
 #include "test_helpers.h"
 
+#include <CGAL/Polygon_mesh_processing/border.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -41,5 +42,52 @@ TEST(SyntheticJawGeometry, PlasterIsClosedOutwardAndSelfIntersectionFree)
     EXPECT_TRUE(PMP::is_outward_oriented(jaw.mesh));
     EXPECT_FALSE(PMP::does_self_intersect(jaw.mesh));
     EXPECT_EQ(jaw.teeth.size(), 14u);
+  }
+}
+
+// the palate: an upper intraoral jaw is one surface with one rim, whose plan view covers the
+// inside of the arch (between the lingual gums) with gingiva; without the palate the middle is
+// empty, as on a lower jaw
+TEST(SyntheticJawGeometry, UpperIntraoralCoversItsPalate)
+{
+  DS::Synthetic_jaw_options o;
+  o.number_of_faces = 15000;
+  o.jaw = DS::Jaw::UPPER;
+  o.seed = 3;
+  for(bool palate : {true, false})
+  {
+    SCOPED_TRACE(palate ? "with palate" : "without palate");
+    o.palate = palate;
+    const auto jaw = DS::make_synthetic_jaw(o);
+    EXPECT_TRUE(CGAL::is_valid_polygon_mesh(jaw.mesh));
+    EXPECT_FALSE(PMP::does_self_intersect(jaw.mesh));
+    std::vector<DS::Synthetic_jaw::Mesh::Halfedge_index> rims;
+    PMP::extract_boundary_cycles(jaw.mesh, std::back_inserter(rims));
+    EXPECT_EQ(rims.size(), 1u);
+    // faces whose centroid is within 6 mm (in plan view) of the arch's inner middle: the point
+    // halfway between the centroid of the two last molars' crown tips and that of the incisors'
+    const auto& t = jaw.teeth;
+    ASSERT_EQ(t.size(), 14u);
+    const auto back = CGAL::midpoint(t.front().crown_tip, t.back().crown_tip);
+    const auto front = CGAL::midpoint(t[6].crown_tip, t[7].crown_tip);
+    const auto middle = CGAL::midpoint(back, front);
+    std::size_t inside = 0, inside_teeth = 0;
+    for(auto f : faces(jaw.mesh))
+    {
+      CGAL::Epick::Vector_3 c(0, 0, 0);
+      for(auto v : vertices_around_face(halfedge(f, jaw.mesh), jaw.mesh))
+        c = c + (jaw.mesh.point(v) - CGAL::ORIGIN) / 3.;
+      const double dx = c.x() - middle.x(), dy = c.y() - middle.y();
+      if(dx * dx + dy * dy < 36.)
+      {
+        ++inside;
+        inside_teeth += jaw.face_labels[static_cast<std::size_t>(f)] != 0 ? 1 : 0;
+      }
+    }
+    if(palate)
+      EXPECT_GT(inside, 50u);
+    else
+      EXPECT_EQ(inside, 0u);
+    EXPECT_EQ(inside_teeth, 0u);
   }
 }

@@ -84,6 +84,26 @@ TEST(ToothDetection, GeneratedJawsInRandomPoses)
   }
 }
 
+// the jaw vote without a hint: an upper intraoral jaw with its palate is upper, by the palate cue
+// too, and its teeth are numbered 11-28; a lower one is lower
+TEST(ToothDetection, JawIsFoundWithoutAHint)
+{
+  for(DS::Jaw j : {DS::Jaw::UPPER, DS::Jaw::LOWER})
+    for(std::uint64_t seed : {21, 22})
+    {
+      SCOPED_TRACE(DS::to_string(j) + " seed " + std::to_string(seed));
+      const DS::Synthetic_jaw jaw = posed_jaw(j, DS::Scan_style::INTRAORAL, seed);
+      const auto d = DS::detect_teeth(jaw.mesh);
+      EXPECT_EQ(d.arch.jaw, j);
+      if(j == DS::Jaw::UPPER)
+        EXPECT_GT(d.arch.palate_coverage, 0.5);
+      else
+        EXPECT_LT(d.arch.palate_coverage, 0.2);
+      const DS::Seed_scores s = DS::evaluate_seeds(jaw.mesh, CGAL::make_property_map(jaw.face_labels), d.teeth, fdi_of(jaw));
+      EXPECT_EQ(s.fdi_correct, s.ground_truth_teeth);
+    }
+}
+
 // the same jaw in two poses gives the same teeth (count, order of FDI numbers up to the arch's
 // direction) and a frame that moves with it
 TEST(ToothDetection, PoseDoesNotChangeTheTeeth)

@@ -89,6 +89,10 @@ struct Synthetic_jaw_options
   bool third_molars = false;                ///< whether the third molars (x8) are there
   double crowding = 0;                      ///< 0 = ideal arch; 1 = strong crowding (rotations about 20 degrees, shifts about 1 mm)
   double noise_amplitude = 0;               ///< scan noise along the normals, mm (uniform in [-a, a])
+  /// upper intraoral jaws: whether the scan covers the palate (the roof of the mouth between the
+  /// lingual gums, as most upper intraoral scans do); without it the scan ends at the lingual gum
+  /// like a lower one (a trimmed scan). Ignored for lower jaws and plaster models.
+  bool palate = true;
   std::uint64_t seed = 1;                   ///< everything random derives from it
   bool has_pose = false;                    ///< whether `pose` is applied
   Epick::Aff_transformation_3 pose;         ///< a rigid motion applied last

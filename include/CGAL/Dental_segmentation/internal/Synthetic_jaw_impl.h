@@ -471,6 +471,11 @@ public:
   }
   int label_at(const std::array<double, 3>& p) const
   {
+    // crowns end 4 mm under their necks (z_neck - 4 >= 4 mm): below, the lingual and buccal gum,
+    // the plaster base and the palate are gingiva (far inside the arch, the crowns' distance-like
+    // fields would otherwise undercut the gum's)
+    if(p[2] < crest_height - 8.)
+      return 0;
     double sigma, t;
     local(p, sigma, t);
     int label = 0;
@@ -524,6 +529,123 @@ random_rigid_transformation(std::uint64_t seed, double max_translation)
       2 * (qx * qy + qz * qw), 1 - 2 * (qx * qx + qz * qz), 2 * (qy * qz - qx * qw), ty,
       2 * (qx * qz - qy * qw), 2 * (qy * qz + qx * qw), 1 - 2 * (qx * qx + qy * qy), tz);
 }
+
+namespace internal {
+
+// The palate of an upper intraoral scan (before the mirror, so it lies below the lingual rim): the
+// grid's lingual rim (v = 0), closed by a chord behind the last teeth, bounds it. Rings shrink
+// from the rim towards its centroid (homothetic in plan view, so they never cross: the rim is
+// convex in plan, the gum's lingual wall being vertical), with fewer points on the smaller rings,
+// zipped to their neighbours; they sink to `depth` mm below the rim's mean height at the centre,
+// steeply at the rim and flat at the centre, like a vault.
+inline void add_palate(Synthetic_jaw::Mesh& mesh, const std::vector<Synthetic_jaw::Mesh::Vertex_index>& grid,
+                       const std::vector<std::array<double, 3> >& pos, std::size_t nu, std::size_t n_v, double h)
+{
+  typedef Synthetic_jaw::Mesh::Vertex_index Vertex;
+  typedef Epick::Point_3 Point;
+  const double depth = 6.;
+  std::vector<std::array<double, 3> > rim;
+  std::vector<Vertex> rim_v;
+  for(std::size_t i = 0; i < nu; ++i)
+  {
+    rim.push_back(pos[i * n_v]);
+    rim_v.push_back(grid[i * n_v]);
+  }
+  const std::array<double, 3> a = pos[(nu - 1) * n_v], b = pos[0];
+  const int nc = std::max(2, static_cast<int>(std::ceil(distance3(a, b) / h)));
+  for(int k = 1; k < nc; ++k)
+  {
+    const double w = double(k) / nc;
+    const std::array<double, 3> p{{a[0] + w * (b[0] - a[0]), a[1] + w * (b[1] - a[1]), a[2] + w * (b[2] - a[2])}};
+    rim.push_back(p);
+    rim_v.push_back(mesh.add_vertex(Point(p[0], p[1], p[2])));
+  }
+  const std::size_t m = rim.size();
+  // the rim's area centroid in plan view, its mean height and its arc-length parameter
+  double area = 0, cx = 0, cy = 0, zmean = 0;
+  std::vector<double> u(m + 1, 0.);
+  for(std::size_t k = 0; k < m; ++k)
+  {
+    const auto& p = rim[k];
+    const auto& q = rim[(k + 1) % m];
+    const double cr = p[0] * q[1] - q[0] * p[1];
+    area += 0.5 * cr;
+    cx += (p[0] + q[0]) * cr / 6.;
+    cy += (p[1] + q[1]) * cr / 6.;
+    zmean += p[2] / double(m);
+    u[k + 1] = u[k] + distance3(p, q);
+  }
+  if(!(std::abs(area) > 1.))
+    throw Error("make_synthetic_jaw(): internal error, the palate's rim encloses no area");
+  cx /= area;
+  cy /= area;
+  for(double& x : u)
+    x /= u[m];
+  const double zc = zmean - depth;
+  auto rim_at = [&](double t) {
+    const std::size_t k = std::min<std::size_t>(m - 1, static_cast<std::size_t>(std::upper_bound(u.begin(), u.end(), t) - u.begin()) - 1);
+    const double w = (t - u[k]) / std::max(1e-12, u[k + 1] - u[k]);
+    const auto& p = rim[k];
+    const auto& q = rim[(k + 1) % m];
+    return std::array<double, 3>{{p[0] + w * (q[0] - p[0]), p[1] + w * (q[1] - p[1]), p[2] + w * (q[2] - p[2])}};
+  };
+  double reach = 0;
+  for(const auto& p : rim)
+    reach = std::max(reach, std::hypot(p[0] - cx, p[1] - cy));
+  const int rings = std::max(2, static_cast<int>(std::ceil(reach / h)));
+  auto face = [&](Vertex x, Vertex y, Vertex z) {
+    if(mesh.add_face(x, y, z) == Synthetic_jaw::Mesh::null_face())
+      throw Error("make_synthetic_jaw(): internal error, the palate does not join the gum");
+  };
+  // the strip between two rings, both starting at parameter 0 and running the same way; its
+  // faces run along the outer ring as the grid's faces run against it
+  auto zip = [&](const std::vector<Vertex>& outer, const std::vector<double>& uo, const std::vector<Vertex>& inner,
+                 const std::vector<double>& ui) {
+    const std::size_t no = outer.size(), ni = inner.size();
+    std::size_t i = 0, j = 0;
+    while(i < no || j < ni)
+    {
+      const double next_o = i + 1 < no ? uo[i + 1] : 1., next_i = j + 1 < ni ? ui[j + 1] : 1.;
+      if(i < no && (j >= ni || next_o <= next_i))
+      {
+        face(outer[i], outer[(i + 1) % no], inner[j % ni]);
+        ++i;
+      }
+      else
+      {
+        face(outer[i % no], inner[(j + 1) % ni], inner[j]);
+        ++j;
+      }
+    }
+  };
+  std::vector<Vertex> outer = rim_v;
+  std::vector<double> uo(u.begin(), u.begin() + static_cast<std::ptrdiff_t>(m));
+  for(int r = 1; r < rings; ++r)
+  {
+    const double lambda = double(r) / rings, w = 1. - sq(1. - lambda);
+    const std::size_t mr = std::max<std::size_t>(6, static_cast<std::size_t>(std::lround(double(m) * (1. - lambda))));
+    std::vector<Vertex> inner;
+    std::vector<double> ui;
+    for(std::size_t j = 0; j < mr; ++j)
+    {
+      const double t = double(j) / double(mr);
+      const auto p = rim_at(t);
+      // the rim's ragged height fades within a few rings, so that it does not run in ridges
+      // towards the centre
+      const double z = (1. - w) * zmean + w * zc + (p[2] - zmean) * std::pow(1. - lambda, 8);
+      inner.push_back(mesh.add_vertex(Point(p[0] + lambda * (cx - p[0]), p[1] + lambda * (cy - p[1]), z)));
+      ui.push_back(t);
+    }
+    zip(outer, uo, inner, ui);
+    outer.swap(inner);
+    uo.swap(ui);
+  }
+  const Vertex centre = mesh.add_vertex(Point(cx, cy, zc));
+  for(std::size_t j = 0; j < outer.size(); ++j)
+    face(outer[j], outer[(j + 1) % outer.size()], centre);
+}
+
+} // namespace internal
 
 CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_jaw_options& o)
 {
@@ -677,6 +799,8 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
       }
     }
   }
+  if(!closed && o.jaw == Jaw::UPPER && o.palate)
+    internal::add_palate(mesh, grid, pos, nu, n_v, h);
   pos.clear();
   pos.shrink_to_fit();
   if(!CGAL::is_valid_polygon_mesh(mesh))

@@ -1439,7 +1439,10 @@ inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusa
     for(std::size_t k = 0; k + 1 < teeth.size(); ++k)
     {
       const double g = 0.5 * (teeth[k].crown_end + teeth[k + 1].crown_begin);
-      if(teeth[k + 1].crown_begin - teeth[k].crown_end > 3. && std::abs(g - s_apex) < 9.)
+      // a gap within 9 mm of the apex (its nearer end: a missing 8.5 mm central incisor and a
+      // crowded front can put its middle further off)
+      const double off = std::max({0., teeth[k].crown_end - s_apex, s_apex - teeth[k + 1].crown_begin});
+      if(teeth[k + 1].crown_begin - teeth[k].crown_end > 3. && off < 9.)
       {
         candidates.push_back(g);
         candidates.push_back(teeth[k].crown_end);
