@@ -105,7 +105,10 @@ auto detect_with(const M& mesh, const Base& base)
             P::spoke_width_weight(get("spoke_width_weight", d.spoke_width_weight),
             P::interstice_prominence(get("interstice_prominence", d.interstice_prominence),
             P::minimum_tooth_width(get("minimum_tooth_width", d.minimum_tooth_width),
-            P::maximum_tooth_width(get("maximum_tooth_width", d.maximum_tooth_width), base))))))))))))))));
+            P::maximum_tooth_width(get("maximum_tooth_width", d.maximum_tooth_width),
+            P::maximum_incisor_width(get("maximum_incisor_width", d.maximum_incisor_width),
+            P::maximum_lower_incisor_width(get("maximum_lower_incisor_width", d.maximum_lower_incisor_width),
+                                           base))))))))))))))))));
 }
 
 template <typename M>

@@ -189,6 +189,21 @@ TEST(ToothDetection, HintsAreFollowed)
     EXPECT_EQ(teeth[k].vertices, d.teeth[k].vertices);
 }
 
+// the widths near the arch's apex are named parameters: read and checked (the limits they set
+// are exercised by the real-scan floors, where the lower one finds 2 more teeth)
+TEST(ToothDetection, IncisorWidthLimitsAreParameters)
+{
+  namespace P = DS::parameters;
+  const auto o = DS::internal::detection_options(P::maximum_incisor_width(11., P::maximum_lower_incisor_width(7.)));
+  EXPECT_DOUBLE_EQ(o.maximum_incisor_width, 11.);
+  EXPECT_DOUBLE_EQ(o.maximum_lower_incisor_width, 7.);
+  const DS::Synthetic_jaw jaw = posed_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 12);
+  // equal limits turn the lower jaw's second fit off and are allowed
+  EXPECT_NO_THROW(DS::detect_teeth(jaw.mesh, P::maximum_incisor_width(9., P::maximum_lower_incisor_width(9.))));
+  EXPECT_THROW(DS::detect_teeth(jaw.mesh, P::maximum_incisor_width(7., P::maximum_lower_incisor_width(8.))), DS::Parameter_error);
+  EXPECT_THROW(DS::detect_teeth(jaw.mesh, P::maximum_incisor_width(3.)), DS::Parameter_error);
+}
+
 // no teeth: a clear Input_error, not a crash
 TEST(ToothDetection, MeshesWithoutTeethAreRejected)
 {

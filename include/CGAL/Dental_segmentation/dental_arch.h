@@ -116,6 +116,19 @@ namespace Dental_segmentation {
       \cgalParamType{`double`}
       \cgalParamDefault{13.0}
     \cgalParamNEnd
+    \cgalParamNBegin{maximum_incisor_width}
+      \cgalParamDescription{mm: the same limit for the groups within 12 mm of the arch's apex, where
+        the widest tooth is an upper central incisor (8.5 mm); the smaller of the two applies there}
+      \cgalParamType{`double`}
+      \cgalParamDefault{9.8}
+    \cgalParamNEnd
+    \cgalParamNBegin{maximum_lower_incisor_width}
+      \cgalParamDescription{mm: the limit near the apex when the jaw is a lower one (lower incisors
+        are 5.4-5.9 mm wide): the arch is fitted again with it when a group there is wider; not
+        larger than `maximum_incisor_width` (equal turns the second fit off)}
+      \cgalParamType{`double`}
+      \cgalParamDefault{8.0}
+    \cgalParamNEnd
     \cgalParamNBegin{feature_depth}
       \cgalParamDescription{mm below the occlusal plane under which a stretch of the arch is a gap}
       \cgalParamType{`double`}

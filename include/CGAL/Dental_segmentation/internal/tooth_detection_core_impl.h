@@ -929,9 +929,13 @@ inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusa
 {
   using namespace detection;
   if(!(o.spoke_spacing > 0) || o.spoke_rotations < 1 || !(o.spoke_half_length > 0) ||
-     !(o.minimum_tooth_width > 0) || !(o.maximum_tooth_width > o.minimum_tooth_width))
-    throw Parameter_error("dental arch: spoke_spacing, spoke_rotations, spoke_half_length must be positive "
-                          "and maximum_tooth_width larger than minimum_tooth_width");
+     !(o.minimum_tooth_width > 0) || !(o.maximum_tooth_width > o.minimum_tooth_width) ||
+     !(o.maximum_incisor_width > o.minimum_tooth_width) || !(o.maximum_lower_incisor_width > o.minimum_tooth_width) ||
+     !(o.maximum_lower_incisor_width <= o.maximum_incisor_width))
+    throw Parameter_error("dental arch: spoke_spacing, spoke_rotations, spoke_half_length must be positive, "
+                          "maximum_tooth_width, maximum_incisor_width and maximum_lower_incisor_width larger "
+                          "than minimum_tooth_width, and maximum_lower_incisor_width not larger than "
+                          "maximum_incisor_width");
   if(features.size() < 2)
     throw Input_error("dental arch: only " + std::to_string(features.size()) +
                       " tooth feature point(s) found; this does not look like a dental arch");

@@ -184,6 +184,10 @@ Detection_options detection_options(const NamedParameters& np)
       choose_parameter(get_parameter(np, internal_np::interstice_prominence), o.interstice_prominence);
   o.minimum_tooth_width = choose_parameter(get_parameter(np, internal_np::minimum_tooth_width), o.minimum_tooth_width);
   o.maximum_tooth_width = choose_parameter(get_parameter(np, internal_np::maximum_tooth_width), o.maximum_tooth_width);
+  o.maximum_incisor_width =
+      choose_parameter(get_parameter(np, internal_np::maximum_incisor_width), o.maximum_incisor_width);
+  o.maximum_lower_incisor_width =
+      choose_parameter(get_parameter(np, internal_np::maximum_lower_incisor_width), o.maximum_lower_incisor_width);
   o.verbose = choose_parameter(get_parameter(np, internal_np::verbose), o.verbose);
   return o;
 }
