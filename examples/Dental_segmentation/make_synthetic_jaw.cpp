@@ -1,7 +1,7 @@
 // make_synthetic_jaw: writes a procedural dental arch with known labels as a labelled PLY file.
 //
 //   make_synthetic_jaw -o OUT.ply [--faces N] [--jaw upper|lower] [--style plaster|intraoral]
-//                      [--missing 17,26] [--third-molars] [--crowding X] [--noise MM] [--seed S]
+//                      [--missing 17,26] [--third-molars] [--no-palate] [--crowding X] [--noise MM] [--seed S]
 //                      [--random-pose] [--json OUT.json]
 //
 // Exit codes: 0 success, 1 bad command line or parameter, 2 file error, 3 internal error.
@@ -25,7 +25,7 @@ int main(int argc, char** argv)
   std::size_t faces = 50000;
   double crowding = 0, noise = 0;
   std::uint64_t seed = 1;
-  bool random_pose = false, third_molars = false;
+  bool random_pose = false, third_molars = false, no_palate = false;
   app.add_option("-o,--output", output, "output labelled PLY file")->required();
   app.add_option("--faces", faces, "target number of faces (5,000 to 5,000,000)")->capture_default_str();
   app.add_option("--jaw", jaw, "upper or lower")->check(CLI::IsMember({"upper", "lower"}))->capture_default_str();
@@ -33,6 +33,7 @@ int main(int argc, char** argv)
       ->check(CLI::IsMember({"intraoral", "plaster"}))->capture_default_str();
   app.add_option("--missing", missing, "comma-separated FDI numbers of missing teeth, e.g. 17,26");
   app.add_flag("--third-molars", third_molars, "add the third molars (x8)");
+  app.add_flag("--no-palate", no_palate, "an upper intraoral jaw without its palate (a scan trimmed at the lingual gum)");
   app.add_option("--crowding", crowding, "per-tooth rotation and shift, 0 to 2")->capture_default_str();
   app.add_option("--noise", noise, "scan noise amplitude along the normals, mm")->capture_default_str();
   app.add_option("--seed", seed, "random seed")->capture_default_str();
@@ -54,6 +55,7 @@ int main(int argc, char** argv)
     o.style = style == "plaster" ? DS::Scan_style::PLASTER : DS::Scan_style::INTRAORAL;
     o.number_of_faces = faces;
     o.third_molars = third_molars;
+    o.palate = !no_palate;
     o.crowding = crowding;
     o.noise_amplitude = noise;
     o.seed = seed;

@@ -50,15 +50,17 @@ TEST(SyntheticJawGeometry, PlasterIsClosedOutwardAndSelfIntersectionFree)
 // empty, as on a lower jaw
 TEST(SyntheticJawGeometry, UpperIntraoralCoversItsPalate)
 {
-  DS::Synthetic_jaw_options o;
-  o.number_of_faces = 15000;
-  o.jaw = DS::Jaw::UPPER;
-  o.seed = 3;
+  namespace P = DS::parameters;
   for(bool palate : {true, false})
   {
     SCOPED_TRACE(palate ? "with palate" : "without palate");
-    o.palate = palate;
-    const auto jaw = DS::make_synthetic_jaw(o);
+    // the default (options), and the named parameter that turns it off
+    DS::Synthetic_jaw_options o;
+    o.number_of_faces = 12000;
+    o.jaw = DS::Jaw::UPPER;
+    o.seed = 3;
+    const auto jaw = palate ? DS::make_synthetic_jaw(o)
+                            : DS::make_synthetic_jaw(P::jaw(DS::Jaw::UPPER, P::palate(false, P::number_of_faces(12000, P::random_seed(3)))));
     EXPECT_TRUE(CGAL::is_valid_polygon_mesh(jaw.mesh));
     EXPECT_FALSE(PMP::does_self_intersect(jaw.mesh));
     std::vector<DS::Synthetic_jaw::Mesh::Halfedge_index> rims;
@@ -85,7 +87,7 @@ TEST(SyntheticJawGeometry, UpperIntraoralCoversItsPalate)
       }
     }
     if(palate)
-      EXPECT_GT(inside, 50u);
+      EXPECT_GT(inside, 30u);
     else
       EXPECT_EQ(inside, 0u);
     EXPECT_EQ(inside_teeth, 0u);

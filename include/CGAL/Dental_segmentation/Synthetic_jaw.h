@@ -120,8 +120,8 @@ random_rigid_transformation(std::uint64_t seed, double max_translation = 50.);
 
   The crowns (incisors with an incisal edge, canines with one cusp, premolars with two, molars with
   four or five, at real sizes) are placed along an arch curve about 50 mm wide and 45 mm deep and
-  united with a band of gingiva; the union has a concave crease at every tooth's neck and narrow
-  interproximal gaps. The surface is sampled in coordinates that follow the arch, which makes it
+  united with a band of gingiva (and, on an upper intraoral jaw, a palate); the union has a concave
+  crease at every tooth's neck and narrow interproximal gaps. The surface is sampled in coordinates that follow the arch, which makes it
   free of self-intersections by construction, then remeshed with
   `CGAL::Polygon_mesh_processing::isotropic_remeshing()`; each face is labelled by the part of
   the union (gingiva or a tooth) nearest to it.
@@ -148,6 +148,10 @@ random_rigid_transformation(std::uint64_t seed, double max_translation = 50.);
     \cgalParamNBegin{third_molars}
       \cgalParamDescription{whether the jaw has its two third molars (16 teeth instead of 14)}
       \cgalParamType{`bool`} \cgalParamDefault{`false`}
+    \cgalParamNEnd
+    \cgalParamNBegin{palate}
+      \cgalParamDescription{upper intraoral jaws: whether the scan covers the palate (see `Synthetic_jaw_options::palate`)}
+      \cgalParamType{`bool`} \cgalParamDefault{`true`}
     \cgalParamNEnd
     \cgalParamNBegin{crowding}
       \cgalParamDescription{amount of per-tooth rotation and shift (0 to 2)}
@@ -180,6 +184,7 @@ Synthetic_jaw make_synthetic_jaw(const NamedParameters& np = parameters::default
       choose_parameter(get_parameter(np, internal_np::number_of_faces), o.number_of_faces));
   o.missing_teeth = choose_parameter(get_parameter(np, internal_np::missing_teeth), o.missing_teeth);
   o.third_molars = choose_parameter(get_parameter(np, internal_np::third_molars), o.third_molars);
+  o.palate = choose_parameter(get_parameter(np, internal_np::palate), o.palate);
   o.crowding = choose_parameter(get_parameter(np, internal_np::crowding), o.crowding);
   o.noise_amplitude = choose_parameter(get_parameter(np, internal_np::noise_amplitude), o.noise_amplitude);
   o.seed = static_cast<std::uint64_t>(choose_parameter(get_parameter(np, internal_np::random_seed), o.seed));
