@@ -121,8 +121,8 @@ random_rigid_transformation(std::uint64_t seed, double max_translation = 50.);
   The crowns (incisors with an incisal edge, canines with one cusp, premolars with two, molars with
   four or five, at real sizes) are placed along an arch curve about 50 mm wide and 45 mm deep and
   united with a band of gingiva (and, on an upper intraoral jaw, a palate); the union has a concave
-  crease at every tooth's neck and narrow interproximal gaps. The surface is sampled in coordinates that follow the arch, which makes it
-  free of self-intersections by construction, then remeshed with
+  crease at every tooth's neck and narrow interproximal gaps. The surface is sampled in coordinates
+  that follow the arch, which makes it free of self-intersections by construction, then remeshed with
   `CGAL::Polygon_mesh_processing::isotropic_remeshing()`; each face is labelled by the part of
   the union (gingiva or a tooth) nearest to it.
 

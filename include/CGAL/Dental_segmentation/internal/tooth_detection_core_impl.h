@@ -1196,6 +1196,11 @@ inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusa
   // groups wider than the widest tooth: split at their most prominent inner minimum. Near the
   // apex of the arch (the incisors) the widest tooth is an upper central incisor.
   const long apex_bin = long(apex_of(pc, 0, nb - 1));
+  // the feature points' arc lengths, for the splits of the end groups
+  std::vector<double> feature_s;
+  for(const auto& f : features)
+    if(ac.valid[f.vertex])
+      feature_s.push_back(ac.s[f.vertex]);
   for(int pass = 0; pass < 4; ++pass)
   {
     std::sort(accepted.begin(), accepted.end(), [](const Candidate& a, const Candidate& b) { return a.bin < b.bin; });
@@ -1229,26 +1234,22 @@ inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusa
       // feature points are centred closer than any two molars can be (their widths are 8.6 mm
       // or more) cuts that molar at its fossa, and is refused
       bool before = false, after = false;
-      for(const auto& f : features)
-        if(ac.valid[f.vertex])
-        {
-          before = before || ac.s[f.vertex] < arch.spacing * double(a);
-          after = after || ac.s[f.vertex] > arch.spacing * double(b);
-        }
+      for(double fs : feature_s)
+      {
+        before = before || fs < arch.spacing * double(a);
+        after = after || fs > arch.spacing * double(b);
+      }
       const bool end_group = !before || !after;
       auto halves_one_molar = [&](long x) {
         double sum[2] = {0, 0};
         int count[2] = {0, 0};
-        for(const auto& f : features)
+        for(double fs : feature_s)
         {
-          const std::size_t v = f.vertex;
-          if(!ac.valid[v])
-            continue;
-          const double bf = ac.s[v] / arch.spacing;
+          const double bf = fs / arch.spacing;
           if(bf < double(a) || bf > double(b))
             continue;
           const int side = bf < double(x) ? 0 : 1;
-          sum[side] += ac.s[v];
+          sum[side] += fs;
           ++count[side];
         }
         return count[0] > 0 && count[1] > 0 && std::abs(sum[0] / count[0] - sum[1] / count[1]) < 6.;
