@@ -174,11 +174,15 @@ TEST(RealScans, ToothSeedsFindTheTeeth)
     }
   }
   std::cout << total.correct << " of " << total.ground_truth_teeth << " teeth with one group, " << total.spurious
-            << " spurious of " << total.groups << " groups, seed precision " << total.precision() << "; "
+            << " spurious of " << total.groups << " groups, seed precision " << total.precision() << ", "
+            << total.on_gingiva << " seed vertices on the gingiva; "
             << numbered_as_full_set << " of " << full_arches << " arches of 14 numbered 7-7\n";
   EXPECT_GE(double(total.correct), 0.955 * double(total.ground_truth_teeth));
   EXPECT_LE(double(total.spurious), 0.01 * double(total.groups));
-  EXPECT_GE(total.precision(), 0.985);
+  EXPECT_GE(total.precision(), 0.99);
+  // measured 67 (116 when the outermost teeth's patches reached 1.5 mm past their last feature
+  // point, onto the retromolar gum); the rest lie in two spurious groups and one joined pad
+  EXPECT_LE(total.on_gingiva, 90u);
   // measured 33 of 38 (30 before a skipped position had a cost); the other 5 skip a premolar on
   // both sides or a canine, with third molars (orthodontic extractions, most likely), and keep
   // that numbering at any gap cost up to 3

@@ -30,7 +30,8 @@ namespace Dental_segmentation {
   Each tooth is the stretch of the arch between two interstices (bounded by their rotated
   spokes, shrunk by 12 % of its width and at least 0.6 mm on both ends, and `spoke_half_length`
   across). Its patch is the top of its crown: the vertices within 1.5 mm (along the arch) of its
-  feature points, down to `seed_depth` below its highest feature point, within `seed_radius`
+  feature points (on the outer side of the two outermost teeth, not past their outermost feature
+  point: the retromolar gum behind a last molar can rise as high as its distal edge), down to `seed_depth` below its highest feature point, within `seed_radius`
   (geodesic) of its feature points, in connected parts, keeping the part of the tip and every part
   with a feature point at least a fifth of the largest, minus the patch's rim (one ring); so a
   molar's cusps form one patch or a few large ones, never isolated points. An outermost group with

@@ -1567,11 +1567,23 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
   for(std::size_t i = 0; i < features.size(); ++i)
     if(owner[features[i].vertex] >= 0)
       features_of[owner[features[i].vertex]].push_back(i);
+  std::size_t first_with_features = teeth.size(), last_with_features = 0;
+  for(std::size_t k = 0; k < teeth.size(); ++k)
+    if(!features_of[k].empty())
+    {
+      first_with_features = std::min(first_with_features, k);
+      last_with_features = k;
+    }
   for(std::size_t k = 0; k < teeth.size(); ++k)
   {
-    // the patch stays within 1.5 mm (along the arch) of the interval's feature points: past the
-    // last tooth, the lower jaw's retromolar gum rises as high as the crowns
+    // the patch stays within 1.5 mm (along the arch) of the interval's feature points, and on
+    // the outer side of the outermost teeth not past them: there, behind the last molar, the
+    // retromolar gum rises as high as the crown's distal edge (on 5 of the 62 real scans, 49
+    // seed vertices on the gingiva that 1.5 mm let in)
     double f_lo = -std::numeric_limits<double>::infinity(), f_hi = -f_lo;
+    const bool several = first_with_features < last_with_features;
+    const double reach_lo = several && k == first_with_features ? 0. : 1.5;
+    const double reach_hi = several && k == last_with_features ? 0. : 1.5;
     double top = -std::numeric_limits<double>::infinity();
     std::size_t tip = 0;
     if(!features_of[k].empty())
@@ -1581,8 +1593,8 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
       for(std::size_t i : features_of[k])
       {
         const std::size_t v = features[i].vertex;
-        f_lo = std::min(f_lo, ac.s[v] - 1.5);
-        f_hi = std::max(f_hi, ac.s[v] + 1.5);
+        f_lo = std::min(f_lo, ac.s[v] - reach_lo);
+        f_hi = std::max(f_hi, ac.s[v] + reach_hi);
         if(ac.h[v] > top)
         {
           top = ac.h[v];
