@@ -675,7 +675,7 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
   auto timer = [&](const char* what) {
     const auto now = std::chrono::steady_clock::now();
     if(verbose)
-      std::cerr << "[make_synthetic_jaw] before " << what << ": " << std::chrono::duration<double>(now - clock).count() << " s\n";
+      std::cerr << "[make_synthetic_jaw] " << what << ": " << std::chrono::duration<double>(now - clock).count() << " s\n";
     clock = now;
   };
   internal::Jaw_geometry g(o);
@@ -844,6 +844,7 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
                 << mesh.point(target(halfedge(pairs.front().first, mesh), mesh)) << "; retrying\n";
     }
   }
+  timer("remeshing");
 
   // --- labels of the faces, from the implicit parts (at the face centroids) ---
   jaw.face_labels.resize(mesh.number_of_faces());
