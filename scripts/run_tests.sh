@@ -17,5 +17,5 @@ if [ "${DENTAL_SEGMENTATION_SANITIZER_PASS:-1}" != 0 ]; then
   cmake -S . -B "$sanitize" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
         -DDENTAL_SEGMENTATION_SANITIZE=ON -DDENTAL_SEGMENTATION_BUILD_TESTS=ON >/dev/null
   cmake --build "$sanitize" -j"$(nproc)" --target fuzz_dental_segmentation
-  (cd "$sanitize" && ctest --output-on-failure -R '^fuzz_' --timeout 900)
+  (cd "$sanitize" && ctest --output-on-failure -R '^fuzz_' -j"$(nproc)" --timeout 900)
 fi

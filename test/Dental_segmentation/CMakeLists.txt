@@ -10,14 +10,22 @@ add_executable(test_dental_segmentation
   test_teeth3ds_json.cpp
   test_evaluation.cpp
   test_synthetic_jaw.cpp
-  test_synthetic_jaw_geometry.cpp
-  test_real_scans.cpp
   test_harmonic_field.cpp
+  test_real_scans.cpp
+  test_synthetic_jaw_geometry.cpp
   test_tooth_detection.cpp
   test_gingiva_cut.cpp
   test_segment_teeth.cpp
   test_invariance.cpp
   test_bad_input.cpp)
+# Compiled as two unity files of 7 and 6 sources (in this order: about 80 s and 60 s each, against
+# 360 s for the 13 files one by one, most of it in parsing the same headers again); so the test
+# files' helpers in their anonymous namespaces must not clash. Off for a faster rebuild of one
+# file while editing it.
+option(DENTAL_SEGMENTATION_TEST_UNITY_BUILD "Compile the test suite as two unity files" ON)
+if(DENTAL_SEGMENTATION_TEST_UNITY_BUILD)
+  set_target_properties(test_dental_segmentation PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
+endif()
 target_link_libraries(test_dental_segmentation PRIVATE dental_segmentation_compiled
                       nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_options(test_dental_segmentation PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
