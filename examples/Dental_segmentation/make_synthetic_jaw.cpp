@@ -33,7 +33,7 @@ int main(int argc, char** argv)
       ->check(CLI::IsMember({"intraoral", "plaster"}))->capture_default_str();
   app.add_option("--missing", missing, "comma-separated FDI numbers of missing teeth, e.g. 17,26");
   app.add_flag("--third-molars", third_molars, "add the third molars (x8)");
-  app.add_flag("--no-palate", no_palate, "an upper intraoral jaw without its palate (a scan trimmed at the lingual gum)");
+  app.add_flag("--no-palate", no_palate, "an upper jaw without its palate (an intraoral scan trimmed at the lingual gum, a horseshoe plaster model)");
   app.add_option("--crowding", crowding, "per-tooth rotation and shift, 0 to 2")->capture_default_str();
   app.add_option("--noise", noise, "scan noise amplitude along the normals, mm")->capture_default_str();
   app.add_option("--seed", seed, "random seed")->capture_default_str();

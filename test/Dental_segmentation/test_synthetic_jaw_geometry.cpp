@@ -1,5 +1,5 @@
 // The procedural jaw's surfaces are free of self-intersections; the plaster one is closed and
-// bounds a volume with outward normals; an upper intraoral one covers its palate.
+// bounds a volume with outward normals; an upper one covers its palate.
 #include <CGAL/Dental_segmentation/Synthetic_jaw.h>
 
 #include "test_helpers.h"
@@ -28,6 +28,35 @@ TEST(SyntheticJawGeometry, CrowdedNoisyJawHasNoSelfIntersection)
   EXPECT_FALSE(PMP::does_self_intersect(jaw.mesh));
 }
 
+namespace {
+
+// the faces whose centroid is within 6 mm (in plan view) of the arch's inner middle: the point
+// halfway between the centroid of the two last molars' crown tips and that of the incisors'
+std::vector<DS::Synthetic_jaw::Mesh::Face_index> faces_in_the_middle(const DS::Synthetic_jaw& jaw)
+{
+  std::vector<DS::Synthetic_jaw::Mesh::Face_index> result;
+  const auto& t = jaw.teeth;
+  if(t.size() != 14u)
+    return result;
+  const auto back = CGAL::midpoint(t.front().crown_tip, t.back().crown_tip);
+  const auto front = CGAL::midpoint(t[6].crown_tip, t[7].crown_tip);
+  const auto middle = CGAL::midpoint(back, front);
+  for(auto f : faces(jaw.mesh))
+  {
+    CGAL::Epick::Vector_3 c(0, 0, 0);
+    for(auto v : vertices_around_face(halfedge(f, jaw.mesh), jaw.mesh))
+      c = c + (jaw.mesh.point(v) - CGAL::ORIGIN) / 3.;
+    const double dx = c.x() - middle.x(), dy = c.y() - middle.y();
+    if(dx * dx + dy * dy < 36.)
+      result.push_back(f);
+  }
+  return result;
+}
+
+} // namespace
+
+// a plaster model is one closed solid; an upper one has a palate over the inside of its arch,
+// facing the teeth, with the flat base plate under it, both gingiva; a lower one is a horseshoe
 TEST(SyntheticJawGeometry, PlasterIsClosedOutwardAndSelfIntersectionFree)
 {
   DS::Synthetic_jaw_options o;
@@ -41,7 +70,24 @@ TEST(SyntheticJawGeometry, PlasterIsClosedOutwardAndSelfIntersectionFree)
     EXPECT_TRUE(CGAL::is_valid_polygon_mesh(jaw.mesh));
     EXPECT_TRUE(PMP::is_outward_oriented(jaw.mesh));
     EXPECT_FALSE(PMP::does_self_intersect(jaw.mesh));
-    EXPECT_EQ(jaw.teeth.size(), 14u);
+    ASSERT_EQ(jaw.teeth.size(), 14u);
+    std::size_t facing_teeth = 0, facing_away = 0, teeth = 0;
+    const auto middle = faces_in_the_middle(jaw);
+    for(auto f : middle)
+    {
+      const double n = PMP::compute_face_normal(f, jaw.mesh) * jaw.occlusal_up;
+      facing_teeth += n > 0.5 ? 1 : 0;
+      facing_away += n < -0.9 ? 1 : 0;
+      teeth += jaw.face_labels[static_cast<std::size_t>(f)] != 0 ? 1 : 0;
+    }
+    if(j == DS::Jaw::UPPER)
+    {
+      EXPECT_GT(facing_teeth, 15u);
+      EXPECT_GT(facing_away, 15u);
+    }
+    else
+      EXPECT_EQ(middle.size(), 0u);
+    EXPECT_EQ(teeth, 0u);
   }
 }
 
@@ -66,26 +112,12 @@ TEST(SyntheticJawGeometry, UpperIntraoralCoversItsPalate)
     std::vector<DS::Synthetic_jaw::Mesh::Halfedge_index> rims;
     PMP::extract_boundary_cycles(jaw.mesh, std::back_inserter(rims));
     EXPECT_EQ(rims.size(), 1u);
-    // faces whose centroid is within 6 mm (in plan view) of the arch's inner middle: the point
-    // halfway between the centroid of the two last molars' crown tips and that of the incisors'
-    const auto& t = jaw.teeth;
-    ASSERT_EQ(t.size(), 14u);
-    const auto back = CGAL::midpoint(t.front().crown_tip, t.back().crown_tip);
-    const auto front = CGAL::midpoint(t[6].crown_tip, t[7].crown_tip);
-    const auto middle = CGAL::midpoint(back, front);
-    std::size_t inside = 0, inside_teeth = 0;
-    for(auto f : faces(jaw.mesh))
-    {
-      CGAL::Epick::Vector_3 c(0, 0, 0);
-      for(auto v : vertices_around_face(halfedge(f, jaw.mesh), jaw.mesh))
-        c = c + (jaw.mesh.point(v) - CGAL::ORIGIN) / 3.;
-      const double dx = c.x() - middle.x(), dy = c.y() - middle.y();
-      if(dx * dx + dy * dy < 36.)
-      {
-        ++inside;
-        inside_teeth += jaw.face_labels[static_cast<std::size_t>(f)] != 0 ? 1 : 0;
-      }
-    }
+    ASSERT_EQ(jaw.teeth.size(), 14u);
+    const auto middle = faces_in_the_middle(jaw);
+    const std::size_t inside = middle.size();
+    std::size_t inside_teeth = 0;
+    for(auto f : middle)
+      inside_teeth += jaw.face_labels[static_cast<std::size_t>(f)] != 0 ? 1 : 0;
     if(palate)
       EXPECT_GT(inside, 30u);
     else

@@ -84,15 +84,16 @@ TEST(ToothDetection, GeneratedJawsInRandomPoses)
   }
 }
 
-// the jaw vote without a hint: an upper intraoral jaw with its palate is upper, by the palate cue
-// too, and its teeth are numbered 11-28; a lower one is lower
+// the jaw vote without a hint: an upper jaw with its palate (an intraoral scan, a plaster model)
+// is upper, by the palate cue too, and its teeth are numbered 11-28; a lower one is lower
 TEST(ToothDetection, JawIsFoundWithoutAHint)
 {
   for(DS::Jaw j : {DS::Jaw::UPPER, DS::Jaw::LOWER})
-    for(std::uint64_t seed : {21, 22})
+    for(DS::Scan_style style : {DS::Scan_style::INTRAORAL, DS::Scan_style::PLASTER})
     {
-      SCOPED_TRACE(DS::to_string(j) + " seed " + std::to_string(seed));
-      const DS::Synthetic_jaw jaw = posed_jaw(j, DS::Scan_style::INTRAORAL, seed);
+      const std::uint64_t seed = style == DS::Scan_style::INTRAORAL ? 21 : 22;
+      SCOPED_TRACE(DS::to_string(j) + " " + DS::to_string(style) + " seed " + std::to_string(seed));
+      const DS::Synthetic_jaw jaw = posed_jaw(j, style, seed);
       const auto d = DS::detect_teeth(jaw.mesh);
       EXPECT_EQ(d.arch.jaw, j);
       if(j == DS::Jaw::UPPER)

@@ -89,9 +89,11 @@ struct Synthetic_jaw_options
   bool third_molars = false;                ///< whether the third molars (x8) are there
   double crowding = 0;                      ///< 0 = ideal arch; 1 = strong crowding (rotations about 20 degrees, shifts about 1 mm)
   double noise_amplitude = 0;               ///< scan noise along the normals, mm (uniform in [-a, a])
-  /// upper intraoral jaws: whether the scan covers the palate (the roof of the mouth between the
-  /// lingual gums, as most upper intraoral scans do); without it the scan ends at the lingual gum
-  /// like a lower one (a trimmed scan). Ignored for lower jaws and plaster models.
+  /// upper jaws: whether the surface covers the palate (the roof of the mouth between the lingual
+  /// gums, as most upper intraoral scans and every upper plaster cast do). Without it an intraoral
+  /// scan ends at the lingual gum like a lower one (a trimmed scan), and a plaster model is a
+  /// horseshoe like a lower one. An upper plaster model with its palate stands on a flat base plate
+  /// under the palate, 11 mm below the arch plane (8 mm otherwise). Ignored for lower jaws.
   bool palate = true;
   std::uint64_t seed = 1;                   ///< everything random derives from it
   bool has_pose = false;                    ///< whether `pose` is applied
@@ -120,7 +122,7 @@ random_rigid_transformation(std::uint64_t seed, double max_translation = 50.);
 
   The crowns (incisors with an incisal edge, canines with one cusp, premolars with two, molars with
   four or five, at real sizes) are placed along an arch curve about 50 mm wide and 45 mm deep and
-  united with a band of gingiva (and, on an upper intraoral jaw, a palate); the union has a concave
+  united with a band of gingiva (and, on an upper jaw, a palate); the union has a concave
   crease at every tooth's neck and narrow interproximal gaps. The surface is sampled in coordinates
   that follow the arch, which makes it free of self-intersections by construction, then remeshed with
   `CGAL::Polygon_mesh_processing::isotropic_remeshing()`; each face is labelled by the part of
@@ -150,7 +152,7 @@ random_rigid_transformation(std::uint64_t seed, double max_translation = 50.);
       \cgalParamType{`bool`} \cgalParamDefault{`false`}
     \cgalParamNEnd
     \cgalParamNBegin{palate}
-      \cgalParamDescription{upper intraoral jaws: whether the scan covers the palate (see `Synthetic_jaw_options::palate`)}
+      \cgalParamDescription{upper jaws: whether the surface covers the palate (see `Synthetic_jaw_options::palate`)}
       \cgalParamType{`bool`} \cgalParamDefault{`true`}
     \cgalParamNEnd
     \cgalParamNBegin{crowding}

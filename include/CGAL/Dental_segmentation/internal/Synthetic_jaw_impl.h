@@ -98,7 +98,8 @@ class Jaw_geometry
 {
 public:
   static constexpr double crest_height = 10.;   // gum crest above the arch plane
-  static constexpr double base_height = -8.;    // plaster base below it
+  // plaster base below it; an upper model's base lies deeper, under its palate's vault
+  double base_height = -8.;
   static constexpr double ray_start = 32.;
   std::vector<Tooth_model> teeth;               // all slots, right distal to left distal
   double sigma_min = 0, sigma_max = 0;
@@ -112,6 +113,8 @@ public:
   explicit Jaw_geometry(const Synthetic_jaw_options& o)
   {
     style = o.style;
+    if(style == Scan_style::PLASTER && o.jaw == Jaw::UPPER && o.palate)
+      base_height = -11.;
     Jaw_rng rng(o.seed);
     static const double lower[8][3] = {{5.4, 5.8, 8.0}, {5.9, 6.2, 8.0}, {6.9, 7.6, 9.0}, {7.0, 7.7, 7.5},
                                        {7.1, 8.2, 7.0}, {11.0, 10.3, 6.5}, {10.5, 10.0, 6.0}, {10.0, 9.5, 5.5}};
@@ -532,34 +535,17 @@ random_rigid_transformation(std::uint64_t seed, double max_translation)
 
 namespace internal {
 
-// The palate of an upper intraoral scan (before the mirror, so it lies below the lingual rim): the
-// grid's lingual rim (v = 0), closed by a chord behind the last teeth, bounds it. Rings shrink
-// from the rim towards its centroid (homothetic in plan view, so they never cross: the rim is
-// convex in plan, the gum's lingual wall being vertical), with fewer points on the smaller rings,
-// zipped to their neighbours; they sink to `depth` mm below the rim's mean height at the centre,
-// steeply at the rim and flat at the centre, like a vault.
-inline void add_palate(Synthetic_jaw::Mesh& mesh, const std::vector<Synthetic_jaw::Mesh::Vertex_index>& grid,
-                       const std::vector<std::array<double, 3> >& pos, std::size_t nu, std::size_t n_v, double h)
+// A surface spanning a closed loop of existing boundary vertices (`rim_v` at `rim`): rings shrink
+// from the loop towards its area centroid in plan view (homothetic, so they never cross where the
+// loop is star-shaped around it), with fewer points on the smaller rings, zipped to their
+// neighbours; they sink to `depth` mm below the loop's mean height at the centre, steeply at the
+// loop and flat at the centre, like a vault. Its faces use the loop's edges in the loop's order
+// (the other side's faces must run against it), or against it when `flip`.
+inline void add_inner_surface(Synthetic_jaw::Mesh& mesh, const std::vector<Synthetic_jaw::Mesh::Vertex_index>& rim_v,
+                              const std::vector<std::array<double, 3> >& rim, double h, double depth, bool flip)
 {
   typedef Synthetic_jaw::Mesh::Vertex_index Vertex;
   typedef Epick::Point_3 Point;
-  const double depth = 6.;
-  std::vector<std::array<double, 3> > rim;
-  std::vector<Vertex> rim_v;
-  for(std::size_t i = 0; i < nu; ++i)
-  {
-    rim.push_back(pos[i * n_v]);
-    rim_v.push_back(grid[i * n_v]);
-  }
-  const std::array<double, 3> a = pos[(nu - 1) * n_v], b = pos[0];
-  const int nc = std::max(2, static_cast<int>(std::ceil(distance3(a, b) / h)));
-  for(int k = 1; k < nc; ++k)
-  {
-    const double w = double(k) / nc;
-    const std::array<double, 3> p{{a[0] + w * (b[0] - a[0]), a[1] + w * (b[1] - a[1]), a[2] + w * (b[2] - a[2])}};
-    rim.push_back(p);
-    rim_v.push_back(mesh.add_vertex(Point(p[0], p[1], p[2])));
-  }
   const std::size_t m = rim.size();
   // the rim's area centroid in plan view, its mean height and its arc-length parameter
   double area = 0, cx = 0, cy = 0, zmean = 0;
@@ -576,7 +562,7 @@ inline void add_palate(Synthetic_jaw::Mesh& mesh, const std::vector<Synthetic_ja
     u[k + 1] = u[k] + distance3(p, q);
   }
   if(!(std::abs(area) > 1.))
-    throw Error("make_synthetic_jaw(): internal error, the palate's rim encloses no area");
+    throw Error("make_synthetic_jaw(): internal error, a palate's or base's rim encloses no area");
   cx /= area;
   cy /= area;
   for(double& x : u)
@@ -594,8 +580,8 @@ inline void add_palate(Synthetic_jaw::Mesh& mesh, const std::vector<Synthetic_ja
     reach = std::max(reach, std::hypot(p[0] - cx, p[1] - cy));
   const int rings = std::max(2, static_cast<int>(std::ceil(reach / h)));
   auto face = [&](Vertex x, Vertex y, Vertex z) {
-    if(mesh.add_face(x, y, z) == Synthetic_jaw::Mesh::null_face())
-      throw Error("make_synthetic_jaw(): internal error, the palate does not join the gum");
+    if((flip ? mesh.add_face(x, z, y) : mesh.add_face(x, y, z)) == Synthetic_jaw::Mesh::null_face())
+      throw Error("make_synthetic_jaw(): internal error, a palate or base does not join the surface around it");
   };
   // the strip between two rings, both starting at parameter 0 and running the same way; its
   // faces run along the outer ring as the grid's faces run against it
@@ -643,6 +629,147 @@ inline void add_palate(Synthetic_jaw::Mesh& mesh, const std::vector<Synthetic_ja
   const Vertex centre = mesh.add_vertex(Point(cx, cy, zc));
   for(std::size_t j = 0; j < outer.size(); ++j)
     face(outer[j], outer[(j + 1) % outer.size()], centre);
+}
+
+
+// `n` - 1 new vertices evenly spaced on the segment from a to b (not at its ends)
+inline std::vector<Synthetic_jaw::Mesh::Vertex_index> segment_vertices(Synthetic_jaw::Mesh& mesh, const std::array<double, 3>& a,
+                                                                       const std::array<double, 3>& b, int n,
+                                                                       std::vector<std::array<double, 3> >* points = nullptr)
+{
+  std::vector<Synthetic_jaw::Mesh::Vertex_index> v;
+  for(int k = 1; k < n; ++k)
+  {
+    const double w = double(k) / n;
+    const std::array<double, 3> p{{a[0] + w * (b[0] - a[0]), a[1] + w * (b[1] - a[1]), a[2] + w * (b[2] - a[2])}};
+    v.push_back(mesh.add_vertex(Epick::Point_3(p[0], p[1], p[2])));
+    if(points)
+      points->push_back(p);
+  }
+  return v;
+}
+
+// The palate of an upper intraoral scan (before the mirror, so it lies below the lingual rim): the
+// grid's lingual rim (v = 0), closed by a chord behind the last teeth, bounds it; it sinks 6 mm.
+// (The rim is convex in plan, the gum's lingual wall being vertical.)
+inline void add_palate(Synthetic_jaw::Mesh& mesh, const std::vector<Synthetic_jaw::Mesh::Vertex_index>& grid,
+                       const std::vector<std::array<double, 3> >& pos, std::size_t nu, std::size_t n_v, double h)
+{
+  std::vector<std::array<double, 3> > rim;
+  std::vector<Synthetic_jaw::Mesh::Vertex_index> rim_v;
+  for(std::size_t i = 0; i < nu; ++i)
+  {
+    rim.push_back(pos[i * n_v]);
+    rim_v.push_back(grid[i * n_v]);
+  }
+  const std::array<double, 3> a = pos[(nu - 1) * n_v], b = pos[0];
+  const auto chord = segment_vertices(mesh, a, b, std::max(2, static_cast<int>(std::ceil(distance3(a, b) / h))), &rim);
+  rim_v.insert(rim_v.end(), chord.begin(), chord.end());
+  add_inner_surface(mesh, rim_v, rim, h, 6., false);
+}
+
+// The palate and the base of an upper plaster model, whose grid (a closed ring per column, rows
+// 0 = the base's bottom under the arch, increasing buccally and up, over the crowns and down the
+// lingual side) has lost the faces of rows 0 to `j_rim` (the lingual wall) and its end caps: the
+// palate spans the lingual rim (row `j_rim`) and a chord behind the last teeth and sinks 6 mm; the
+// base plate spans row 0 and a chord at the base's height; a back wall joins the two chords, and
+// each end cap is a fan over the remaining ring and its straight side down the back wall.
+inline void add_plaster_palate(Synthetic_jaw::Mesh& mesh, const std::vector<Synthetic_jaw::Mesh::Vertex_index>& grid,
+                               const std::vector<std::array<double, 3> >& pos, std::size_t nu, std::size_t n_v,
+                               std::size_t j_rim, double h, const std::array<double, 3>& centre_first,
+                               const std::array<double, 3>& centre_last)
+{
+  typedef Synthetic_jaw::Mesh::Vertex_index Vertex;
+  auto at = [&](std::size_t i, std::size_t j) { return pos[i * n_v + j]; };
+  auto vx = [&](std::size_t i, std::size_t j) { return grid[i * n_v + j]; };
+  const std::size_t last = nu - 1;
+  const int nc = std::max(2, static_cast<int>(std::ceil(std::max(distance3(at(last, j_rim), at(0, j_rim)),
+                                                                 distance3(at(last, 0), at(0, 0))) / h)));
+  const int ns = std::max(2, static_cast<int>(std::ceil(std::max(distance3(at(0, j_rim), at(0, 0)),
+                                                                 distance3(at(last, j_rim), at(last, 0))) / h)));
+  // the back wall's grid W[k][l]: k along the chords from the last column (0) to the first (nc),
+  // l down from the palate's chord (0) to the base's (ns)
+  std::vector<std::vector<Vertex> > W(static_cast<std::size_t>(nc) + 1, std::vector<Vertex>(static_cast<std::size_t>(ns) + 1));
+  std::vector<std::array<double, 3> > top_points, bottom_points;
+  const auto top = segment_vertices(mesh, at(last, j_rim), at(0, j_rim), nc, &top_points);
+  const auto bottom = segment_vertices(mesh, at(last, 0), at(0, 0), nc, &bottom_points);
+  const auto side_last = segment_vertices(mesh, at(last, j_rim), at(last, 0), ns);
+  const auto side_first = segment_vertices(mesh, at(0, j_rim), at(0, 0), ns);
+  for(int k = 0; k <= nc; ++k)
+  {
+    W[k][0] = k == 0 ? vx(last, j_rim) : k == nc ? vx(0, j_rim) : top[k - 1];
+    W[k][ns] = k == 0 ? vx(last, 0) : k == nc ? vx(0, 0) : bottom[k - 1];
+  }
+  for(int l = 1; l < ns; ++l)
+  {
+    W[0][l] = side_last[l - 1];
+    W[nc][l] = side_first[l - 1];
+  }
+  for(int k = 1; k < nc; ++k)
+    for(int l = 1; l < ns; ++l)
+    {
+      const double wl = double(l) / ns;
+      std::array<double, 3> p;
+      for(int c = 0; c < 3; ++c)
+        p[c] = (1 - wl) * top_points[k - 1][c] + wl * bottom_points[k - 1][c];
+      W[k][l] = mesh.add_vertex(Epick::Point_3(p[0], p[1], p[2]));
+    }
+  auto face = [&](Vertex x, Vertex y, Vertex z) {
+    if(mesh.add_face(x, y, z) == Synthetic_jaw::Mesh::null_face())
+      throw Error("make_synthetic_jaw(): internal error, the plaster model's palate does not close");
+  };
+  // the palate and the base plate
+  {
+    std::vector<std::array<double, 3> > rim;
+    std::vector<Vertex> rim_v;
+    for(std::size_t i = 0; i < nu; ++i)
+    {
+      rim.push_back(at(i, j_rim));
+      rim_v.push_back(vx(i, j_rim));
+    }
+    rim.insert(rim.end(), top_points.begin(), top_points.end());
+    rim_v.insert(rim_v.end(), top.begin(), top.end());
+    add_inner_surface(mesh, rim_v, rim, h, 6., false);
+    rim.clear();
+    rim_v.clear();
+    for(std::size_t i = 0; i < nu; ++i)
+    {
+      rim.push_back(at(i, 0));
+      rim_v.push_back(vx(i, 0));
+    }
+    rim.insert(rim.end(), bottom_points.begin(), bottom_points.end());
+    rim_v.insert(rim_v.end(), bottom.begin(), bottom.end());
+    add_inner_surface(mesh, rim_v, rim, h, 0., true);
+  }
+  // the back wall
+  for(int k = 0; k < nc; ++k)
+    for(int l = 0; l < ns; ++l)
+    {
+      face(W[k + 1][l], W[k][l], W[k][l + 1]);
+      face(W[k + 1][l], W[k][l + 1], W[k + 1][l + 1]);
+    }
+  // the end caps: the ring from the lingual rim over the crowns to the base's bottom, then up the
+  // back wall's side
+  for(int end = 0; end < 2; ++end)
+  {
+    const std::size_t i = end == 0 ? 0 : last;
+    std::vector<Vertex> ring;
+    for(std::size_t j = j_rim; j < n_v; ++j)
+      ring.push_back(vx(i, j));
+    ring.push_back(vx(i, 0));
+    for(int l = ns - 1; l >= 1; --l)
+      ring.push_back(W[end == 0 ? nc : 0][l]);
+    const auto& c = end == 0 ? centre_first : centre_last;
+    const Vertex centre = mesh.add_vertex(Epick::Point_3(c[0], c[1], c[2]));
+    for(std::size_t m = 0; m < ring.size(); ++m)
+    {
+      const Vertex x = ring[m], y = ring[(m + 1) % ring.size()];
+      if(end == 0)
+        face(centre, y, x);
+      else
+        face(centre, x, y);
+    }
+  }
 }
 
 } // namespace internal
@@ -764,8 +891,20 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
     grid[k] = mesh.add_vertex(Point(pos[k][0], pos[k][1], pos[k][2]));
   timer("grid rays");
   const std::size_t jmax = closed ? n_v : n_v - 1;
+  // an upper plaster model with a palate: the lingual wall (rows 1 to j_rim - 1, from the base's
+  // bottom under the arch to 100 degrees from the top, about where an intraoral scan's rim is)
+  // gives way to the palate and the base plate
+  const bool plaster_palate = closed && o.jaw == Jaw::UPPER && o.palate;
+  std::size_t j_rim = 0;
+  if(plaster_palate)
+  {
+    const double v_rim = (180. - 100.) / 360.;
+    for(std::size_t j = 0; j < n_v; ++j)
+      if(std::abs(vs[j] - v_rim) < std::abs(vs[j_rim] - v_rim))
+        j_rim = j;
+  }
   for(std::size_t i = 0; i + 1 < nu; ++i)
-    for(std::size_t j = 0; j < jmax; ++j)
+    for(std::size_t j = plaster_palate ? j_rim : 0; j < jmax; ++j)
     {
       const std::size_t j1 = (j + 1) % n_v;
       const std::size_t a = i * n_v + j, b = i * n_v + j1, c = (i + 1) * n_v + j, d = (i + 1) * n_v + j1;
@@ -781,7 +920,15 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
         mesh.add_face(grid[b], grid[d], grid[c]);
       }
     }
-  if(closed)
+  if(plaster_palate)
+  {
+    internal::add_plaster_palate(mesh, grid, pos, nu, n_v, j_rim, h, g.point(us[0], 0., 0.), g.point(us[nu - 1], 0., 0.));
+    for(std::size_t i = 0; i < nu; ++i)
+      for(std::size_t j = 1; j < j_rim; ++j)
+        mesh.remove_vertex(grid[i * n_v + j]);
+    mesh.collect_garbage();
+  }
+  else if(closed)
   {
     // caps: a fan from the arch point at the base's mid-height, which sees the whole end section
     for(int end = 0; end < 2; ++end)
@@ -811,6 +958,12 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
   const double area = PMP::area(mesh);
   // the remesher's edges average a little shorter than the target: 1.09 calibrates the count
   edge = 1.09 * std::sqrt(4. * area / (std::sqrt(3.) * static_cast<double>(o.number_of_faces)));
+  // an upper plaster model's palate and base plate add more than a quarter to its area, so the
+  // face count buys edges 13 % longer on the crowns than without them: on every seed tried (5 of
+  // 5) the contacts between crowns then came out self-intersecting at the first two attempts
+  // below and not at the third, 6 % shorter; start there (about 11 % more faces than asked)
+  if(plaster_palate)
+    edge *= 0.94;
   // remeshing (and noise) may, rarely, make two faces cross where the grid is very uneven
   // (crowded, overlapping crowns): check, and retry with a slightly shorter edge
   const Mesh grid_mesh = mesh;
