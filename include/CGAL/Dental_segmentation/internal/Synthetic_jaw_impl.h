@@ -98,8 +98,10 @@ class Jaw_geometry
 {
 public:
   static constexpr double crest_height = 10.;   // gum crest above the arch plane
-  // plaster base below it; an upper model's base lies deeper, under its palate's vault
-  double base_height = -8.;
+  // an upper plaster model with a palate (the lingual wall of its ring cross-section gives way to
+  // the palate and a base plate); its base lies deeper, under the palate's vault
+  bool plaster_palate = false;
+  double base_height = -8.;                     // plaster base below it
   static constexpr double ray_start = 32.;
   std::vector<Tooth_model> teeth;               // all slots, right distal to left distal
   double sigma_min = 0, sigma_max = 0;
@@ -113,7 +115,8 @@ public:
   explicit Jaw_geometry(const Synthetic_jaw_options& o)
   {
     style = o.style;
-    if(style == Scan_style::PLASTER && o.jaw == Jaw::UPPER && o.palate)
+    plaster_palate = style == Scan_style::PLASTER && o.jaw == Jaw::UPPER && o.palate;
+    if(plaster_palate)
       base_height = -11.;
     Jaw_rng rng(o.seed);
     static const double lower[8][3] = {{5.4, 5.8, 8.0}, {5.9, 6.2, 8.0}, {6.9, 7.6, 9.0}, {7.0, 7.7, 7.5},
@@ -649,23 +652,35 @@ inline std::vector<Synthetic_jaw::Mesh::Vertex_index> segment_vertices(Synthetic
   return v;
 }
 
+// add_inner_surface() over the loop of grid row `j` (columns 0 to nu - 1) closed by a chord from
+// the last column back to the first (`chord` at `chord_points`, its inner vertices)
+inline void add_row_surface(Synthetic_jaw::Mesh& mesh, const std::vector<Synthetic_jaw::Mesh::Vertex_index>& grid,
+                            const std::vector<std::array<double, 3> >& pos, std::size_t nu, std::size_t n_v, std::size_t j,
+                            const std::vector<Synthetic_jaw::Mesh::Vertex_index>& chord,
+                            const std::vector<std::array<double, 3> >& chord_points, double h, double depth, bool flip)
+{
+  std::vector<std::array<double, 3> > rim;
+  std::vector<Synthetic_jaw::Mesh::Vertex_index> rim_v;
+  for(std::size_t i = 0; i < nu; ++i)
+  {
+    rim.push_back(pos[i * n_v + j]);
+    rim_v.push_back(grid[i * n_v + j]);
+  }
+  rim.insert(rim.end(), chord_points.begin(), chord_points.end());
+  rim_v.insert(rim_v.end(), chord.begin(), chord.end());
+  add_inner_surface(mesh, rim_v, rim, h, depth, flip);
+}
+
 // The palate of an upper intraoral scan (before the mirror, so it lies below the lingual rim): the
 // grid's lingual rim (v = 0), closed by a chord behind the last teeth, bounds it; it sinks 6 mm.
 // (The rim is convex in plan, the gum's lingual wall being vertical.)
 inline void add_palate(Synthetic_jaw::Mesh& mesh, const std::vector<Synthetic_jaw::Mesh::Vertex_index>& grid,
                        const std::vector<std::array<double, 3> >& pos, std::size_t nu, std::size_t n_v, double h)
 {
-  std::vector<std::array<double, 3> > rim;
-  std::vector<Synthetic_jaw::Mesh::Vertex_index> rim_v;
-  for(std::size_t i = 0; i < nu; ++i)
-  {
-    rim.push_back(pos[i * n_v]);
-    rim_v.push_back(grid[i * n_v]);
-  }
   const std::array<double, 3> a = pos[(nu - 1) * n_v], b = pos[0];
-  const auto chord = segment_vertices(mesh, a, b, std::max(2, static_cast<int>(std::ceil(distance3(a, b) / h))), &rim);
-  rim_v.insert(rim_v.end(), chord.begin(), chord.end());
-  add_inner_surface(mesh, rim_v, rim, h, 6., false);
+  std::vector<std::array<double, 3> > chord_points;
+  const auto chord = segment_vertices(mesh, a, b, std::max(2, static_cast<int>(std::ceil(distance3(a, b) / h))), &chord_points);
+  add_row_surface(mesh, grid, pos, nu, n_v, 0, chord, chord_points, h, 6., false);
 }
 
 // The palate and the base of an upper plaster model, whose grid (a closed ring per column, rows
@@ -718,29 +733,9 @@ inline void add_plaster_palate(Synthetic_jaw::Mesh& mesh, const std::vector<Synt
     if(mesh.add_face(x, y, z) == Synthetic_jaw::Mesh::null_face())
       throw Error("make_synthetic_jaw(): internal error, the plaster model's palate does not close");
   };
-  // the palate and the base plate
-  {
-    std::vector<std::array<double, 3> > rim;
-    std::vector<Vertex> rim_v;
-    for(std::size_t i = 0; i < nu; ++i)
-    {
-      rim.push_back(at(i, j_rim));
-      rim_v.push_back(vx(i, j_rim));
-    }
-    rim.insert(rim.end(), top_points.begin(), top_points.end());
-    rim_v.insert(rim_v.end(), top.begin(), top.end());
-    add_inner_surface(mesh, rim_v, rim, h, 6., false);
-    rim.clear();
-    rim_v.clear();
-    for(std::size_t i = 0; i < nu; ++i)
-    {
-      rim.push_back(at(i, 0));
-      rim_v.push_back(vx(i, 0));
-    }
-    rim.insert(rim.end(), bottom_points.begin(), bottom_points.end());
-    rim_v.insert(rim_v.end(), bottom.begin(), bottom.end());
-    add_inner_surface(mesh, rim_v, rim, h, 0., true);
-  }
+  // the palate and the base plate (the grid's faces lie on the other side of row 0)
+  add_row_surface(mesh, grid, pos, nu, n_v, j_rim, top, top_points, h, 6., false);
+  add_row_surface(mesh, grid, pos, nu, n_v, 0, bottom, bottom_points, h, 0., true);
   // the back wall
   for(int k = 0; k < nc; ++k)
     for(int l = 0; l < ns; ++l)
@@ -872,6 +867,18 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
   jaw.seed = o.seed;
   Mesh& mesh = jaw.mesh;
   const std::size_t n_v = vs.size();
+  // an upper plaster model with a palate: its lingual wall (rows 1 to j_rim - 1, from the base's
+  // bottom under the arch to 100 degrees from the top, about where an intraoral scan's rim is)
+  // gives way to the palate and the base plate, so these rows are not made
+  std::size_t j_rim = 0;
+  if(g.plaster_palate)
+  {
+    const double v_rim = (180. - 100.) / 360.;
+    for(std::size_t j = 0; j < n_v; ++j)
+      if(std::abs(vs[j] - v_rim) < std::abs(vs[j_rim] - v_rim))
+        j_rim = j;
+  }
+  auto made = [&](std::size_t j) { return !(j >= 1 && j < j_rim); };
   std::vector<Vertex> grid(nu * n_v);
   std::vector<std::array<double, 3> > pos(nu * n_v);
   {
@@ -882,29 +889,19 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
       threads.emplace_back([&, t]() {
         for(std::size_t i = t; i < nu; i += nt)
           for(std::size_t j = 0; j < n_v; ++j)
-            pos[i * n_v + j] = g.surface(us[i], vs[j]);
+            if(made(j))
+              pos[i * n_v + j] = g.surface(us[i], vs[j]);
       });
     for(std::thread& th : threads)
       th.join();
   }
   for(std::size_t k = 0; k < nu * n_v; ++k)
-    grid[k] = mesh.add_vertex(Point(pos[k][0], pos[k][1], pos[k][2]));
+    if(made(k % n_v))
+      grid[k] = mesh.add_vertex(Point(pos[k][0], pos[k][1], pos[k][2]));
   timer("grid rays");
   const std::size_t jmax = closed ? n_v : n_v - 1;
-  // an upper plaster model with a palate: the lingual wall (rows 1 to j_rim - 1, from the base's
-  // bottom under the arch to 100 degrees from the top, about where an intraoral scan's rim is)
-  // gives way to the palate and the base plate
-  const bool plaster_palate = closed && o.jaw == Jaw::UPPER && o.palate;
-  std::size_t j_rim = 0;
-  if(plaster_palate)
-  {
-    const double v_rim = (180. - 100.) / 360.;
-    for(std::size_t j = 0; j < n_v; ++j)
-      if(std::abs(vs[j] - v_rim) < std::abs(vs[j_rim] - v_rim))
-        j_rim = j;
-  }
   for(std::size_t i = 0; i + 1 < nu; ++i)
-    for(std::size_t j = plaster_palate ? j_rim : 0; j < jmax; ++j)
+    for(std::size_t j = g.plaster_palate ? j_rim : 0; j < jmax; ++j)
     {
       const std::size_t j1 = (j + 1) % n_v;
       const std::size_t a = i * n_v + j, b = i * n_v + j1, c = (i + 1) * n_v + j, d = (i + 1) * n_v + j1;
@@ -920,14 +917,8 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
         mesh.add_face(grid[b], grid[d], grid[c]);
       }
     }
-  if(plaster_palate)
-  {
+  if(g.plaster_palate)
     internal::add_plaster_palate(mesh, grid, pos, nu, n_v, j_rim, h, g.point(us[0], 0., 0.), g.point(us[nu - 1], 0., 0.));
-    for(std::size_t i = 0; i < nu; ++i)
-      for(std::size_t j = 1; j < j_rim; ++j)
-        mesh.remove_vertex(grid[i * n_v + j]);
-    mesh.collect_garbage();
-  }
   else if(closed)
   {
     // caps: a fan from the arch point at the base's mid-height, which sees the whole end section
@@ -962,7 +953,7 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
   // face count buys edges 13 % longer on the crowns than without them: on every seed tried (5 of
   // 5) the contacts between crowns then came out self-intersecting at the first two attempts
   // below and not at the third, 6 % shorter; start there (about 11 % more faces than asked)
-  if(plaster_palate)
+  if(g.plaster_palate)
     edge *= 0.94;
   // remeshing (and noise) may, rarely, make two faces cross where the grid is very uneven
   // (crowded, overlapping crowns): check, and retry with a slightly shorter edge
