@@ -8,7 +8,9 @@ endif()
 
 find_program(DENTAL_SEGMENTATION_CCACHE ccache)
 if(DENTAL_SEGMENTATION_CCACHE AND NOT CMAKE_CXX_COMPILER_LAUNCHER)
-  set(CMAKE_CXX_COMPILER_LAUNCHER "${DENTAL_SEGMENTATION_CCACHE}")
+  # ccache caches the compiles that use a precompiled header (below) only with this sloppiness
+  set(CMAKE_CXX_COMPILER_LAUNCHER ${CMAKE_COMMAND} -E env CCACHE_SLOPPINESS=pch_defines,time_macros
+                                  "${DENTAL_SEGMENTATION_CCACHE}")
 endif()
 
 set(DENTAL_SEGMENTATION_TOP_LEVEL OFF)
@@ -93,6 +95,32 @@ if(DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS OR DENT
   endif()
   find_package(nlohmann_json 3.2 QUIET)
   find_package(CLI11 QUIET)
+  # One precompiled header for the examples, the benchmarks and the fuzzer: the CGAL, Eigen and
+  # package headers they all include take about 16 s of each one's compile to parse (a third to
+  # a half of it); parsed once here. Each target still includes what it uses, so the examples
+  # build as they are without it (OFF: no precompiled header).
+  option(DENTAL_SEGMENTATION_PRECOMPILED_HEADERS
+         "Compile the examples, benchmarks and fuzzer with one precompiled header" ON)
+  if(DENTAL_SEGMENTATION_PRECOMPILED_HEADERS)
+    add_library(dental_segmentation_pch OBJECT src/Dental_segmentation/precompiled_headers.cpp)
+    target_link_libraries(dental_segmentation_pch PRIVATE dental_segmentation_compiled)
+    target_compile_options(dental_segmentation_pch PRIVATE ${DENTAL_SEGMENTATION_WARNINGS} -Winvalid-pch)
+    target_precompile_headers(dental_segmentation_pch PRIVATE
+      <CGAL/Exact_predicates_inexact_constructions_kernel.h>
+      <CGAL/Surface_mesh.h>
+      <CGAL/Dental_segmentation/IO/labeled_mesh.h>
+      <CGAL/Dental_segmentation/Synthetic_jaw.h>
+      <CGAL/Dental_segmentation/evaluation.h>
+      <CGAL/Dental_segmentation/segment_teeth.h>)
+  endif()
+  # the target reuses that header (a no-op when it is off); its compile options must be the
+  # header's: the package's definitions and DENTAL_SEGMENTATION_WARNINGS
+  function(dental_segmentation_use_precompiled_headers target)
+    if(TARGET dental_segmentation_pch)
+      target_precompile_headers(${target} REUSE_FROM dental_segmentation_pch)
+      target_compile_options(${target} PRIVATE -Winvalid-pch)
+    endif()
+  endfunction()
 endif()
 
 if(DENTAL_SEGMENTATION_BUILD_EXAMPLES)

@@ -14,7 +14,9 @@ cmake --build "$build" -j"$(nproc)"
 if [ "${DENTAL_SEGMENTATION_SANITIZER_PASS:-1}" != 0 ]; then
   sanitize="$build-sanitize"
   # -O1, as the sanitizers' documentation advises: it also compiles faster than Release's -O3
+  # no precompiled header: the fuzzer is its only user there
   cmake -S . -B "$sanitize" -DCMAKE_BUILD_TYPE=Release -DCMAKE_CXX_FLAGS_RELEASE="-O1 -DNDEBUG" \
+        -DDENTAL_SEGMENTATION_PRECOMPILED_HEADERS=OFF \
         -DDENTAL_SEGMENTATION_SANITIZE=ON -DDENTAL_SEGMENTATION_BUILD_TESTS=ON >/dev/null
   cmake --build "$sanitize" -j"$(nproc)" --target fuzz_dental_segmentation
   (cd "$sanitize" && ctest --output-on-failure -R '^fuzz_' -j"$(nproc)" --timeout 900)

@@ -14,4 +14,5 @@ foreach(name make_synthetic_jaw evaluate_segmentation quick_start stage_by_stage
   endif()
   target_link_libraries(${name} PRIVATE dental_segmentation_compiled CLI11::CLI11 nlohmann_json::nlohmann_json)
   target_compile_options(${name} PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
+  dental_segmentation_use_precompiled_headers(${name})
 endforeach()

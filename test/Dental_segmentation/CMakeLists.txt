@@ -72,6 +72,7 @@ add_test(NAME harmonic_field_example COMMAND harmonic_field_with_own_seeds ${CMA
 add_executable(fuzz_dental_segmentation fuzz_dental_segmentation.cpp)
 target_link_libraries(fuzz_dental_segmentation PRIVATE dental_segmentation_compiled)
 target_compile_options(fuzz_dental_segmentation PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
+dental_segmentation_use_precompiled_headers(fuzz_dental_segmentation)
 foreach(target readers segment)
   add_test(NAME fuzz_${target}_short_pass
     COMMAND fuzz_dental_segmentation ${target} --cases 100000 --seconds 10 --seed 1 --timeout 60
