@@ -70,15 +70,24 @@ install(FILES ${PROJECT_BINARY_DIR}/CGAL_Dental_segmentationConfig.cmake
 # the compile time of the CGAL headers they rely on (see src/Dental_segmentation/).
 if(DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS OR DENTAL_SEGMENTATION_BUILD_BENCHMARKS)
   set(DENTAL_SEGMENTATION_WARNINGS -Wall -Wextra)
+  # five translation units of 30 to 100 s each (-O3; twice that under the sanitizers), so that
+  # two cores share them evenly
   add_library(dental_segmentation_compiled STATIC
     src/Dental_segmentation/separate_compilation.cpp
+    src/Dental_segmentation/separate_compilation_synthetic_jaw.cpp
     src/Dental_segmentation/separate_compilation_gingiva_cut.cpp
-    src/Dental_segmentation/separate_compilation_boundaries.cpp
-    src/Dental_segmentation/separate_compilation_tooth_meshes.cpp)
+    src/Dental_segmentation/separate_compilation_boundaries.cpp)
   find_package(Threads REQUIRED)
   target_link_libraries(dental_segmentation_compiled PUBLIC CGAL::Dental_segmentation Threads::Threads)
   target_compile_definitions(dental_segmentation_compiled PUBLIC CGAL_DENTAL_SEGMENTATION_SEPARATE_COMPILATION)
   target_compile_options(dental_segmentation_compiled PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
+  # the closed tooth meshes (PMP hole filling and fairing) apart: only the segment_teeth example
+  # and the test suite use them, and the sanitizer pass, which builds the fuzzer alone, does not
+  # compile them
+  add_library(dental_segmentation_compiled_tooth_meshes STATIC
+    src/Dental_segmentation/separate_compilation_tooth_meshes.cpp)
+  target_link_libraries(dental_segmentation_compiled_tooth_meshes PUBLIC dental_segmentation_compiled)
+  target_compile_options(dental_segmentation_compiled_tooth_meshes PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
   # optional: SuiteSparse CHOLMOD as a second solver of the harmonic field
   option(DENTAL_SEGMENTATION_WITH_CHOLMOD "Build the CHOLMOD field solver when CHOLMOD is found" ON)
   if(DENTAL_SEGMENTATION_WITH_CHOLMOD)

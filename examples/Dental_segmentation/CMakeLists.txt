@@ -16,3 +16,4 @@ foreach(name make_synthetic_jaw evaluate_segmentation quick_start stage_by_stage
   target_compile_options(${name} PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
   dental_segmentation_use_precompiled_headers(${name})
 endforeach()
+target_link_libraries(segment_teeth PRIVATE dental_segmentation_compiled_tooth_meshes)

@@ -26,7 +26,7 @@ option(DENTAL_SEGMENTATION_TEST_UNITY_BUILD "Compile the test suite as two unity
 if(DENTAL_SEGMENTATION_TEST_UNITY_BUILD)
   set_target_properties(test_dental_segmentation PROPERTIES UNITY_BUILD ON UNITY_BUILD_BATCH_SIZE 7)
 endif()
-target_link_libraries(test_dental_segmentation PRIVATE dental_segmentation_compiled
+target_link_libraries(test_dental_segmentation PRIVATE dental_segmentation_compiled_tooth_meshes
                       nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_options(test_dental_segmentation PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
 gtest_discover_tests(test_dental_segmentation
@@ -78,3 +78,10 @@ foreach(target readers segment)
     COMMAND fuzz_dental_segmentation ${target} --cases 100000 --seconds 10 --seed 1 --timeout 60
             --work ${CMAKE_CURRENT_BINARY_DIR}/fuzz_${target})
 endforeach()
+
+# ctest -j starts the tests of highest COST first; on a clean clone it has no timings of earlier
+# runs, so these long ones (15 to 30 s each) would otherwise start anywhere, the last of them
+# with the other core idle
+set_tests_properties(user_project_add_subdirectory user_project_installed_config fuzz_segment_short_pass
+                     executables_exit_codes_and_batch_mode PROPERTIES COST 30)
+set_tests_properties(fuzz_readers_short_pass PROPERTIES COST 20)
