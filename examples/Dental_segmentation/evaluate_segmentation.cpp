@@ -171,7 +171,7 @@ int main(int argc, char** argv)
   app.add_option("pred", pred_file, "predicted labelled PLY");
   app.add_option("--gt-dir", gt_dir, "folder of ground-truth PLY files (searched recursively)");
   app.add_option("--pred-dir", pred_dir, "folder of predictions, same relative paths");
-  app.add_option("--json", json_file, "write all scores as JSON");
+  app.add_option("--json", json_file, "write all scores as JSON (with --seeds also each group: its FDI number, arch interval, feature points, seed vertices, those on the gingiva, tip height, confidences and the ground-truth label it landed on, 0 = gingiva)");
   app.add_option("--errors", errors_file, "with GT.ply PRED.ply: write the ground truth's mesh coloured by error (PLY)");
   bool seeds = false, verbose = false;
   int synthetic = 0;

@@ -43,6 +43,7 @@ struct Seed_row
   double up_error = std::nan("");  // degrees, generated jaws only
   double seconds = 0;
   std::string error;             // when detection threw
+  nlohmann::json groups = nlohmann::json::array(); // per group, along the arch: what it is and where it landed
 };
 
 // the jaw a file name says, if any: "upper", "_up", "Upper..." or "lower", "_down", "_L"
@@ -158,6 +159,30 @@ void score_detection(Seed_row& row, const Mesh& mesh, const std::vector<int>& la
 {
   row.scores = DS::evaluate_seeds(mesh, CGAL::make_property_map(labels), d.teeth, fdi_of_label);
   row.jaw = DS::to_string(d.arch.jaw);
+  const auto& up = d.frame.up;
+  const double un = std::sqrt(up * up);
+  for(std::size_t k = 0; k < d.teeth.size(); ++k)
+  {
+    const auto& t = d.teeth[k];
+    std::size_t on_gingiva = 0;
+    for(auto v : t.vertices)
+    {
+      const auto around = DS::labels_around_vertex(mesh, CGAL::make_property_map(labels), v);
+      on_gingiva += around.size() == 1 && around[0] == 0;
+    }
+    row.groups.push_back({{"order", t.order},
+                          {"label", k < row.scores.group_label.size() ? row.scores.group_label[k] : 0},
+                          {"fdi", t.fdi},
+                          {"arch_position", t.arch_position},
+                          {"arch_begin", t.arch_begin},
+                          {"arch_end", t.arch_end},
+                          {"feature_points", t.features.size()},
+                          {"seed_vertices", t.vertices.size()},
+                          {"seeds_on_gingiva", on_gingiva},
+                          {"tip_height", ((t.tip - CGAL::ORIGIN) * up) / un},
+                          {"confidence", t.confidence},
+                          {"numbering_confidence", t.numbering_confidence}});
+  }
   row.jaw_confidence = d.arch.jaw_confidence;
 }
 
@@ -414,7 +439,8 @@ int run_seed_evaluation(const Seed_evaluation_options& opt)
                             {"fdi_correct", s.fdi_correct},
                             {"fdi_set", r.fdi_set_check},
                             {"up_error_degrees", std::isnan(r.up_error) ? nlohmann::json() : nlohmann::json(r.up_error)},
-                            {"seconds", r.seconds},   {"error", r.error}});
+                            {"seconds", r.seconds},   {"error", r.error},
+                            {"seed_groups", r.groups}});
     }
     j["summary"] = {{"scans", rows.size()},
                     {"ground_truth_teeth", total.ground_truth_teeth},
