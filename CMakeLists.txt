@@ -78,8 +78,14 @@ if(DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS OR DENT
     src/Dental_segmentation/separate_compilation_gingiva_cut.cpp
     src/Dental_segmentation/separate_compilation_boundaries.cpp)
   find_package(Threads REQUIRED)
-  target_link_libraries(dental_segmentation_compiled PUBLIC CGAL::Dental_segmentation Threads::Threads)
-  target_compile_definitions(dental_segmentation_compiled PUBLIC CGAL_DENTAL_SEGMENTATION_SEPARATE_COMPILATION)
+  # what compiling against that library needs, without a build-order dependency on it: a
+  # translation unit linked with it (the fuzzer's, the precompiled header) may then compile while
+  # the library does
+  add_library(dental_segmentation_compiled_interface INTERFACE)
+  target_link_libraries(dental_segmentation_compiled_interface INTERFACE CGAL::Dental_segmentation Threads::Threads)
+  target_compile_definitions(dental_segmentation_compiled_interface INTERFACE
+                             CGAL_DENTAL_SEGMENTATION_SEPARATE_COMPILATION)
+  target_link_libraries(dental_segmentation_compiled PUBLIC dental_segmentation_compiled_interface)
   target_compile_options(dental_segmentation_compiled PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
   # the closed tooth meshes (PMP hole filling and fairing) apart: only the segment_teeth example
   # and the test suite use them, and the sanitizer pass, which builds the fuzzer alone, does not
@@ -95,8 +101,9 @@ if(DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS OR DENT
     find_library(DENTAL_SEGMENTATION_CHOLMOD_LIBRARY cholmod)
     if(DENTAL_SEGMENTATION_CHOLMOD_INCLUDE_DIR AND DENTAL_SEGMENTATION_CHOLMOD_LIBRARY)
       message(STATUS "Dental_segmentation: CHOLMOD found (${DENTAL_SEGMENTATION_CHOLMOD_LIBRARY})")
-      target_compile_definitions(dental_segmentation_compiled PUBLIC CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
-      target_include_directories(dental_segmentation_compiled SYSTEM PUBLIC ${DENTAL_SEGMENTATION_CHOLMOD_INCLUDE_DIR})
+      target_compile_definitions(dental_segmentation_compiled_interface INTERFACE CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+      target_include_directories(dental_segmentation_compiled_interface SYSTEM INTERFACE
+                                 ${DENTAL_SEGMENTATION_CHOLMOD_INCLUDE_DIR})
       target_link_libraries(dental_segmentation_compiled PUBLIC ${DENTAL_SEGMENTATION_CHOLMOD_LIBRARY})
     else()
       message(STATUS "Dental_segmentation: CHOLMOD not found (Debian: libsuitesparse-dev); building without it")
@@ -112,7 +119,7 @@ if(DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS OR DENT
          "Compile the examples, benchmarks and fuzzer with one precompiled header" ON)
   if(DENTAL_SEGMENTATION_PRECOMPILED_HEADERS)
     add_library(dental_segmentation_pch OBJECT src/Dental_segmentation/precompiled_headers.cpp)
-    target_link_libraries(dental_segmentation_pch PRIVATE dental_segmentation_compiled)
+    target_link_libraries(dental_segmentation_pch PRIVATE dental_segmentation_compiled_interface)
     target_compile_options(dental_segmentation_pch PRIVATE ${DENTAL_SEGMENTATION_WARNINGS} -Winvalid-pch)
     target_precompile_headers(dental_segmentation_pch PRIVATE
       <CGAL/Exact_predicates_inexact_constructions_kernel.h>

@@ -69,10 +69,13 @@ add_test(NAME harmonic_field_example COMMAND harmonic_field_with_own_seeds ${CMA
 
 # The mutation fuzzer (fuzz_dental_segmentation.cpp): a short bounded pass per target in CI; run
 # it longer by hand (--cases N, no --seconds).
-add_executable(fuzz_dental_segmentation fuzz_dental_segmentation.cpp)
+# Its source compiles while the compiled library does (the sanitizer pass builds nothing else).
+add_library(fuzz_dental_segmentation_objects OBJECT fuzz_dental_segmentation.cpp)
+target_link_libraries(fuzz_dental_segmentation_objects PRIVATE dental_segmentation_compiled_interface)
+target_compile_options(fuzz_dental_segmentation_objects PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
+dental_segmentation_use_precompiled_headers(fuzz_dental_segmentation_objects)
+add_executable(fuzz_dental_segmentation $<TARGET_OBJECTS:fuzz_dental_segmentation_objects>)
 target_link_libraries(fuzz_dental_segmentation PRIVATE dental_segmentation_compiled)
-target_compile_options(fuzz_dental_segmentation PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
-dental_segmentation_use_precompiled_headers(fuzz_dental_segmentation)
 foreach(target readers segment)
   add_test(NAME fuzz_${target}_short_pass
     COMMAND fuzz_dental_segmentation ${target} --cases 100000 --seconds 10 --seed 1 --timeout 60
