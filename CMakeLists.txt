@@ -70,7 +70,7 @@ install(FILES ${PROJECT_BINARY_DIR}/CGAL_Dental_segmentationConfig.cmake
 # the compile time of the CGAL headers they rely on (see src/Dental_segmentation/).
 if(DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS OR DENTAL_SEGMENTATION_BUILD_BENCHMARKS)
   set(DENTAL_SEGMENTATION_WARNINGS -Wall -Wextra)
-  # five translation units of 30 to 100 s each (-O3; twice that under the sanitizers), so that
+  # four translation units of 30 to 100 s each (-O3; twice that under the sanitizers), so that
   # two cores share them evenly
   add_library(dental_segmentation_compiled STATIC
     src/Dental_segmentation/separate_compilation.cpp

@@ -164,21 +164,15 @@ void score_detection(Seed_row& row, const Mesh& mesh, const std::vector<int>& la
   for(std::size_t k = 0; k < d.teeth.size(); ++k)
   {
     const auto& t = d.teeth[k];
-    std::size_t on_gingiva = 0;
-    for(auto v : t.vertices)
-    {
-      const auto around = DS::labels_around_vertex(mesh, CGAL::make_property_map(labels), v);
-      on_gingiva += around.size() == 1 && around[0] == 0;
-    }
     row.groups.push_back({{"order", t.order},
-                          {"label", k < row.scores.group_label.size() ? row.scores.group_label[k] : 0},
+                          {"label", row.scores.group_label[k]},
                           {"fdi", t.fdi},
                           {"arch_position", t.arch_position},
                           {"arch_begin", t.arch_begin},
                           {"arch_end", t.arch_end},
                           {"feature_points", t.features.size()},
                           {"seed_vertices", t.vertices.size()},
-                          {"seeds_on_gingiva", on_gingiva},
+                          {"seeds_on_gingiva", row.scores.group_on_gingiva[k]},
                           {"tip_height", ((t.tip - CGAL::ORIGIN) * up) / un},
                           {"confidence", t.confidence},
                           {"numbering_confidence", t.numbering_confidence}});

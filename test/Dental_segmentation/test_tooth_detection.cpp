@@ -270,5 +270,8 @@ TEST(SeedScores, KnownConfigurations)
   EXPECT_EQ(s.split, 1u);
   EXPECT_EQ(s.spurious, 1u);
   EXPECT_EQ(s.on_gingiva, gum.size());
+  ASSERT_EQ(s.group_on_gingiva.size(), split.size());
+  EXPECT_EQ(s.group_on_gingiva.back(), gum.size()); // all of them in the group on the gum
+  EXPECT_EQ(s.group_on_gingiva.front(), 0u);
   EXPECT_LT(s.precision(), 1.);
 }

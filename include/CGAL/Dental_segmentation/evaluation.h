@@ -387,9 +387,12 @@ struct Seed_scores
   std::size_t fdi_correct = 0;        ///< of them, with that number
   /// per group: the ground-truth label it is assigned to (0 = gingiva)
   std::vector<int> group_label;
+  /// per group: its seed vertices with only gingiva faces (their sum is `on_gingiva`)
+  std::vector<std::size_t> group_on_gingiva;
   /// the share of seed vertices inside their own tooth (1 when there are none)
   double precision() const { return seed_vertices == 0 ? 1. : double(in_own_tooth) / double(seed_vertices); }
-  /// adds the counts of `other` (the scores of another scan) to these; `group_label` is left as is
+  /// adds the counts of `other` (the scores of another scan) to these; `group_label` and
+  /// `group_on_gingiva` are left as they are
   Seed_scores& operator+=(const Seed_scores& other)
   {
     ground_truth_teeth += other.ground_truth_teeth;
@@ -476,6 +479,7 @@ Seed_scores evaluate_seeds(const TriangleMesh& mesh, const FaceLabelMap& face_la
         label = t.first;
       }
     s.group_label.push_back(label);
+    s.group_on_gingiva.push_back(gingiva);
     s.seed_vertices += seed.vertices.size();
     s.on_gingiva += gingiva;
     for(const auto& l : around)
