@@ -33,10 +33,12 @@ namespace Dental_segmentation {
   feature points (on the outer side of the two outermost teeth, not past their outermost feature
   point: the retromolar gum behind a last molar can rise as high as its distal edge), down to `seed_depth` below its highest feature point, within `seed_radius`
   (geodesic) of its feature points, in connected parts, keeping the part of the tip and every part
-  with a feature point at least a fifth of the largest, minus the patch's rim (one ring); so a
-  molar's cusps form one patch or a few large ones, never isolated points. An outermost group with
-  a single feature point that is narrower than 6 mm or more than 1 mm lower than its neighbour is
-  dropped as a fold of gum or cheek past the arch's end.
+  with a feature point at least a fifth of the largest (in the two outermost teeth, only those not
+  wholly past the tip's part along the arch: that is the retromolar pad), minus the patch's rim
+  (one ring); so a molar's cusps form one patch or a few large ones, never isolated points. An
+  outermost group is dropped as a fold of gum or cheek past the arch's end when it has a single
+  feature point and is narrower than 6 mm or more than 1 mm lower than its neighbour, or when it
+  is more than 1 mm lower and parted from its neighbour by an interstice under 0.3 mm deep.
   Values alternate along the arch: 1 for the first, third, ... tooth (Liao's Omega_1),
   0 for the others (Omega_2).
 

@@ -1691,6 +1691,25 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
     for(std::size_t i : features_of[k])
       if(comp[features[i].vertex] >= 0)
         with_feature[comp[features[i].vertex]] = 1;
+    // in an outermost group, a part wholly past the tip's part (outwards along the arch) is on the
+    // gum behind the last molar, which rises as high as its cusps (on the 62 real scans: the one
+    // such part on the gingiva, 14 seed vertices, and 6 small parts on distal cusps, whose loss
+    // found one more tooth in the whole method)
+    if((reach_lo == 0. || reach_hi == 0.) && comp[tip] >= 0)
+    {
+      std::vector<double> s_min(sizes.size(), std::numeric_limits<double>::infinity());
+      std::vector<double> s_max(sizes.size(), -std::numeric_limits<double>::infinity());
+      for(std::size_t v : members)
+        if(comp[v] >= 0)
+        {
+          s_min[comp[v]] = std::min(s_min[comp[v]], ac.s[v]);
+          s_max[comp[v]] = std::max(s_max[comp[v]], ac.s[v]);
+        }
+      const int t = comp[tip];
+      for(std::size_t c = 0; c < sizes.size(); ++c)
+        if(int(c) != t && ((reach_hi == 0. && s_min[c] > s_max[t]) || (reach_lo == 0. && s_max[c] < s_min[t])))
+          with_feature[c] = 0;
+    }
     Tooth_seed<std::size_t> seed;
     for(std::size_t v : members)
       if(comp[v] >= 0 && (comp[v] == comp[tip] || (5 * sizes[comp[v]] >= largest && with_feature[comp[v]])))
@@ -1731,15 +1750,21 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
   }
   // the outermost groups are the last molars, with several cusps and as high as their
   // neighbours; a group there with a single feature point that is narrow or lower than its
-  // neighbour is a fold of gum or cheek past the arch's end
+  // neighbour, or with several that is lower and hardly parted from it, is a fold of gum or
+  // cheek past the arch's end
   const V3 up3 = v3(frame.up);
   auto gum_fold = [&](std::size_t k, std::size_t neighbour) {
     const double above = (v3(seeds[k].tip) - v3(seeds[neighbour].tip)).dot(up3);
-    const bool fold = seeds[k].features.size() < 2 && (seed_interval[k].width() < 6. || above < -1.);
+    // a group of several feature points is a fold only when it is lower than its neighbour and
+    // hardly parted from it (an interstice under 0.3 mm deep: the gum rising behind a last molar;
+    // real end molars that much lower are parted by 0.41 mm or more on the 62 real scans)
+    const bool fold = seeds[k].features.size() < 2 ? (seed_interval[k].width() < 6. || above < -1.)
+                                                   : (seeds[k].confidence < 0.3 && above < -1.);
     if(fold && o.verbose)
       std::cerr << "tooth seeds: the end group at " << seeds[k].arch_position << " mm (width " << seed_interval[k].width()
-                << ", " << seeds[k].features.size() << " feature point, " << above
-                << " mm above its neighbour) is dropped as a gum fold\n";
+                << ", " << seeds[k].features.size() << " feature point(s), " << above
+                << " mm above its neighbour, interstice confidence " << seeds[k].confidence
+                << ") is dropped as a gum fold\n";
     return fold;
   };
   while(seeds.size() > 2 && gum_fold(0, 1))
