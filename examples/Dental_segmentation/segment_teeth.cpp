@@ -85,8 +85,9 @@ void apply_seeds_file(const std::string& file, Segmentation& s)
 
 // the scan with the field as a vertex property and a blue (0) - white (0.5) - red (1) colour;
 // `lines` draws in the isolines at 0.1, 0.2, 0.3, 0.4, 0.6, ..., 0.9 in yellow ("isolines"; 0.5 is the gingiva's level) or each tooth's chosen isoloop
-// ("isoloops") as thin black tubes
-void write_field(const std::string& file, const Mesh& mesh, const Segmentation& s, const std::string& lines)
+// ("isoloops", from the kept part cut along them, `cut` and its `cut_labels`) as thin black tubes
+void write_field(const std::string& file, const Mesh& mesh, const Segmentation& s, const std::string& lines,
+                 const DS::Gingiva_cut::Mesh& cut, const std::vector<int>& cut_labels)
 {
   Figure_overlay view(mesh);
   Mesh& m = view.mesh();
@@ -103,11 +104,7 @@ void write_field(const std::string& file, const Mesh& mesh, const Segmentation& 
   if(lines == "isolines")
     view.add_level_lines(s.gingiva_cut().mesh, s.field(), {0.1, 0.2, 0.3, 0.4, 0.6, 0.7, 0.8, 0.9}, 0.06, CGAL::IO::Color(255, 215, 0), 0.02);
   else if(lines == "isoloops")
-  {
-    DS::Gingiva_cut::Mesh cut;
-    const std::vector<int> labels = s.cut_along_isoloops(cut);
-    view.add_label_boundaries(cut, labels, 0.09, black, 0.02);
-  }
+    view.add_label_boundaries(cut, cut_labels, 0.09, black, 0.02);
   std::ofstream out(file, std::ios::binary);
   CGAL::IO::set_binary_mode(out);
   if(!out || !CGAL::IO::write_PLY(out, m, "segment_teeth --field: the harmonic field (0.5 where the gingiva was cut away)"))
@@ -290,10 +287,13 @@ int main(int argc, char** argv)
     }
     if(!teeth_dir.empty())
       write_tooth_meshes(teeth_dir, scan.mesh, *s, quiet);
+    // the kept part cut along the isoloops, once, for --isoloop-cut and --field-lines isoloops
+    DS::Gingiva_cut::Mesh cut;
+    std::vector<int> cut_labels;
+    if(!isoloop_cut.empty() || (!field_file.empty() && field_lines == "isoloops"))
+      cut_labels = s->cut_along_isoloops(cut);
     if(!isoloop_cut.empty())
     {
-      DS::Gingiva_cut::Mesh cut;
-      const std::vector<int> cut_labels = s->cut_along_isoloops(cut);
       try
       {
         DS::IO::write_labeled_PLY(isoloop_cut, DS::IO::triangle_soup_of_mesh(cut), cut_labels,
@@ -308,7 +308,7 @@ int main(int argc, char** argv)
     }
     if(!field_file.empty())
     {
-      write_field(field_file, scan.mesh, *s, field_lines);
+      write_field(field_file, scan.mesh, *s, field_lines, cut, cut_labels);
       if(!quiet)
         std::printf("wrote %s\n", field_file.c_str());
     }

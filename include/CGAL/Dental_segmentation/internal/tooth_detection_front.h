@@ -58,14 +58,10 @@ void leave_out_small_parts(Mesh_arrays<TriangleMesh>& m)
   }
   const auto find = [&sets](std::size_t x) { return std::size_t(sets.find_set(x)); };
   std::vector<double> area(n, 0.);
+  const auto point = [&a](std::size_t i) { return Epick::Point_3(a.points[i][0], a.points[i][1], a.points[i][2]); };
   for(const auto& t : a.triangles)
   {
-    const auto& p = a.points[t[0]];
-    const auto& q = a.points[t[1]];
-    const auto& r = a.points[t[2]];
-    const double u[3] = {q[0] - p[0], q[1] - p[1], q[2] - p[2]}, v[3] = {r[0] - p[0], r[1] - p[1], r[2] - p[2]};
-    const double c[3] = {u[1] * v[2] - u[2] * v[1], u[2] * v[0] - u[0] * v[2], u[0] * v[1] - u[1] * v[0]};
-    const double x = std::sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+    const double x = CGAL::approximate_sqrt(CGAL::squared_area(point(t[0]), point(t[1]), point(t[2])));
     area[find(t[0])] += std::isfinite(x) ? x : 0.;
   }
   // the parts of at least 2 % of the largest one's area: a tooth scanned apart from the arch is
@@ -81,8 +77,8 @@ void leave_out_small_parts(Mesh_arrays<TriangleMesh>& m)
     }
   // two parts of similar size: both jaws in one file (the real scans' second part is at most 5 %)
   if(largest > 0 && second >= 0.4 * largest)
-    throw Input_error("tooth detection: the scan has two large separate parts (" + std::to_string(int(largest / 2)) +
-                      " and " + std::to_string(int(second / 2)) +
+    throw Input_error("tooth detection: the scan has two large separate parts (" + std::to_string(int(largest)) +
+                      " and " + std::to_string(int(second)) +
                       " mm2): both jaws in one file? Segment each jaw on its own (split them with "
                       "CGAL::Polygon_mesh_processing::split_connected_components())");
   m.index_of.assign(n, std::size_t(-1));
