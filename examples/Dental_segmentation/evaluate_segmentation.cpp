@@ -181,6 +181,8 @@ int main(int argc, char** argv)
   app.add_flag("--cut", cut, "score the gingiva cut of step 3 (tooth area kept, gingiva area removed) instead of labels");
   app.add_option("--synthetic", synthetic, "with --seeds or --cut: score N generated jaws instead of files")->check(CLI::Range(1, 100000));
   app.add_option("--faces", synthetic_faces, "with --synthetic: faces per generated jaw")->check(CLI::Range(5000, 5000000));
+  bool brackets = false;
+  app.add_flag("--brackets", brackets, "with --synthetic: an orthodontic bracket on every generated crown");
   app.add_flag("--verbose", verbose, "with --seeds or --cut: print what each stage found");
   bool jaw_hint = false;
   app.add_flag("--jaw-hint", jaw_hint, "give the detection the jaw (the generated one, or the one a file name says): scores the rest alone");
@@ -217,6 +219,7 @@ int main(int argc, char** argv)
     o.json_file = json_file;
     o.synthetic = synthetic;
     o.synthetic_faces = synthetic_faces;
+    o.synthetic_brackets = brackets;
     o.verbose = verbose;
     o.jaw_hint = jaw_hint;
     o.dump_dir = dump_dir;

@@ -156,7 +156,7 @@ int run_cut_evaluation(const Seed_evaluation_options& opt)
       for(int k = 0; k < opt.synthetic; ++k)
       {
         std::string name;
-        const DS::Synthetic_jaw jaw = DS::make_synthetic_jaw(synthetic_case(k, opt.synthetic_faces, name));
+        const DS::Synthetic_jaw jaw = DS::make_synthetic_jaw(synthetic_case(k, opt.synthetic_faces, name, opt.synthetic_brackets));
         rows.push_back(evaluate_mesh(name, jaw.mesh, &jaw.face_labels, opt));
       }
     else if(!opt.gt_dir.empty())

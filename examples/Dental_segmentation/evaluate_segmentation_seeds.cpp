@@ -273,9 +273,10 @@ Seed_row evaluate_file(const fs::path& file, const std::string& name, bool verbo
 
 } // namespace
 
-DS::Synthetic_jaw_options synthetic_case(int k, std::size_t faces, std::string& name)
+DS::Synthetic_jaw_options synthetic_case(int k, std::size_t faces, std::string& name, bool brackets)
 {
   DS::Synthetic_jaw_options o;
+  o.brackets = brackets;
   o.seed = 1000 + std::uint64_t(k);
   o.jaw = k % 2 ? DS::Jaw::UPPER : DS::Jaw::LOWER;
   o.style = k % 3 == 2 ? DS::Scan_style::PLASTER : DS::Scan_style::INTRAORAL;
@@ -292,7 +293,7 @@ DS::Synthetic_jaw_options synthetic_case(int k, std::size_t faces, std::string& 
   o.has_pose = true;
   o.pose = DS::random_rigid_transformation(o.seed);
   name = "synthetic-" + std::to_string(k) + "-" + DS::to_string(o.jaw) + "-" + DS::to_string(o.style) +
-         "-crowding" + std::to_string(int(10 * o.crowding)) + (o.third_molars ? "-m3" : "");
+         "-crowding" + std::to_string(int(10 * o.crowding)) + (o.third_molars ? "-m3" : "") + (brackets ? "-brackets" : "");
   for(int m : o.missing_teeth)
     name += "-no" + std::to_string(m);
   return o;
@@ -300,10 +301,10 @@ DS::Synthetic_jaw_options synthetic_case(int k, std::size_t faces, std::string& 
 
 namespace {
 
-Seed_row evaluate_synthetic(int k, std::size_t faces, bool verbose)
+Seed_row evaluate_synthetic(int k, std::size_t faces, bool brackets, bool verbose)
 {
   std::string case_name;
-  const DS::Synthetic_jaw_options o = synthetic_case(k, faces, case_name);
+  const DS::Synthetic_jaw_options o = synthetic_case(k, faces, case_name, brackets);
   const DS::Synthetic_jaw jaw = DS::make_synthetic_jaw(o);
   Seed_row row;
   row.name = std::string(current.jaw_hint ? "hint-" : "") + case_name;
@@ -344,7 +345,7 @@ int run_seed_evaluation(const Seed_evaluation_options& opt)
     if(opt.synthetic > 0)
     {
       for(int k = 0; k < opt.synthetic; ++k)
-        rows.push_back(evaluate_synthetic(k, opt.synthetic_faces, opt.verbose));
+        rows.push_back(evaluate_synthetic(k, opt.synthetic_faces, opt.synthetic_brackets, opt.verbose));
     }
     else if(!opt.gt_dir.empty())
     {

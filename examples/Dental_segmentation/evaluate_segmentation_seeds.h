@@ -16,6 +16,7 @@ struct Seed_evaluation_options
   std::string dump_dir;               // when set: one picture-ready PLY of the seeds per scan
   int synthetic = 0;                  // generated jaws instead of files
   std::size_t synthetic_faces = 30000;
+  bool synthetic_brackets = false;    // generated jaws with orthodontic brackets
   bool verbose = false;
   bool jaw_hint = false;              // give the detection the jaw (generated, or from the file name) as a hint
   std::map<std::string, double> parameters; // detection thresholds by named-parameter name
@@ -46,6 +47,6 @@ int run_cut_evaluation(const Seed_evaluation_options& options);
 
 // generated case k of the evaluation: jaw, style, crowding, third molars, missing teeth and pose
 // vary with k; `name` describes it
-CGAL::Dental_segmentation::Synthetic_jaw_options synthetic_case(int k, std::size_t faces, std::string& name);
+CGAL::Dental_segmentation::Synthetic_jaw_options synthetic_case(int k, std::size_t faces, std::string& name, bool brackets = false);
 
 #endif

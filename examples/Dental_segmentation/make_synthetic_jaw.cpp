@@ -1,7 +1,7 @@
 // make_synthetic_jaw: writes a procedural dental arch with known labels as a labelled PLY file.
 //
 //   make_synthetic_jaw -o OUT.ply [--faces N] [--jaw upper|lower] [--style plaster|intraoral]
-//                      [--missing 17,26] [--third-molars] [--no-palate] [--crowding X] [--noise MM] [--seed S]
+//                      [--missing 17,26] [--third-molars] [--no-palate] [--crowding X] [--noise MM] [--brackets] [--seed S]
 //                      [--random-pose] [--json OUT.json]
 //
 // Exit codes: 0 success, 1 bad command line or parameter, 2 file error, 3 internal error.
@@ -25,7 +25,7 @@ int main(int argc, char** argv)
   std::size_t faces = 50000;
   double crowding = 0, noise = 0;
   std::uint64_t seed = 1;
-  bool random_pose = false, third_molars = false, no_palate = false;
+  bool random_pose = false, third_molars = false, no_palate = false, brackets = false;
   app.add_option("-o,--output", output, "output labelled PLY file")->required();
   app.add_option("--faces", faces, "target number of faces (5,000 to 5,000,000)")->capture_default_str();
   app.add_option("--jaw", jaw, "upper or lower")->check(CLI::IsMember({"upper", "lower"}))->capture_default_str();
@@ -36,6 +36,7 @@ int main(int argc, char** argv)
   app.add_flag("--no-palate", no_palate, "an upper jaw without its palate (an intraoral scan trimmed at the lingual gum, a horseshoe plaster model)");
   app.add_option("--crowding", crowding, "per-tooth rotation and shift, 0 to 2")->capture_default_str();
   app.add_option("--noise", noise, "scan noise amplitude along the normals, mm")->capture_default_str();
+  app.add_flag("--brackets", brackets, "bond an orthodontic bracket to the buccal face of every crown (labelled as its tooth)");
   app.add_option("--seed", seed, "random seed")->capture_default_str();
   app.add_flag("--random-pose", random_pose, "apply a random rigid motion (from the seed)");
   app.add_option("--json", json, "also write Teeth3DS per-vertex labels (JSON)");
@@ -58,6 +59,7 @@ int main(int argc, char** argv)
     o.palate = !no_palate;
     o.crowding = crowding;
     o.noise_amplitude = noise;
+    o.brackets = brackets;
     o.seed = seed;
     std::stringstream ss(missing);
     std::string item;

@@ -5,6 +5,7 @@
 #include "test_helpers.h"
 
 #include <CGAL/Polygon_mesh_processing/border.h>
+#include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/orientation.h>
 #include <CGAL/Polygon_mesh_processing/self_intersections.h>
 #include <CGAL/boost/graph/helpers.h>
@@ -124,4 +125,31 @@ TEST(SyntheticJawGeometry, UpperIntraoralCoversItsPalate)
       EXPECT_EQ(inside, 0u);
     EXPECT_EQ(inside_teeth, 0u);
   }
+}
+
+// brackets stand out of the buccal faces of their crowns and are labelled as their teeth: the
+// same jaw with them has more tooth area (157 mm2 more, the brackets' sides, measured), the same
+// gum area, and is still free of self-intersections
+TEST(SyntheticJawGeometry, BracketsAreBondedToTheirTeeth)
+{
+  DS::Synthetic_jaw_options o;
+  o.number_of_faces = 12000;
+  o.seed = 7;
+  o.crowding = 0.5;
+  auto areas = [](const DS::Synthetic_jaw& jaw) {
+    std::pair<double, double> a(0., 0.); // teeth, gingiva
+    for(auto f : faces(jaw.mesh))
+      (jaw.face_labels[std::size_t(f)] > 0 ? a.first : a.second) += PMP::face_area(f, jaw.mesh);
+    return a;
+  };
+  const auto plain = areas(DS::make_synthetic_jaw(o));
+  o.brackets = true;
+  const auto jaw = DS::make_synthetic_jaw(o);
+  const auto with = areas(jaw);
+  std::cout << "tooth area " << plain.first << " -> " << with.first << " mm2, gingiva " << plain.second << " -> "
+            << with.second << " mm2\n";
+  EXPECT_GT(with.first, plain.first + 100.);
+  EXPECT_NEAR(with.second, plain.second, 0.03 * plain.second);
+  EXPECT_TRUE(CGAL::is_valid_polygon_mesh(jaw.mesh));
+  EXPECT_FALSE(PMP::does_self_intersect(jaw.mesh));
 }

@@ -84,6 +84,42 @@ TEST(ToothDetection, GeneratedJawsInRandomPoses)
   }
 }
 
+// orthodontic brackets on every crown (boxes 1.5 mm out of the buccal faces, at mid-crown): no
+// feature point on a bracket, the groups and FDI numbers as without them
+TEST(ToothDetection, BracketsOnEveryCrown)
+{
+  for(DS::Jaw j : {DS::Jaw::UPPER, DS::Jaw::LOWER})
+  {
+    DS::Synthetic_jaw_options o;
+    o.jaw = j;
+    o.style = j == DS::Jaw::UPPER ? DS::Scan_style::INTRAORAL : DS::Scan_style::PLASTER;
+    o.number_of_faces = 12000;
+    o.seed = 31;
+    o.crowding = 0.4;
+    o.brackets = true;
+    o.has_pose = true;
+    o.pose = DS::random_rigid_transformation(o.seed);
+    SCOPED_TRACE(DS::to_string(j) + " " + DS::to_string(o.style) + " with brackets");
+    const DS::Synthetic_jaw jaw = DS::make_synthetic_jaw(o);
+    const auto d = DS::detect_teeth(jaw.mesh);
+    EXPECT_LT(angle_degrees(d.frame.up, jaw.occlusal_up), 10.);
+    EXPECT_EQ(d.arch.jaw, j);
+    const DS::Seed_scores s = DS::evaluate_seeds(jaw.mesh, CGAL::make_property_map(jaw.face_labels), d.teeth, fdi_of(jaw));
+    EXPECT_EQ(s.correct, s.ground_truth_teeth);
+    EXPECT_EQ(s.spurious + s.merged + s.on_gingiva, 0u);
+    EXPECT_EQ(s.fdi_correct, s.fdi_checked);
+    // a bracket is 3 to 4 mm wide and 2.6 mm high; the cusp tips are 3 mm or more from its middle
+    std::size_t on_brackets = 0;
+    for(const auto& f : d.features)
+      for(const auto& t : jaw.teeth)
+      {
+        ASSERT_TRUE(t.has_bracket);
+        on_brackets += CGAL::squared_distance(jaw.mesh.point(f.vertex), t.bracket) < 2.5 * 2.5 ? 1 : 0;
+      }
+    EXPECT_EQ(on_brackets, 0u);
+  }
+}
+
 // the jaw vote without a hint: an upper jaw with its palate (an intraoral scan, a plaster model)
 // is upper, by the palate cue too, and its teeth are numbered 11-28; a lower one is lower
 TEST(ToothDetection, JawIsFoundWithoutAHint)

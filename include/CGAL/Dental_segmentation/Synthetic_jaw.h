@@ -51,6 +51,8 @@ struct Synthetic_tooth
   Epick::Point_3 crown_tip;             ///< the crown's highest point (along the occlusal direction)
   double mesiodistal_width = 0;         ///< crown width along the arch, mm
   double buccolingual_width = 0;        ///< crown width across the arch, mm
+  bool has_bracket = false;             ///< whether an orthodontic bracket is bonded to it (`Synthetic_jaw_options::brackets`)
+  Epick::Point_3 bracket;               ///< then the middle of the bracket's outer face, on the surface
 };
 
 /*!
@@ -89,6 +91,10 @@ struct Synthetic_jaw_options
   bool third_molars = false;                ///< whether the third molars (x8) are there
   double crowding = 0;                      ///< 0 = ideal arch; 1 = strong crowding (rotations about 20 degrees, shifts about 1 mm)
   double noise_amplitude = 0;               ///< scan noise along the normals, mm (uniform in [-a, a])
+  /// whether an orthodontic bracket is bonded to the buccal face of every crown: a rounded box
+  /// about 3 to 4 mm wide (along the arch), 2.6 mm high and protruding 1.5 mm, at mid-height of the
+  /// visible crown; its faces carry the tooth's label. There is no archwire.
+  bool brackets = false;
   /// upper jaws: whether the surface covers the palate (the roof of the mouth between the lingual
   /// gums, as most upper intraoral scans and every upper plaster cast do). Without it an intraoral
   /// scan ends at the lingual gum like a lower one (a trimmed scan), and a plaster model is a
@@ -163,6 +169,10 @@ random_rigid_transformation(std::uint64_t seed, double max_translation = 50.);
       \cgalParamDescription{scan noise along the normals in mm}
       \cgalParamType{`double`} \cgalParamDefault{0}
     \cgalParamNEnd
+    \cgalParamNBegin{brackets}
+      \cgalParamDescription{whether every crown has an orthodontic bracket on its buccal face (see `Synthetic_jaw_options::brackets`)}
+      \cgalParamType{`bool`} \cgalParamDefault{`false`}
+    \cgalParamNEnd
     \cgalParamNBegin{random_seed}
       \cgalParamDescription{the seed of the shape variations, crowding and noise: the same seed gives the same mesh}
       \cgalParamType{`std::uint64_t`} \cgalParamDefault{1}
@@ -189,6 +199,7 @@ Synthetic_jaw make_synthetic_jaw(const NamedParameters& np = parameters::default
   o.palate = choose_parameter(get_parameter(np, internal_np::palate), o.palate);
   o.crowding = choose_parameter(get_parameter(np, internal_np::crowding), o.crowding);
   o.noise_amplitude = choose_parameter(get_parameter(np, internal_np::noise_amplitude), o.noise_amplitude);
+  o.brackets = choose_parameter(get_parameter(np, internal_np::brackets), o.brackets);
   o.seed = static_cast<std::uint64_t>(choose_parameter(get_parameter(np, internal_np::random_seed), o.seed));
   o.has_pose = !is_default_parameter<NamedParameters, internal_np::rigid_transformation_t>::value;
   o.pose = choose_parameter(get_parameter(np, internal_np::rigid_transformation), o.pose);

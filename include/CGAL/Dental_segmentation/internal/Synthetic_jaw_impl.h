@@ -106,6 +106,7 @@ public:
   std::vector<Tooth_model> teeth;               // all slots, right distal to left distal
   double sigma_min = 0, sigma_max = 0;
   Scan_style style = Scan_style::INTRAORAL;
+  bool brackets = false;
   double c2 = 1. / 32., c4 = 0;
   std::vector<double> table_x, table_s;         // arc length table for x >= 0
   std::array<double, 8> phase{};                // ragged boundary
@@ -115,6 +116,7 @@ public:
   explicit Jaw_geometry(const Synthetic_jaw_options& o)
   {
     style = o.style;
+    brackets = o.brackets;
     plaster_palate = style == Scan_style::PLASTER && o.jaw == Jaw::UPPER && o.palate;
     if(plaster_palate)
       base_height = -11.;
@@ -375,6 +377,41 @@ public:
     const double top = z - crown_top(k, sp, tp, std::min(e0, 1.2));
     return std::max(smax(side, top, 0.7), (k.z_neck - 4.) - z);
   }
+  // orthodontic brackets: a box 1.5 mm thick in profile, with sides 0.3 mm wide, on the buccal face
+  // of each present crown at mid-height of its visible crown. The surface is displaced along t
+  // rather than the bracket added to the solid: the rays of the cross-section, from far below the
+  // crowns, would hang a skirt from the bracket's lower edge down to the gum. Returns the profile
+  // at (t, z) of the cross-section at sigma, 0 to 1 (1 on the bracket's face), and its tooth's label.
+  double bracket_profile(double sigma, double t, double z, int* label = nullptr) const
+  {
+    if(!brackets || t <= 0)
+      return 0.;
+    auto step = [](double x) { // 0 below -0.15 mm, 1 above 0.15 mm, smooth between
+      const double u = std::max(0., std::min(1., x / 0.3 + 0.5));
+      return u * u * (3. - 2. * u);
+    };
+    double best = 0;
+    for(const Tooth_model& k : teeth)
+    {
+      if(!k.present || std::abs(sigma - k.sigma) > 0.5 * k.L + 1.)
+        continue;
+      const double s = sigma - k.sigma, tt = t - k.shift;
+      const double sp = k.c * s + k.s * tt, tp = -k.s * s + k.c * tt;
+      if(tp < 0.25 * k.W) // on the crown's buccal half only
+        continue;
+      const double hx = std::max(1.5, std::min(2.0, 0.18 * k.L)), hz = 1.3;
+      const double b = step(hx - std::abs(sp)) * step(hz - std::abs(z - bracket_height(k)));
+      if(b > best)
+      {
+        best = b;
+        if(label)
+          *label = k.label;
+      }
+    }
+    return best;
+  }
+  static constexpr double bracket_thickness = 1.5;
+  static double bracket_height(const Tooth_model& k) { return crest_height + 0.45 * k.H; }
   bool near(const Tooth_model& k, double sigma) const
   {
     return k.present && std::abs(sigma - k.sigma) < 0.5 * k.L + 0.5 * k.W * std::abs(k.s) + 1.5;
@@ -445,7 +482,8 @@ public:
   {
     const double phi = phi_of(sigma, v);
     const double r = ray(sigma, phi);
-    return point(sigma, r * std::sin(phi), r * std::cos(phi));
+    const double t = r * std::sin(phi), z = r * std::cos(phi);
+    return point(sigma, t + bracket_thickness * bracket_profile(sigma, t, z), z);
   }
   // local coordinates of a world point (before mirror and pose)
   void local(const std::array<double, 3>& p, double& sigma, double& t) const
@@ -485,6 +523,9 @@ public:
     double sigma, t;
     local(p, sigma, t);
     int label = 0;
+    // a face on a bracket (or on its sides, more than half out) is its tooth's
+    if(bracket_profile(sigma, t, p[2], &label) > 0.5)
+      return label;
     field(sigma, t, p[2], gum_half_width(sigma), gum_height(sigma), &label);
     return label;
   }
@@ -1030,6 +1071,14 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
       const double s = k.c * sp - k.s * tp, t = k.s * sp + k.c * tp + k.shift;
       st.feature_points.push_back(on_surface(k.sigma + s, t, z));
     }
+    if(g.brackets)
+    {
+      // the middle of the bracket's face: the surface nearest a point 1.5 mm out of the crown's
+      // buccal face at the bracket's height (in the crown's frame, sp = 0)
+      const double tp = 0.5 * k.W + internal::Jaw_geometry::bracket_thickness;
+      st.bracket = on_surface(k.sigma - k.s * tp, k.c * tp + k.shift, internal::Jaw_geometry::bracket_height(k));
+      st.has_bracket = true;
+    }
     for(const auto& p : st.feature_points)
       if(p.z() > best_z)
       {
@@ -1053,6 +1102,7 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
       for(Point& p : t.feature_points)
         p = mirror(p);
       t.crown_tip = mirror(t.crown_tip);
+      t.bracket = mirror(t.bracket);
     }
     up = Epick::Vector_3(0, 0, -1);
   }
@@ -1065,6 +1115,7 @@ CGAL_DENTAL_SEGMENTATION_DECL Synthetic_jaw make_synthetic_jaw(const Synthetic_j
       for(Point& p : t.feature_points)
         p = o.pose(p);
       t.crown_tip = o.pose(t.crown_tip);
+      t.bracket = o.pose(t.bracket);
     }
     up = o.pose(up);
     up = up / std::sqrt(up.squared_length());
