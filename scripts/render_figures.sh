@@ -52,5 +52,9 @@ render "$tmp/whole_field.ply" "$fig/segment_teeth_field.png" --camera-elevation-
 for f in isolines isoloops; do
   render "$tmp/$f.ply" "$fig/segment_teeth_$f.png" --scalars=RGBA --camera-position=-40,-22,40 --camera-focal-point=-12,15,4
 done
+# orthodontic brackets: segment_teeth's labels on a generated lower jaw with a bracket on every crown
+"$build"/examples/Dental_segmentation/make_synthetic_jaw -o "$tmp/brackets.ply" --faces 60000 --seed 5 --crowding 0.4 --brackets >/dev/null
+"$build"/examples/Dental_segmentation/segment_teeth "$tmp/brackets.ply" -o "$tmp/brackets_labels.ply" --quiet
+render "$tmp/brackets_labels.ply" "$fig/segment_teeth_brackets.png" --camera-position=-30,-55,32 --camera-focal-point=0,5,10
 rm -rf "$tmp"
 echo "render_figures: wrote $(ls "$fig" | tr '\n' ' ')"
