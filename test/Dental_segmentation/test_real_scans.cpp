@@ -180,11 +180,11 @@ TEST(RealScans, ToothSeedsFindTheTeeth)
   EXPECT_GE(double(total.correct), 0.955 * double(total.ground_truth_teeth));
   EXPECT_LE(double(total.spurious), 0.01 * double(total.groups));
   EXPECT_GE(total.precision(), 0.99);
-  // measured 34 (116 when the outermost teeth's patches reached 1.5 mm past their last feature
-  // point, onto the retromolar gum; 67 when a patch part past the last molar's tip part was kept
-  // and an end group of several feature points was never a gum fold); 27 lie on a fin of soft
-  // tissue that a spurious group takes for a molar, 7 on the rims of last molars
-  EXPECT_LE(total.on_gingiva, 45u);
+  // measured 7, on the rims of last molars (116 when the outermost teeth's patches reached 1.5 mm
+  // past their last feature point, onto the retromolar gum; 67 when a patch part past the last
+  // molar's tip part was kept and an end group of several feature points was never a gum fold;
+  // 34 when a sideways-facing end patch was kept, on a fin of soft tissue)
+  EXPECT_LE(total.on_gingiva, 15u);
   // measured 33 of 38 (30 before a skipped position had a cost); the other 5 skip a premolar on
   // both sides or a canine, with third molars (orthodontic extractions, most likely), and keep
   // that numbering at any gap cost up to 3

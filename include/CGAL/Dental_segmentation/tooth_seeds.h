@@ -38,7 +38,8 @@ namespace Dental_segmentation {
   (one ring); so a molar's cusps form one patch or a few large ones, never isolated points. An
   outermost group is dropped as a fold of gum or cheek past the arch's end when it has a single
   feature point and is narrower than 6 mm or more than 1 mm lower than its neighbour, or when it
-  is more than 1 mm lower and parted from its neighbour by an interstice under 0.3 mm deep.
+  is more than 1 mm lower and parted from its neighbour by an interstice under 0.3 mm deep, or
+  when its patch's vertex normals are more than 45 degrees from the occlusal direction on average.
   Values alternate along the arch: 1 for the first, third, ... tooth (Liao's Omega_1),
   0 for the others (Omega_2).
 

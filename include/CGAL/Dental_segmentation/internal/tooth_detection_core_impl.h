@@ -1750,21 +1750,39 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
   }
   // the outermost groups are the last molars, with several cusps and as high as their
   // neighbours; a group there with a single feature point that is narrow or lower than its
-  // neighbour, or with several that is lower and hardly parted from it, is a fold of gum or
-  // cheek past the arch's end
+  // neighbour, or with several that is lower and hardly parted from it or whose patch faces
+  // sideways, is a fold of gum or cheek past the arch's end
   const V3 up3 = v3(frame.up);
+  // the mean angle between the occlusal direction and the vertex normals of a seed patch
+  std::vector<V3> vertex_normal;
+  auto patch_tilt = [&](const Tooth_seed<std::size_t>& seed) {
+    if(vertex_normal.empty())
+    {
+      vertex_normal.assign(s.p.size(), V3::Zero());
+      for(std::size_t f = 0; f < s.tri.size(); ++f)
+        for(int j = 0; j < 3; ++j)
+          vertex_normal[s.tri[f][j]] += v3(s.face_normal[f]) * s.face_area[f];
+    }
+    double sum = 0;
+    for(std::size_t v : seed.vertices)
+      sum += angle_between(vertex_normal[v], up3);
+    return sum / double(seed.vertices.size());
+  };
   auto gum_fold = [&](std::size_t k, std::size_t neighbour) {
     const double above = (v3(seeds[k].tip) - v3(seeds[neighbour].tip)).dot(up3);
     // a group of several feature points is a fold only when it is lower than its neighbour and
     // hardly parted from it (an interstice under 0.3 mm deep: the gum rising behind a last molar;
     // real end molars that much lower are parted by 0.41 mm or more on the 62 real scans)
+    // or when its patch faces sideways more than a molar's occlusal surface does (a mean tilt over
+    // 45 degrees: 47.1 on a fin of soft tissue standing where a second molar would be, 42.5 at
+    // most on the real end molars of the 62 real scans; one case, so a thin margin)
     const bool fold = seeds[k].features.size() < 2 ? (seed_interval[k].width() < 6. || above < -1.)
-                                                   : (seeds[k].confidence < 0.3 && above < -1.);
+                                                   : ((seeds[k].confidence < 0.3 && above < -1.) || patch_tilt(seeds[k]) > 45.);
     if(fold && o.verbose)
       std::cerr << "tooth seeds: the end group at " << seeds[k].arch_position << " mm (width " << seed_interval[k].width()
                 << ", " << seeds[k].features.size() << " feature point(s), " << above
-                << " mm above its neighbour, interstice confidence " << seeds[k].confidence
-                << ") is dropped as a gum fold\n";
+                << " mm above its neighbour, interstice confidence " << seeds[k].confidence << ", patch tilt "
+                << patch_tilt(seeds[k]) << " degrees) is dropped as a gum fold\n";
     return fold;
   };
   while(seeds.size() > 2 && gum_fold(0, 1))
