@@ -393,7 +393,7 @@ public:
     double best = 0;
     for(const Tooth_model& k : teeth)
     {
-      if(!k.present || std::abs(sigma - k.sigma) > 0.5 * k.L + 1.)
+      if(!near(k, sigma))
         continue;
       const double s = sigma - k.sigma, tt = t - k.shift;
       const double sp = k.c * s + k.s * tt, tp = -k.s * s + k.c * tt;
