@@ -225,7 +225,7 @@ int main(int argc, char** argv)
     o.dump_dir = dump_dir;
     static const std::set<std::string> known_cut{"cut_step", "cut_energy_threshold", "cut_margin", "minimum_cut_depth", "curvature_rings",
                                                  "minimum_loop_length"};
-    static const std::set<std::string> known_seeds{"feature_radius", "feature_depth", "feature_sharpness", "feature_rim_margin", "seed_depth", "seed_radius", "spoke_half_length", "arch_smoothing",
+    static const std::set<std::string> known_seeds{"feature_radius", "feature_depth", "feature_sharpness", "feature_rim_margin", "seed_depth", "seed_radius", "seed_saddle_depth", "spoke_half_length", "arch_smoothing",
                                              "spoke_spacing", "spoke_rotations", "spoke_angle_step", "spoke_width_weight",
                                              "interstice_prominence", "minimum_tooth_width", "maximum_tooth_width",
                                              "maximum_incisor_width", "maximum_lower_incisor_width"};

@@ -98,6 +98,7 @@ auto detect_with(const M& mesh, const Base& base)
             P::feature_rim_margin(get("feature_rim_margin", d.feature_rim_margin),
             P::seed_radius(get("seed_radius", d.seed_radius),
             P::seed_depth(get("seed_depth", d.seed_depth),
+            P::seed_saddle_depth(get("seed_saddle_depth", d.seed_saddle_depth),
             P::arch_smoothing(get("arch_smoothing", d.arch_smoothing),
             P::spoke_half_length(get("spoke_half_length", d.spoke_half_length),
             P::spoke_spacing(get("spoke_spacing", d.spoke_spacing),
@@ -109,7 +110,7 @@ auto detect_with(const M& mesh, const Base& base)
             P::maximum_tooth_width(get("maximum_tooth_width", d.maximum_tooth_width),
             P::maximum_incisor_width(get("maximum_incisor_width", d.maximum_incisor_width),
             P::maximum_lower_incisor_width(get("maximum_lower_incisor_width", d.maximum_lower_incisor_width),
-                                           base))))))))))))))))));
+                                           base)))))))))))))))))));
 }
 
 template <typename M>

@@ -185,6 +185,9 @@ TEST(RealScans, ToothSeedsFindTheTeeth)
   // molar's tip part was kept and an end group of several feature points was never a gum fold;
   // 34 when a sideways-facing end patch was kept, on a fin of soft tissue)
   EXPECT_LE(total.on_gingiva, 15u);
+  // measured 3 (5 when a patch kept the bump of the next lower incisor, without a feature point,
+  // that a saddle 0.3 mm or more below it parted from the rest)
+  EXPECT_LE(total.merged, 4u);
   // measured 33 of 38 (30 before a skipped position had a cost); the other 5 skip a premolar on
   // both sides or a canine, with third molars (orthodontic extractions, most likely), and keep
   // that numbering at any gap cost up to 3

@@ -2,6 +2,7 @@
 // random poses, and their errors; the seed scores of evaluation.h on known configurations.
 #include <CGAL/Dental_segmentation/evaluation.h>
 #include <CGAL/Dental_segmentation/tooth_seeds.h>
+#include <CGAL/Dental_segmentation/internal/height_bumps.h>
 
 #include "test_helpers.h"
 
@@ -256,6 +257,37 @@ TEST(ToothDetection, MeshesWithoutTeethAreRejected)
   const DS::Synthetic_jaw& jaw = test_helpers::small_jaw();
   EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::spoke_spacing(0.)), DS::Parameter_error);
   EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::seed_depth(-1.)), DS::Parameter_error);
+  EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::seed_saddle_depth(-0.1)), DS::Parameter_error);
+}
+
+// the bumps of a seed patch's height: one without a feature point is left out when a saddle
+// deeper than the threshold parts it from the rest, and kept otherwise
+TEST(ToothDetection, FeaturelessBumpsLeaveTheSeedPatch)
+{
+  // vertices on a path: 0 - 1 - 2 - 3 - 4 - 5
+  std::vector<std::vector<std::size_t> > path(6);
+  for(std::size_t i = 0; i + 1 < path.size(); ++i)
+  {
+    path[i].push_back(i + 1);
+    path[i + 1].push_back(i);
+  }
+  // a crown top at 1 (2 mm), a saddle at 3 (1 mm), a second bump at 4 (1.6 mm)
+  const std::vector<double> height{1.0, 2.0, 1.5, 1.0, 1.6, 1.2};
+  auto kept = [&](std::vector<std::size_t> marked, double saddle_depth) {
+    std::vector<std::size_t> patch{0, 1, 2, 3, 4, 5};
+    DS::internal::drop_featureless_bumps(patch, height, path, marked, saddle_depth);
+    std::sort(patch.begin(), patch.end());
+    return patch;
+  };
+  EXPECT_EQ(kept({1}, 0.3), (std::vector<std::size_t>{0, 1, 2, 3}));   // 0.6 mm deep saddle
+  EXPECT_EQ(kept({1}, 0.8), (std::vector<std::size_t>{0, 1, 2, 3, 4, 5})); // shallower than 0.8
+  EXPECT_EQ(kept({1, 4}, 0.3), (std::vector<std::size_t>{0, 1, 2, 3, 4, 5})); // a feature on it
+  EXPECT_EQ(kept({4}, 0.3), (std::vector<std::size_t>{0, 1, 2, 3, 4, 5})); // the highest one stays
+  // vertices outside the patch are not walked over: without 3, the two bumps are two parts, and
+  // parts are not this function's business
+  std::vector<std::size_t> parts{0, 1, 2, 4, 5};
+  DS::internal::drop_featureless_bumps(parts, height, path, {1}, 0.3);
+  EXPECT_EQ(parts.size(), 5u);
 }
 
 // evaluate_seeds on configurations whose answer is known

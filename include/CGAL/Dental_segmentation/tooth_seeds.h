@@ -34,8 +34,11 @@ namespace Dental_segmentation {
   point: the retromolar gum behind a last molar can rise as high as its distal edge), down to `seed_depth` below its highest feature point, within `seed_radius`
   (geodesic) of its feature points, in connected parts, keeping the part of the tip and every part
   with a feature point at least a fifth of the largest (in the two outermost teeth, only those not
-  wholly past the tip's part along the arch: that is the retromolar pad), minus the patch's rim
-  (one ring); so a molar's cusps form one patch or a few large ones, never isolated points. An
+  wholly past the tip's part along the arch: that is the retromolar pad), minus the bumps of its
+  height without a feature point that a saddle more than `seed_saddle_depth` below their top parts
+  from the rest (the edge of the next crown, reached over a part above the depth cut: two lower
+  incisor groups on the 62 real scans reached onto the next incisor that way), minus the patch's
+  rim (one ring); so a molar's cusps form one patch or a few large ones, never isolated points. An
   outermost group is dropped as a fold of gum or cheek past the arch's end when it has a single
   feature point and is narrower than 6 mm or more than 1 mm lower than its neighbour, or when it
   is more than 1 mm lower and parted from its neighbour by an interstice under 0.3 mm deep, or
@@ -57,7 +60,7 @@ namespace Dental_segmentation {
   \param arch its arch, from `fit_dental_arch()`
   \param np optional named parameters: `vertex_point_map`, `seed_depth` (mm below the tooth's
          highest feature point, default 1.5), `seed_radius` (mm, geodesic from its feature points,
-         default 3.0), and the spoke parameters of `fit_dental_arch()`, which must be the same as there
+         default 3.0), `seed_saddle_depth` (mm, default 0.3; at least 0), and the spoke parameters of `fit_dental_arch()`, which must be the same as there
   \returns the teeth in arch order
 */
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>

@@ -171,6 +171,7 @@ struct Detection_options
   bool seed_erosion = true;           // drop the rim of each patch (one ring)
   double seed_radius = 3.0;           // and within this geodesic distance of the tooth's feature points
   double seed_depth = 1.5;            // a seed patch is the crown top down to this depth below the tooth's tip
+  double seed_saddle_depth = 0.3;     // and leaves out bumps without a feature point parted from the rest by a deeper saddle
   double arch_smoothing = 6.0;        // the arch curve's kernel width along the arch
   double spoke_half_length = 7.0;     // spokes reach this far on both sides of the arch
   double spoke_spacing = 0.5;         // spokes every this much along the arch

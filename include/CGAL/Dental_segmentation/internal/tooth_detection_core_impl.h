@@ -11,6 +11,7 @@
 #define CGAL_DENTAL_SEGMENTATION_INTERNAL_TOOTH_DETECTION_CORE_IMPL_H
 
 #include <CGAL/Dental_segmentation/internal/tooth_detection_core.h>
+#include <CGAL/Dental_segmentation/internal/height_bumps.h>
 
 #include <Eigen/Dense>
 
@@ -1527,6 +1528,8 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
   using namespace detection;
   if(!(o.seed_depth > 0))
     throw Parameter_error("tooth seeds: seed_depth must be positive");
+  if(!(o.seed_saddle_depth >= 0))
+    throw Parameter_error("tooth seeds: seed_saddle_depth must be zero or more");
   std::vector<Tooth_seed<std::size_t> > seeds;
   if(arch.curve.size() < 2)
     return seeds;
@@ -1714,6 +1717,15 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
     for(std::size_t v : members)
       if(comp[v] >= 0 && (comp[v] == comp[tip] || (5 * sizes[comp[v]] >= largest && with_feature[comp[v]])))
         seed.vertices.push_back(v);
+    // one crown top: a bump without a feature point, parted from the rest by a saddle deeper than
+    // `seed_saddle_depth`, is the edge of a neighbouring crown or a fold of gum (on the 62 real
+    // scans, two lower incisor groups that reached onto the next incisor)
+    {
+      std::vector<std::size_t> marked{tip};
+      for(std::size_t i : features_of[k])
+        marked.push_back(features[i].vertex);
+      drop_featureless_bumps(seed.vertices, ac.h, s.neighbours, marked, o.seed_saddle_depth);
+    }
     // one ring of erosion: a patch's rim is where it meets the tooth's sides or a neighbour
     if(o.seed_erosion && seed.vertices.size() > 20)
     {

@@ -170,6 +170,7 @@ Detection_options detection_options(const NamedParameters& np)
   o.feature_rim_margin = choose_parameter(get_parameter(np, internal_np::feature_rim_margin), o.feature_rim_margin);
   o.seed_radius = choose_parameter(get_parameter(np, internal_np::seed_radius), o.seed_radius);
   o.seed_depth = choose_parameter(get_parameter(np, internal_np::seed_depth), o.seed_depth);
+  o.seed_saddle_depth = choose_parameter(get_parameter(np, internal_np::seed_saddle_depth), o.seed_saddle_depth);
   o.arch_smoothing = choose_parameter(get_parameter(np, internal_np::arch_smoothing), o.arch_smoothing);
   o.spoke_half_length = choose_parameter(get_parameter(np, internal_np::spoke_half_length), o.spoke_half_length);
   o.spoke_spacing = choose_parameter(get_parameter(np, internal_np::spoke_spacing), o.spoke_spacing);
