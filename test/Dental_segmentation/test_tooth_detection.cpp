@@ -288,6 +288,9 @@ TEST(ToothDetection, FeaturelessBumpsLeaveTheSeedPatch)
   std::vector<std::size_t> parts{0, 1, 2, 4, 5};
   DS::internal::drop_featureless_bumps(parts, height, path, {1}, 0.3);
   EXPECT_EQ(parts.size(), 5u);
+  // the threshold is a named parameter of detect_teeth() (a negative one is refused above)
+  EXPECT_DOUBLE_EQ(DS::internal::detection_options(DS::parameters::seed_saddle_depth(0.7)).seed_saddle_depth, 0.7);
+  EXPECT_DOUBLE_EQ(DS::internal::detection_options(DS::parameters::default_values()).seed_saddle_depth, 0.3);
 }
 
 // evaluate_seeds on configurations whose answer is known
