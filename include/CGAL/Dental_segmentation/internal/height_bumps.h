@@ -27,7 +27,7 @@ namespace internal {
 
 // Leaves out of a seed patch the bumps of its height that have no marked vertex (a feature point
 // or the tooth's tip) and that a saddle more than `saddle_depth` below their top parts from the
-// rest: the edge of the neighbouring crown, or a fold of gum, reached through a part of the patch
+// rest: the top of a neighbouring crown, reached over the contact through a part of the patch
 // above the depth cut. The bumps are those of the merge tree of the height over the patch
 // (vertices added from the highest down, joined by a union-find; a join at vertex v ends the lower
 // of the two bumps, whose persistence is its top's height minus v's). The highest bump always

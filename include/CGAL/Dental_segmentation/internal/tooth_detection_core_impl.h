@@ -1718,8 +1718,8 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
       if(comp[v] >= 0 && (comp[v] == comp[tip] || (5 * sizes[comp[v]] >= largest && with_feature[comp[v]])))
         seed.vertices.push_back(v);
     // one crown top: a bump without a feature point, parted from the rest by a saddle deeper than
-    // `seed_saddle_depth`, is the edge of a neighbouring crown or a fold of gum (on the 62 real
-    // scans, two lower incisor groups that reached onto the next incisor)
+    // `seed_saddle_depth`, is taken for the top of a neighbouring crown reached over the contact
+    // (on the 62 real scans: two lower incisor groups that reached onto the next incisor)
     {
       std::vector<std::size_t> marked{tip};
       for(std::size_t i : features_of[k])
