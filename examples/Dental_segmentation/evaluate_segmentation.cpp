@@ -227,7 +227,7 @@ int main(int argc, char** argv)
                                                  "minimum_loop_length"};
     static const std::set<std::string> known_seeds{"feature_radius", "feature_depth", "feature_sharpness", "feature_rim_margin", "seed_depth", "seed_radius", "seed_saddle_depth", "spoke_half_length", "arch_smoothing",
                                              "spoke_spacing", "spoke_rotations", "spoke_angle_step", "spoke_width_weight",
-                                             "interstice_prominence", "minimum_tooth_width", "maximum_tooth_width",
+                                             "interstice_prominence", "interstice_step_margin", "interstice_step_concavity", "minimum_tooth_width", "maximum_tooth_width",
                                              "maximum_incisor_width", "maximum_lower_incisor_width"};
     const std::set<std::string>& known = cut ? known_cut : known_seeds;
     for(const std::string& kv : settings)

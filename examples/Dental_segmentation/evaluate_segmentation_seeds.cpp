@@ -106,11 +106,13 @@ auto detect_with(const M& mesh, const Base& base)
             P::spoke_angle_step(get("spoke_angle_step", d.spoke_angle_step),
             P::spoke_width_weight(get("spoke_width_weight", d.spoke_width_weight),
             P::interstice_prominence(get("interstice_prominence", d.interstice_prominence),
+            P::interstice_step_margin(get("interstice_step_margin", d.interstice_step_margin),
+            P::interstice_step_concavity(get("interstice_step_concavity", d.interstice_step_concavity),
             P::minimum_tooth_width(get("minimum_tooth_width", d.minimum_tooth_width),
             P::maximum_tooth_width(get("maximum_tooth_width", d.maximum_tooth_width),
             P::maximum_incisor_width(get("maximum_incisor_width", d.maximum_incisor_width),
             P::maximum_lower_incisor_width(get("maximum_lower_incisor_width", d.maximum_lower_incisor_width),
-                                           base)))))))))))))))))));
+                                           base)))))))))))))))))))));
 }
 
 template <typename M>

@@ -177,7 +177,8 @@ TEST(RealScans, ToothSeedsFindTheTeeth)
             << " spurious of " << total.groups << " groups, seed precision " << total.precision() << ", "
             << total.on_gingiva << " seed vertices on the gingiva; "
             << numbered_as_full_set << " of " << full_arches << " arches of 14 numbered 7-7\n";
-  EXPECT_GE(double(total.correct), 0.955 * double(total.ground_truth_teeth));
+  // measured 838 of 854 (823 before a front group without an inner minimum was split at its step)
+  EXPECT_GE(double(total.correct), 0.975 * double(total.ground_truth_teeth));
   EXPECT_LE(double(total.spurious), 0.01 * double(total.groups));
   EXPECT_GE(total.precision(), 0.99);
   // measured 7, on the rims of last molars (116 when the outermost teeth's patches reached 1.5 mm
@@ -185,9 +186,9 @@ TEST(RealScans, ToothSeedsFindTheTeeth)
   // molar's tip part was kept and an end group of several feature points was never a gum fold;
   // 34 when a sideways-facing end patch was kept, on a fin of soft tissue)
   EXPECT_LE(total.on_gingiva, 15u);
-  // measured 3 (5 when a patch kept the bump of the next lower incisor, without a feature point,
-  // that a saddle 0.3 mm or more below it parted from the rest)
-  EXPECT_LE(total.merged, 4u);
+  // measured 0 (5 when a patch kept the bump of the next lower incisor, without a feature point,
+  // that a saddle 0.3 mm or more below it parted from the rest; 3 before the step splits)
+  EXPECT_LE(total.merged, 2u);
   // measured 33 of 38 (30 before a skipped position had a cost); the other 5 skip a premolar on
   // both sides or a canine, with third molars (orthodontic extractions, most likely), and keep
   // that numbering at any gap cost up to 3
@@ -238,7 +239,8 @@ TEST(RealScans, SegmentationAccuracyFloors)
   std::cout << "segment_teeth on " << files.size() << " scans: TSA_binary " << tsa / n << ", found " << found << " of "
             << teeth << ", mean IoU " << iou / n << ", boundary " << boundary / double(with_boundary) << " mm\n";
   EXPECT_GE(tsa / n, 0.94);
-  EXPECT_GE(double(found), 0.925 * double(teeth));
-  EXPECT_GE(iou / n, 0.875);
+  // measured 815 of 854 and 0.909 (802 and 0.894 before the step splits of front groups)
+  EXPECT_GE(double(found), 0.945 * double(teeth));
+  EXPECT_GE(iou / n, 0.895);
   EXPECT_LE(boundary / double(with_boundary), 0.28);
 }

@@ -232,9 +232,12 @@ TEST(ToothDetection, HintsAreFollowed)
 TEST(ToothDetection, IncisorWidthLimitsAreParameters)
 {
   namespace P = DS::parameters;
-  const auto o = DS::internal::detection_options(P::maximum_incisor_width(11., P::maximum_lower_incisor_width(7.)));
+  const auto o = DS::internal::detection_options(P::maximum_incisor_width(11., P::maximum_lower_incisor_width(7.,
+      P::interstice_step_margin(2., P::interstice_step_concavity(0.1)))));
   EXPECT_DOUBLE_EQ(o.maximum_incisor_width, 11.);
   EXPECT_DOUBLE_EQ(o.maximum_lower_incisor_width, 7.);
+  EXPECT_DOUBLE_EQ(o.interstice_step_margin, 2.);
+  EXPECT_DOUBLE_EQ(o.interstice_step_concavity, 0.1);
   const DS::Synthetic_jaw jaw = posed_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 12);
   // equal limits turn the lower jaw's second fit off and are allowed
   EXPECT_NO_THROW(DS::detect_teeth(jaw.mesh, P::maximum_incisor_width(9., P::maximum_lower_incisor_width(9.))));
@@ -258,6 +261,8 @@ TEST(ToothDetection, MeshesWithoutTeethAreRejected)
   EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::spoke_spacing(0.)), DS::Parameter_error);
   EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::seed_depth(-1.)), DS::Parameter_error);
   EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::seed_saddle_depth(-0.1)), DS::Parameter_error);
+  EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::interstice_step_margin(-1.)), DS::Parameter_error);
+  EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::interstice_step_concavity(-0.1)), DS::Parameter_error);
 }
 
 // the bumps of a seed patch's height: one without a feature point is left out when a saddle

@@ -43,7 +43,12 @@ namespace Dental_segmentation {
     less than 6 mm apart (closer than two molars can be: they are 8.6 mm wide or more): that group
     is a last molar made wide by the curve's reach past it, and such a split would cut it at its
     fossa. When the jaw turns out to be a lower one and a group near the midline is wider than
-    8 mm (lower incisors are 5.4-5.9 mm wide), the arch is fitted again with 8 mm there. A stretch whose highest
+    8 mm (lower incisors are 5.4-5.9 mm wide), the arch is fitted again with 8 mm there. A group
+    near the apex with no inner minimum that is at least `interstice_step_margin` wider than that
+    limit holds two incisors, one lower than the other, whose contact is a step of the depth graph
+    rather than a dip: it is split where the graph is most concave (the mean of the graph 1 mm
+    before and after minus its value; at least `interstice_step_concavity`), when both parts reach
+    higher than `feature_depth` below the occlusal plane. A stretch whose highest
     point is more than `feature_depth` below the occlusal plane is a gap (a missing tooth).
   - **Orientation.** The midline is, among the arch's apex (the point farthest from the chord
     between the outermost teeth), the interstices and the gaps within 9 mm of it (a gap's middle
@@ -128,6 +133,18 @@ namespace Dental_segmentation {
         larger than `maximum_incisor_width` (equal turns the second fit off)}
       \cgalParamType{`double`}
       \cgalParamDefault{8.0}
+    \cgalParamNEnd
+    \cgalParamNBegin{interstice_step_margin}
+      \cgalParamDescription{mm: a group near the apex with no inner minimum, at least this much wider
+        than the limit there, is split at its step (two incisors, one lower than the other)}
+      \cgalParamType{`double`}
+      \cgalParamDefault{1.5}
+    \cgalParamNEnd
+    \cgalParamNBegin{interstice_step_concavity}
+      \cgalParamDescription{mm: the concavity of the depth graph (over 1 mm on both sides) that such
+        a step needs, at least}
+      \cgalParamType{`double`}
+      \cgalParamDefault{0.05}
     \cgalParamNEnd
     \cgalParamNBegin{feature_depth}
       \cgalParamDescription{mm below the occlusal plane under which a stretch of the arch is a gap}

@@ -179,6 +179,8 @@ struct Detection_options
   double spoke_angle_step = 10.0;     // degrees between them
   double spoke_width_weight = 0.25;   // weight of the crown's width along a spoke against its height
   double interstice_prominence = 0.5; // an interstice is this much lower than the crowns on both sides
+  double interstice_step_concavity = 0.05; // a front group with no inner minimum is split at a step this concave
+  double interstice_step_margin = 1.5;      // when it is this much wider than the widest incisor
   double minimum_tooth_width = 3.5;   // interstices at least this far apart along the arch
   double maximum_tooth_width = 13.0;  // wider groups are split at their deepest inner minimum
   double maximum_incisor_width = 9.8; // the same near the arch's apex

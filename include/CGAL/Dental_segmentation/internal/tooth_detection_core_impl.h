@@ -932,11 +932,13 @@ inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusa
   if(!(o.spoke_spacing > 0) || o.spoke_rotations < 1 || !(o.spoke_half_length > 0) ||
      !(o.minimum_tooth_width > 0) || !(o.maximum_tooth_width > o.minimum_tooth_width) ||
      !(o.maximum_incisor_width > o.minimum_tooth_width) || !(o.maximum_lower_incisor_width > o.minimum_tooth_width) ||
-     !(o.maximum_lower_incisor_width <= o.maximum_incisor_width))
+     !(o.maximum_lower_incisor_width <= o.maximum_incisor_width) || !(o.interstice_step_margin >= 0) ||
+     !(o.interstice_step_concavity >= 0))
     throw Parameter_error("dental arch: spoke_spacing, spoke_rotations, spoke_half_length must be positive, "
                           "maximum_tooth_width, maximum_incisor_width and maximum_lower_incisor_width larger "
-                          "than minimum_tooth_width, and maximum_lower_incisor_width not larger than "
-                          "maximum_incisor_width");
+                          "than minimum_tooth_width, maximum_lower_incisor_width not larger than "
+                          "maximum_incisor_width, and interstice_step_margin and interstice_step_concavity "
+                          "zero or more");
   if(features.size() < 2)
     throw Input_error("dental arch: only " + std::to_string(features.size()) +
                       " tooth feature point(s) found; this does not look like a dental arch");
@@ -1263,6 +1265,37 @@ inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusa
         const double p = prominence(x, a, b);
         if(p > best.prominence && !(end_group && halves_one_molar(x)))
           best = {x, p};
+      }
+      // a front group with no inner minimum, wider than the widest incisor by more than
+      // `interstice_step_margin`: two incisors, one lower than the other, whose contact is a step
+      // of the depth graph rather than a dip. Split where the graph is most concave (over 1 mm on
+      // both sides), when both parts reach the crowns' height (a part lower than `feature_depth`
+      // is a missing tooth's gap)
+      if(best.bin < 0 && anterior && !end_group && double(b - a) * arch.spacing >= widest + o.interstice_step_margin)
+      {
+        const long reach = std::max(1L, std::lround(1. / arch.spacing));
+        Candidate step{-1, o.interstice_step_concavity};
+        for(long x = std::max(a + long(min_bins), reach); x <= std::min(b - long(min_bins), long(nb) - 1 - reach); ++x)
+        {
+          if(std::isnan(D[x]) || std::isnan(D[x - reach]) || std::isnan(D[x + reach]))
+            continue;
+          const double concavity = 0.5 * (D[x - reach] + D[x + reach]) - D[x];
+          if(concavity > step.prominence)
+            step = {x, concavity};
+        }
+        double top_before = -std::numeric_limits<double>::infinity(), top_after = top_before;
+        for(long x = a; step.bin >= 0 && x <= b; ++x)
+          if(!std::isnan(H[x]))
+            (x < step.bin ? top_before : top_after) = std::max(x < step.bin ? top_before : top_after, H[x]);
+        if(step.bin >= 0 && std::min(top_before, top_after) >= -o.feature_depth)
+        {
+          best = step;
+          if(o.verbose)
+            std::cerr << "dental arch: a front group of " << double(b - a) * arch.spacing
+                      << " mm without an inner minimum is split at its step, at " << arch.spacing * double(step.bin)
+                      << " mm (concavity " << step.prominence << " mm; crown tops " << top_before << " and "
+                      << top_after << " mm)\n";
+        }
       }
       if(best.bin >= 0)
       {

@@ -179,6 +179,10 @@ Detection_options detection_options(const NamedParameters& np)
   o.spoke_width_weight = choose_parameter(get_parameter(np, internal_np::spoke_width_weight), o.spoke_width_weight);
   o.interstice_prominence =
       choose_parameter(get_parameter(np, internal_np::interstice_prominence), o.interstice_prominence);
+  o.interstice_step_margin =
+      choose_parameter(get_parameter(np, internal_np::interstice_step_margin), o.interstice_step_margin);
+  o.interstice_step_concavity =
+      choose_parameter(get_parameter(np, internal_np::interstice_step_concavity), o.interstice_step_concavity);
   o.minimum_tooth_width = choose_parameter(get_parameter(np, internal_np::minimum_tooth_width), o.minimum_tooth_width);
   o.maximum_tooth_width = choose_parameter(get_parameter(np, internal_np::maximum_tooth_width), o.maximum_tooth_width);
   o.maximum_incisor_width =
