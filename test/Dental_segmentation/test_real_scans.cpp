@@ -189,7 +189,8 @@ TEST(RealScans, ToothSeedsFindTheTeeth)
   // measured 0 (5 when a patch kept the bump of the next lower incisor, without a feature point,
   // that a saddle 0.3 mm or more below it parted from the rest; 3 before the step splits)
   EXPECT_LE(total.merged, 2u);
-  // measured 33 of 38 (30 before a skipped position had a cost); the other 5 skip a premolar on
+  // measured 36 of 41 (33 of 38 before the step splits of front groups, 30 before a skipped
+  // position had a cost); the other 5 skip a premolar on
   // both sides or a canine, with third molars (orthodontic extractions, most likely), and keep
   // that numbering at any gap cost up to 3
   EXPECT_GE(double(numbered_as_full_set), 0.8 * double(full_arches));
