@@ -44,8 +44,7 @@ inline void drop_featureless_bumps(std::vector<std::size_t>& patch, const std::v
   std::iota(order.begin(), order.end(), std::size_t(0));
   std::sort(order.begin(), order.end(),
             [&](std::size_t a, std::size_t b) { return height[patch[a]] > height[patch[b]]; });
-  std::vector<std::size_t> rank(n, 0), parent(n);
-  boost::disjoint_sets<std::size_t*, std::size_t*> bumps(rank.data(), parent.data());
+  boost::disjoint_sets_with_storage<> bumps(n);
   // per bump (at its set's representative): its top's height, whether it holds a marked vertex,
   // and its vertices
   std::vector<double> top(n);
@@ -76,19 +75,14 @@ inline void drop_featureless_bumps(std::vector<std::size_t>& patch, const std::v
       if(!holds_mark[b] && top[b] - height[patch[i]] > saddle_depth)
         for(std::size_t x : members[b])
           dropped[x] = 1;
-      std::vector<std::size_t> joined; // the larger list, then the other one appended
-      joined.swap(members[a]);
-      if(joined.size() < members[b].size())
-        joined.swap(members[b]);
-      joined.insert(joined.end(), members[b].begin(), members[b].end());
-      const double joined_top = top[a];
-      const char joined_mark = holds_mark[a] || holds_mark[b];
-      std::vector<std::size_t>().swap(members[b]);
       bumps.link(a, b);
-      const std::size_t r = bumps.find_set(a);
-      top[r] = joined_top;
-      holds_mark[r] = joined_mark;
-      members[r].swap(joined);
+      const std::size_t r = bumps.find_set(a), gone = r == a ? b : a;
+      top[r] = top[a];
+      holds_mark[r] = holds_mark[a] || holds_mark[b];
+      if(members[r].size() < members[gone].size()) // append the shorter list to the longer one
+        members[r].swap(members[gone]);
+      members[r].insert(members[r].end(), members[gone].begin(), members[gone].end());
+      std::vector<std::size_t>().swap(members[gone]);
     }
   }
   std::vector<std::size_t> kept;

@@ -1285,8 +1285,11 @@ inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusa
         }
         double top_before = -std::numeric_limits<double>::infinity(), top_after = top_before;
         for(long x = a; step.bin >= 0 && x <= b; ++x)
+        {
+          double& part_top = x < step.bin ? top_before : top_after;
           if(!std::isnan(H[x]))
-            (x < step.bin ? top_before : top_after) = std::max(x < step.bin ? top_before : top_after, H[x]);
+            part_top = std::max(part_top, H[x]);
+        }
         if(step.bin >= 0 && std::min(top_before, top_after) >= -o.feature_depth)
         {
           best = step;
