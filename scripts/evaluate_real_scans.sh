@@ -31,7 +31,7 @@ start=$(date +%s)
 for scan in $(cd "$eval_dir" && find . -name '*.ply' | sort); do
   mkdir -p "$out/$(dirname "$scan")"
   # shellcheck disable=SC2086 # the options are words
-  if ! "$bin/segment_teeth" "$eval_dir/$scan" -o "$out/$scan" --quiet ${SEGMENT_TEETH_OPTIONS:-}; then
+  if ! "$bin/segment_teeth" "$eval_dir/$scan" -o "$out/$scan" --json "$out/${scan%.ply}.json" --quiet ${SEGMENT_TEETH_OPTIONS:-}; then
     echo "evaluate_real_scans: segment_teeth failed on $scan" >&2
     failed=$((failed + 1))
   fi

@@ -17,3 +17,6 @@ foreach(name make_synthetic_jaw evaluate_segmentation quick_start stage_by_stage
   dental_segmentation_use_precompiled_headers(${name})
 endforeach()
 target_link_libraries(segment_teeth PRIVATE dental_segmentation_compiled_tooth_meshes)
+# the originals' tooth positions (VTP, zlib-compressed) for scoring FDI numbers
+find_package(ZLIB REQUIRED)
+target_link_libraries(evaluate_segmentation PRIVATE ZLIB::ZLIB)

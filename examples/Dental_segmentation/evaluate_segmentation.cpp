@@ -21,8 +21,11 @@
 // Exit codes: 0 success, 1 bad command line, 2 file error.
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/evaluation.h>
+#include <CGAL/Dental_segmentation/IO/teeth3ds_json.h>
+#include <CGAL/Dental_segmentation/internal/arch_model.h>
 
 #include "evaluate_segmentation_seeds.h"
+#include "tooth_positions.h"
 
 #include <CLI/CLI.hpp>
 #include <nlohmann/json.hpp>
@@ -95,11 +98,49 @@ struct Row
   std::size_t faces = 0;
   bool missing_prediction = false;
   DS::Segmentation_scores scores;
+  std::string jaw, expected_jaw; // the prediction's (from its Teeth3DS JSON) and the file name's; "" when unknown
+  std::size_t fdi_checked = 0;   // found teeth whose ground truth has an FDI number and whose prediction one too
+  std::size_t fdi_correct = 0;   // of them, with the same number
 };
+
+// FDI-right of the found teeth: the ground truth's numbers from the original's tooth positions, the
+// prediction's from its Teeth3DS JSON (PRED.json beside PRED.ply; per vertex, the most frequent
+// number on each predicted tooth's vertices)
+static void score_numbering(Row& row, const DS::IO::Triangle_soup& gt, const std::vector<int>& predicted,
+                            const std::string& pred_file, const std::string& positions_dir)
+{
+  row.expected_jaw = tooth_positions::jaw_from_name(row.name);
+  const std::string json = fs::path(pred_file).replace_extension(".json").string();
+  if(positions_dir.empty() || !fs::exists(json))
+    return;
+  const DS::IO::Teeth3DS_labels p = DS::IO::read_teeth3ds_json(json);
+  row.jaw = p.jaw;
+  if(p.labels.size() != gt.points.size())
+    return;
+  const std::map<int, int> gt_fdi = tooth_positions::fdi_of_labels(
+      gt.face_labels, tooth_positions::original_file(gt.comments, positions_dir), row.expected_jaw);
+  if(gt_fdi.empty())
+    return;
+  std::map<int, std::map<int, std::size_t> > votes;
+  for(std::size_t f = 0; f < gt.triangles.size(); ++f)
+    if(predicted[f] > 0)
+      for(std::size_t v : gt.triangles[f])
+        ++votes[predicted[f]][p.labels[v]];
+  for(const DS::Tooth_score& t : row.scores.teeth)
+  {
+    const auto g = gt_fdi.find(t.ground_truth_label);
+    if(!t.found || g == gt_fdi.end() || !votes.count(t.predicted_label))
+      continue;
+    const auto& v = votes[t.predicted_label];
+    const int fdi = std::max_element(v.begin(), v.end(), [](const auto& a, const auto& b) { return a.second < b.second; })->first;
+    ++row.fdi_checked;
+    row.fdi_correct += fdi == g->second ? 1 : 0;
+  }
+}
 
 // scores `pred_file` against `gt_file`, and writes the error map to `errors_file` unless it is empty
 static Row evaluate_pair(const std::string& name, const std::string& gt_file, const std::string& pred_file,
-                         const std::string& errors_file = "")
+                         const std::string& positions_dir, const std::string& errors_file = "")
 {
   Row row;
   row.name = name;
@@ -121,6 +162,8 @@ static Row evaluate_pair(const std::string& name, const std::string& gt_file, co
     predicted = pred.face_labels;
   }
   row.scores = DS::evaluate_segmentation(gt, gt.face_labels, predicted);
+  if(!row.missing_prediction)
+    score_numbering(row, gt, predicted, pred_file, positions_dir);
   if(!errors_file.empty() && !row.missing_prediction)
     write_error_map(errors_file, gt, predicted, row.scores);
   return row;
@@ -152,6 +195,10 @@ static nlohmann::json to_json(const Row& r)
   j["instance_f1"] = s.instance_f1;
   j["boundary_error_mm"] = std::isnan(s.boundary_error) ? nlohmann::json() : nlohmann::json(s.boundary_error);
   j["exp_minus_tla"] = s.exp_minus_tla;
+  j["jaw"] = r.jaw;
+  j["expected_jaw"] = r.expected_jaw;
+  j["fdi_checked"] = r.fdi_checked;
+  j["fdi_correct"] = r.fdi_correct;
   for(const auto& t : s.teeth)
     j["teeth"].push_back({{"ground_truth_label", t.ground_truth_label},
                           {"predicted_label", t.predicted_label},
@@ -190,6 +237,10 @@ int main(int argc, char** argv)
   app.add_option("--dump", dump_dir, "with --seeds: write per scan DIR/NAME.seeds.ply in the occlusal frame "
                                      "(gingiva, teeth, seeds in their tooth, seeds on the gingiva or a neighbour); "
                                      "with --cut: DIR/NAME.cut.ply (kept and removed teeth and gingiva)");
+  std::string positions_dir;
+  app.add_option("--positions-dir", positions_dir, "the folder of the scans' originals, where the FDI number of each "
+                                                   "ground-truth tooth is read (the wei546 VTPs' tooth positions); by "
+                                                   "default GT_DIR/../real when it exists, \"none\" for none");
   std::vector<std::string> settings;
   app.add_option("--set", settings, "with --seeds or --cut: a threshold NAME=VALUE (a named parameter of "
                                     "detect_teeth(), e.g. interstice_prominence=0.4); repeatable");
@@ -201,6 +252,18 @@ int main(int argc, char** argv)
   {
     return app.exit(e) == 0 ? 0 : 1;
   }
+  if(positions_dir.empty())
+  {
+    const fs::path base = !gt_dir.empty() ? fs::path(gt_dir) : fs::path(gt_file).parent_path();
+    for(fs::path p = base; !p.empty() && p != p.parent_path(); p = p.parent_path())
+      if(fs::is_directory(p / ".." / "real"))
+      {
+        positions_dir = (p / ".." / "real").string();
+        break;
+      }
+  }
+  else if(positions_dir == "none")
+    positions_dir.clear();
   if(seeds && cut)
   {
     std::cerr << "evaluate_segmentation: --seeds and --cut are exclusive\n";
@@ -223,12 +286,11 @@ int main(int argc, char** argv)
     o.verbose = verbose;
     o.jaw_hint = jaw_hint;
     o.dump_dir = dump_dir;
+    o.positions_dir = positions_dir;
     static const std::set<std::string> known_cut{"cut_step", "cut_energy_threshold", "cut_margin", "minimum_cut_depth", "curvature_rings",
                                                  "minimum_loop_length"};
     static const std::set<std::string> known_seeds{"feature_radius", "feature_depth", "feature_sharpness", "feature_rim_margin", "seed_depth", "seed_radius", "seed_saddle_depth", "spoke_half_length", "arch_smoothing",
-                                             "spoke_spacing", "spoke_rotations", "spoke_angle_step", "spoke_width_weight",
-                                             "interstice_prominence", "interstice_step_margin", "interstice_step_concavity", "minimum_tooth_width", "maximum_tooth_width",
-                                             "maximum_incisor_width", "maximum_lower_incisor_width"};
+                                             "spoke_spacing", "spoke_rotations", "spoke_angle_step", "spoke_width_weight"};
     const std::set<std::string>& known = cut ? known_cut : known_seeds;
     for(const std::string& kv : settings)
     {
@@ -236,12 +298,16 @@ int main(int argc, char** argv)
       const std::string name = kv.substr(0, eq);
       char* end = nullptr;
       const double value = eq == std::string::npos ? 0. : std::strtod(kv.c_str() + eq + 1, &end);
-      if(eq == std::string::npos || !known.count(name) || end == kv.c_str() + eq + 1 || *end != '\0')
+      const bool model_term = !cut && name.rfind("model.", 0) == 0 && [&] {
+        DS::internal::Arch_model_options m;
+        return DS::internal::arch_model_term(m, name.substr(6)) != nullptr;
+      }();
+      if(eq == std::string::npos || !(known.count(name) || model_term) || end == kv.c_str() + eq + 1 || *end != '\0')
       {
         std::cerr << "evaluate_segmentation: --set " << kv << ": expected NAME=VALUE with NAME one of";
         for(const auto& k : known)
           std::cerr << " " << k;
-        std::cerr << "\n";
+        std::cerr << (cut ? "" : ", or model.TERM for a term of the arch model (internal/arch_model.h)") << "\n";
         return 1;
       }
       o.parameters[name] = value;
@@ -268,7 +334,7 @@ int main(int argc, char** argv)
     {
       if(!fs::exists(pred_file))
         throw DS::Input_error(pred_file + ": no such file");
-      rows.push_back(evaluate_pair(fs::path(gt_file).filename().string(), gt_file, pred_file, errors_file));
+      rows.push_back(evaluate_pair(fs::path(gt_file).filename().string(), gt_file, pred_file, positions_dir, errors_file));
     }
     else
     {
@@ -284,7 +350,7 @@ int main(int argc, char** argv)
       for(const auto& f : files)
       {
         const fs::path rel = fs::relative(f, gt_dir);
-        rows.push_back(evaluate_pair(rel.string(), f.string(), (fs::path(pred_dir) / rel).string()));
+        rows.push_back(evaluate_pair(rel.string(), f.string(), (fs::path(pred_dir) / rel).string(), positions_dir));
       }
     }
   }
@@ -339,6 +405,18 @@ int main(int argc, char** argv)
   const auto tla = stat([](const DS::Segmentation_scores& s) { return s.exp_minus_tla; }, true);
   std::printf("\n%zu files, %zu ground-truth teeth, %zu found (%.1f %%)%s\n", rows.size(), gt_teeth, found,
               gt_teeth ? 100. * found / gt_teeth : 0., missing ? (", " + std::to_string(missing) + " without prediction").c_str() : "");
+  std::size_t fdi_checked = 0, fdi_correct = 0, jaw_known = 0, jaw_right = 0;
+  for(const Row& r : rows)
+  {
+    fdi_checked += r.fdi_checked;
+    fdi_correct += r.fdi_correct;
+    jaw_known += !r.jaw.empty() && !r.expected_jaw.empty() ? 1 : 0;
+    jaw_right += !r.jaw.empty() && r.jaw == r.expected_jaw ? 1 : 0;
+  }
+  if(fdi_checked > 0 || jaw_known > 0)
+    std::printf("FDI number right for %zu of %zu found teeth with known positions (%.1f %%); jaw right %zu of %zu\n",
+                fdi_correct, fdi_checked, fdi_checked ? 100. * double(fdi_correct) / double(fdi_checked) : 0., jaw_right,
+                jaw_known);
   std::printf("%-8s %8s %8s %8s %9s %8s\n", "", "TSA", "mIoU", "F1", "bound_mm", "expTLA");
   const char* names[3] = {"mean", "median", "worst"};
   for(int k = 0; k < 3; ++k)

@@ -3,6 +3,7 @@
 // ground truth (see Seed_scores).
 #include "evaluate_segmentation_seeds.h"
 #include "occlusal_frame_view.h"
+#include "tooth_positions.h"
 
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/Synthetic_jaw.h>
@@ -23,6 +24,7 @@
 #include <fstream>
 #include <iostream>
 #include <regex>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -45,23 +47,6 @@ struct Seed_row
   std::string error;             // when detection threw
   nlohmann::json groups = nlohmann::json::array(); // per group, along the arch: what it is and where it landed
 };
-
-// the jaw a file name says, if any: "upper", "_up", "Upper..." or "lower", "_down", "_L"
-std::string jaw_from_name(const std::string& file)
-{
-  std::string n = fs::path(file).stem().string();
-  const std::string lower = [&] {
-    std::string x = n;
-    std::transform(x.begin(), x.end(), x.begin(), [](unsigned char c) { return char(std::tolower(c)); });
-    return x;
-  }();
-  if(lower.find("upper") != std::string::npos || std::regex_search(lower, std::regex("(^|_)up($|_)")))
-    return "upper";
-  if(lower.find("lower") != std::string::npos || std::regex_search(lower, std::regex("(^|_)down($|_)")) ||
-     std::regex_search(n, std::regex("_L$")))
-    return "lower";
-  return "";
-}
 
 // the FDI numbers a file name says are missing ("..._missing_12_26_..."), for a full upper or
 // lower arch of 14 teeth; empty when the name says nothing
@@ -90,6 +75,11 @@ auto detect_with(const M& mesh, const Base& base)
 {
   const DS::internal::Detection_options d;
   auto get = [&](const char* name, double def) { return parameter_or(current, name, def); };
+  // the arch model's terms: --set model.NAME=VALUE
+  DS::internal::Arch_model_options model;
+  for(const auto& kv : current.parameters)
+    if(kv.first.rfind("model.", 0) == 0)
+      *DS::internal::arch_model_term(model, kv.first.substr(6)) = kv.second;
   namespace P = DS::parameters;
   return DS::detect_teeth(
       mesh, P::feature_radius(get("feature_radius", d.feature_radius),
@@ -105,14 +95,8 @@ auto detect_with(const M& mesh, const Base& base)
             P::spoke_rotations(int(get("spoke_rotations", d.spoke_rotations)),
             P::spoke_angle_step(get("spoke_angle_step", d.spoke_angle_step),
             P::spoke_width_weight(get("spoke_width_weight", d.spoke_width_weight),
-            P::interstice_prominence(get("interstice_prominence", d.interstice_prominence),
-            P::interstice_step_margin(get("interstice_step_margin", d.interstice_step_margin),
-            P::interstice_step_concavity(get("interstice_step_concavity", d.interstice_step_concavity),
-            P::minimum_tooth_width(get("minimum_tooth_width", d.minimum_tooth_width),
-            P::maximum_tooth_width(get("maximum_tooth_width", d.maximum_tooth_width),
-            P::maximum_incisor_width(get("maximum_incisor_width", d.maximum_incisor_width),
-            P::maximum_lower_incisor_width(get("maximum_lower_incisor_width", d.maximum_lower_incisor_width),
-                                           base)))))))))))))))))))));
+            P::arch_model_options(model,
+                                  base)))))))))))))));
 }
 
 template <typename M>
@@ -156,6 +140,100 @@ void dump_seeds(const std::string& name, const Mesh& mesh, const std::vector<int
                              "3 seeds on the gingiva, 4 seeds on another tooth; occlusal frame, z up"});
 }
 
+// the tooth a vertex lies on: the ground-truth label of its first incident face on a tooth, 0 when
+// all of them are gingiva
+int tooth_label_at(Mesh::Vertex_index v, const Mesh& mesh, const std::vector<int>& labels)
+{
+  for(auto fd : CGAL::faces_around_target(halfedge(v, mesh), mesh))
+    if(fd != Mesh::null_face() && labels[fd] > 0)
+      return labels[fd];
+  return 0;
+}
+
+// --dump: also NAME.arch.json, what the arch model sees: the profiles along the arch, the feature
+// points' arc lengths, and each ground-truth tooth's extent along the arch (the arc lengths of its
+// vertices within the spokes' reach, 5th / 50th / 95th percentiles) and FDI number where known
+template <typename Detection>
+void dump_arch(const std::string& name, const Mesh& mesh, const std::vector<int>& labels, const Detection& d,
+               const std::map<int, int>& fdi_of_label, const std::string& expected_jaw)
+{
+  if(current.dump_dir.empty() || d.arch.curve.size() < 2)
+    return;
+  const auto& f = d.frame;
+  const auto& arch = d.arch;
+  auto plane = [&](const CGAL::Epick::Point_3& p) {
+    const auto v = p - f.origin;
+    return std::array<double, 3>{{v * f.first_axis, v * f.second_axis, v * f.up}};
+  };
+  std::vector<std::array<double, 3> > curve;
+  for(const auto& c : arch.curve)
+    curve.push_back(plane(c));
+  // arc length of the nearest curve sample, and the distance to it in the plane
+  auto locate = [&](const CGAL::Epick::Point_3& p, double& r) {
+    const auto q = plane(p);
+    std::size_t best = 0;
+    double bd = std::numeric_limits<double>::infinity();
+    for(std::size_t k = 0; k < curve.size(); ++k)
+    {
+      const double dx = q[0] - curve[k][0], dy = q[1] - curve[k][1], dd = dx * dx + dy * dy;
+      if(dd < bd)
+      {
+        bd = dd;
+        best = k;
+      }
+    }
+    r = std::sqrt(bd);
+    return arch.spacing * double(best);
+  };
+  std::map<int, std::vector<double> > arc_of_label;
+  for(auto v : vertices(mesh))
+  {
+    const int l = tooth_label_at(v, mesh, labels);
+    double r = 0;
+    if(l <= 0)
+      continue;
+    const double s = locate(mesh.point(v), r);
+    if(r <= 7.)
+      arc_of_label[l].push_back(s);
+  }
+  nlohmann::json j;
+  j["scan"] = name;
+  j["expected_jaw"] = expected_jaw;
+  j["jaw"] = DS::to_string(arch.jaw);
+  j["spacing"] = arch.spacing;
+  j["palate_coverage"] = arch.palate_coverage;
+  j["midline"] = arch.midline_position;
+  auto nan_null = [](const std::vector<double>& x) {
+    nlohmann::json a = nlohmann::json::array();
+    for(double y : x)
+      a.push_back(std::isnan(y) ? nlohmann::json() : nlohmann::json(y));
+    return a;
+  };
+  j["height"] = nan_null(arch.depth_profile);
+  j["contact"] = nan_null(arch.contact_profile);
+  j["angle"] = arch.spoke_angle;
+  for(const auto& c : curve)
+    j["curve"].push_back({c[0], c[1]});
+  for(const auto& ft : d.features)
+  {
+    double r = 0;
+    const double s = locate(ft.point, r);
+    j["features"].push_back({{"s", s}, {"r", r}, {"height", ft.height}, {"sharpness", ft.sharpness},
+                             {"label", tooth_label_at(ft.vertex, mesh, labels)}});
+  }
+  for(auto& [l, arc] : arc_of_label)
+  {
+    std::sort(arc.begin(), arc.end());
+    auto q = [&](double x) { return arc[std::min(arc.size() - 1, std::size_t(x * double(arc.size())))]; };
+    j["teeth"].push_back({{"label", l}, {"fdi", fdi_of_label.count(l) ? fdi_of_label.at(l) : 0},
+                          {"s05", q(0.05)}, {"s50", q(0.5)}, {"s95", q(0.95)}, {"vertices", arc.size()}});
+  }
+  for(const auto& t : d.teeth)
+    j["groups"].push_back({{"fdi", t.fdi}, {"begin", t.arch_begin}, {"end", t.arch_end}});
+  std::ofstream os(dump_path(current.dump_dir, name, ".arch.json"));
+  os << j.dump() << "\n";
+}
+
 template <typename Teeth>
 void score_detection(Seed_row& row, const Mesh& mesh, const std::vector<int>& labels, const Teeth& d,
                      const std::map<int, int>& fdi_of_label)
@@ -170,6 +248,7 @@ void score_detection(Seed_row& row, const Mesh& mesh, const std::vector<int>& la
     row.groups.push_back({{"order", t.order},
                           {"label", row.scores.group_label[k]},
                           {"fdi", t.fdi},
+                          {"ground_truth_fdi", fdi_of_label.count(row.scores.group_label[k]) ? fdi_of_label.at(row.scores.group_label[k]) : 0},
                           {"arch_position", t.arch_position},
                           {"arch_begin", t.arch_begin},
                           {"arch_end", t.arch_end},
@@ -181,16 +260,6 @@ void score_detection(Seed_row& row, const Mesh& mesh, const std::vector<int>& la
                           {"numbering_confidence", t.numbering_confidence}});
   }
   row.jaw_confidence = d.arch.jaw_confidence;
-}
-
-// the tooth a vertex lies on: the ground-truth label of its first incident face on a tooth, 0 when
-// all of them are gingiva
-int tooth_label_at(Mesh::Vertex_index v, const Mesh& mesh, const std::vector<int>& labels)
-{
-  for(auto fd : CGAL::faces_around_target(halfedge(v, mesh), mesh))
-    if(fd != Mesh::null_face() && labels[fd] > 0)
-      return labels[fd];
-  return 0;
 }
 
 Seed_row evaluate_file(const fs::path& file, const std::string& name, bool verbose)
@@ -205,7 +274,7 @@ Seed_row evaluate_file(const fs::path& file, const std::string& name, bool verbo
     throw DS::Input_error(file.string() + ": no face property 'label'");
   row.faces = scan.input.triangles.size();
   const std::vector<int> labels = scan.labels_on_mesh_faces();
-  row.expected_jaw = jaw_from_name(file.string());
+  row.expected_jaw = tooth_positions::jaw_from_name(file.string());
   CGAL::Real_timer timer;
   timer.start();
   try
@@ -214,8 +283,13 @@ Seed_row evaluate_file(const fs::path& file, const std::string& name, bool verbo
     const bool give_jaw = current.jaw_hint && !row.expected_jaw.empty();
     const auto d = detect(scan.mesh, verbose, give_jaw ? &hint : nullptr);
     row.seconds = timer.time();
-    score_detection(row, scan.mesh, labels, d, {});
+    const std::map<int, int> fdi = current.positions_dir.empty() ? std::map<int, int>()
+        : tooth_positions::fdi_of_labels(scan.input.face_labels,
+                                         tooth_positions::original_file(scan.input.comments, current.positions_dir),
+                                         row.expected_jaw);
+    score_detection(row, scan.mesh, labels, d, fdi);
     dump_seeds(name, scan.mesh, labels, d, row.scores);
+    dump_arch(name, scan.mesh, labels, d, fdi, row.expected_jaw);
     if(verbose)
     {
       std::set<int> lost(labels.begin(), labels.end());
@@ -322,6 +396,7 @@ Seed_row evaluate_synthetic(int k, std::size_t faces, bool brackets, bool verbos
   row.seconds = timer.time();
   score_detection(row, jaw.mesh, jaw.face_labels, d, fdi);
   dump_seeds(row.name, jaw.mesh, jaw.face_labels, d, row.scores);
+  dump_arch(row.name, jaw.mesh, jaw.face_labels, d, fdi, row.expected_jaw);
   const auto& u = d.frame.up;
   const auto& g = jaw.occlusal_up;
   row.up_error = std::acos(std::max(-1., std::min(1., (u * g) / std::sqrt((u * u) * (g * g))))) * 180. / CGAL_PI;

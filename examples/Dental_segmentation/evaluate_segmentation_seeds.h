@@ -20,6 +20,9 @@ struct Seed_evaluation_options
   bool verbose = false;
   bool jaw_hint = false;              // give the detection the jaw (generated, or from the file name) as a hint
   std::map<std::string, double> parameters; // detection thresholds by named-parameter name
+  // the folder of the scans' originals, where tooth positions (FDI numbers) are read (see
+  // tooth_positions.h); "" for none
+  std::string positions_dir;
 };
 
 // prints the table; returns the exit code (0, or 2 on a file error)

@@ -24,6 +24,7 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CLI/CLI.hpp>
+#include <cstdlib>
 #include <nlohmann/json.hpp>
 
 #include <cmath>
@@ -170,6 +171,9 @@ int main(int argc, char** argv)
       ->check(CLI::Range(0., 1000.))
       ->capture_default_str();
   app.add_flag("--quiet", quiet, "print nothing but errors");
+  std::vector<std::string> settings;
+  app.add_option("--set", settings, "a term of the arch model, model.TERM=VALUE (internal/arch_model.h; for experiments "
+                                    "such as scripts/fold_out.py); repeatable");
   try
   {
     app.parse(argc, argv);
@@ -177,6 +181,21 @@ int main(int argc, char** argv)
   catch(const CLI::ParseError& e)
   {
     return app.exit(e) == 0 ? OK : COMMAND_LINE;
+  }
+  DS::internal::Arch_model_options model;
+  for(const std::string& kv : settings)
+  {
+    const auto eq = kv.find('=');
+    double* term = eq != std::string::npos && kv.rfind("model.", 0) == 0
+                       ? DS::internal::arch_model_term(model, kv.substr(6, eq - 6)) : nullptr;
+    char* end = nullptr;
+    const double value = term ? std::strtod(kv.c_str() + eq + 1, &end) : 0.;
+    if(!term || end == kv.c_str() + eq + 1 || *end != '\0')
+    {
+      std::cerr << "segment_teeth: --set " << kv << ": expected model.TERM=VALUE with TERM a term of the arch model\n";
+      return COMMAND_LINE;
+    }
+    *term = value;
   }
   try
   {
@@ -202,7 +221,7 @@ int main(int argc, char** argv)
     std::unique_ptr<Segmentation> s;
     try
     {
-      const auto np = P::refinement_band(refinement_band, P::progress_callback(progress));
+      const auto np = P::refinement_band(refinement_band, P::progress_callback(progress, P::arch_model_options(model)));
       // the hints, when given
       if(!jaw.empty() && up.size() == 3)
         s.reset(new Segmentation(scan.mesh, P::jaw(jaw == "upper" ? DS::Jaw::UPPER : DS::Jaw::LOWER,

@@ -29,6 +29,10 @@ endif()
 target_link_libraries(test_dental_segmentation PRIVATE dental_segmentation_compiled_tooth_meshes
                       nlohmann_json::nlohmann_json GTest::gtest GTest::gtest_main)
 target_compile_options(test_dental_segmentation PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
+# the real scans' tooth positions (evaluation's reader of the originals' VTPs, zlib-compressed)
+find_package(ZLIB REQUIRED)
+target_include_directories(test_dental_segmentation PRIVATE ${PROJECT_SOURCE_DIR}/examples/Dental_segmentation)
+target_link_libraries(test_dental_segmentation PRIVATE ZLIB::ZLIB)
 gtest_discover_tests(test_dental_segmentation
   PROPERTIES ENVIRONMENT "${DENTAL_SEGMENTATION_TEST_ENV}"
   DISCOVERY_TIMEOUT 60)

@@ -227,22 +227,139 @@ TEST(ToothDetection, HintsAreFollowed)
     EXPECT_EQ(teeth[k].vertices, d.teeth[k].vertices);
 }
 
-// the widths near the arch's apex are named parameters: read and checked (the limits they set
-// are exercised by the real-scan floors, where the lower one finds 2 more teeth)
-TEST(ToothDetection, IncisorWidthLimitsAreParameters)
+// the arch model's documented terms are named parameters, read and checked
+TEST(ToothDetection, ArchModelTermsAreParameters)
 {
   namespace P = DS::parameters;
-  const auto o = DS::internal::detection_options(P::maximum_incisor_width(11., P::maximum_lower_incisor_width(7.,
-      P::interstice_step_margin(2., P::interstice_step_concavity(0.1)))));
-  EXPECT_DOUBLE_EQ(o.maximum_incisor_width, 11.);
-  EXPECT_DOUBLE_EQ(o.maximum_lower_incisor_width, 7.);
-  EXPECT_DOUBLE_EQ(o.interstice_step_margin, 2.);
-  EXPECT_DOUBLE_EQ(o.interstice_step_concavity, 0.1);
+  const auto o = DS::internal::detection_options(
+      P::interstice_prominence(0.4, P::missing_tooth_cost(2.5, P::crown_width_tolerance(0.9))));
+  EXPECT_DOUBLE_EQ(o.arch_model.evidence_half, 0.4);
+  EXPECT_DOUBLE_EQ(o.arch_model.missing_cost, 2.5);
+  EXPECT_DOUBLE_EQ(o.arch_model.width_measurement, 0.9);
+  DS::internal::Arch_model_options all;
+  all.midline_spread = 7.;
+  EXPECT_DOUBLE_EQ(DS::internal::detection_options(P::arch_model_options(all)).arch_model.midline_spread, 7.);
+  EXPECT_NE(DS::internal::arch_model_term(all, "gap_width_spread"), nullptr);
+  EXPECT_EQ(DS::internal::arch_model_term(all, "no such term"), nullptr);
   const DS::Synthetic_jaw jaw = posed_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 12);
-  // equal limits turn the lower jaw's second fit off and are allowed
-  EXPECT_NO_THROW(DS::detect_teeth(jaw.mesh, P::maximum_incisor_width(9., P::maximum_lower_incisor_width(9.))));
-  EXPECT_THROW(DS::detect_teeth(jaw.mesh, P::maximum_incisor_width(7., P::maximum_lower_incisor_width(8.))), DS::Parameter_error);
-  EXPECT_THROW(DS::detect_teeth(jaw.mesh, P::maximum_incisor_width(3.)), DS::Parameter_error);
+  EXPECT_THROW(DS::detect_teeth(jaw.mesh, P::crown_width_tolerance(0.)), DS::Parameter_error);
+  EXPECT_THROW(DS::detect_teeth(jaw.mesh, P::missing_tooth_cost(-1.)), DS::Parameter_error);
+  EXPECT_THROW(DS::detect_teeth(jaw.mesh, P::interstice_prominence(-0.1)), DS::Parameter_error);
+}
+
+namespace {
+
+// a depth graph made of crowns: each a bump `top` high, `width` mm wide, with a contact `dip` mm
+// below its neighbours' tops at its end, and `cusps` feature points spread over it; a stretch of
+// top below -4 mm is a gap
+struct Profile_crown
+{
+  double width, top, dip;
+  int cusps;
+};
+
+DS::internal::Arch_profile profile_of(const std::vector<Profile_crown>& crowns)
+{
+  DS::internal::Arch_profile p;
+  p.spacing = 0.5;
+  const double start = 4.;
+  double s0 = start;
+  std::vector<double> h(std::size_t(start / p.spacing), -6.);
+  for(const Profile_crown& c : crowns)
+  {
+    const std::size_t n = std::size_t(std::lround(c.width / p.spacing));
+    for(std::size_t k = 0; k < n; ++k)
+    {
+      const double x = (double(k) + 0.5) / double(n); // 0..1 across the crown
+      // flat top, falling by `dip` at both ends
+      h.push_back(c.top - c.dip * std::pow(std::abs(2. * x - 1.), 6.));
+    }
+    for(int f = 0; f < c.cusps; ++f)
+      p.feature_s.push_back(s0 + c.width * (double(f) + 0.5) / double(c.cusps));
+    s0 += c.width;
+  }
+  for(int k = 0; k < 8; ++k)
+    h.push_back(-6.);
+  p.height = h;
+  p.contact = h;
+  p.midline_prior = 0.5 * (start + s0);
+  return p;
+}
+
+std::vector<int> positions(const DS::internal::Arch_model_fit& fit)
+{
+  std::vector<int> out;
+  for(const auto& g : fit.segments)
+    if(g.kind == DS::internal::Arch_segment_kind::TOOTH)
+      out.push_back(g.second_side ? g.position : -g.position);
+  return out;
+}
+
+} // namespace
+
+// the arch model on made-up depth graphs: it finds each tooth and its position, the jaw from the
+// widths, a missing tooth with an open or a closed space, and the contact of two lower incisors
+// that barely shows; a featureless fold past the last molar is no tooth
+TEST(ToothDetection, ArchModelLabelsMadeUpArches)
+{
+  namespace I = DS::internal;
+  const double lower[] = {10.5, 11.0, 7.0, 7.0, 7.0, 5.5, 5.0, 5.0, 5.5, 7.0, 7.0, 7.0, 11.0, 10.5};
+  const int lower_cusps[] = {4, 5, 2, 1, 1, 1, 1, 1, 1, 1, 1, 2, 5, 4};
+  const double upper[] = {9.0, 10.0, 6.5, 7.0, 7.5, 6.5, 8.5, 8.5, 6.5, 7.5, 7.0, 6.5, 10.0, 9.0};
+  const int upper_cusps[] = {4, 4, 2, 2, 1, 1, 1, 1, 1, 1, 2, 2, 4, 4};
+  auto arch = [](const double* w, const int* cusps) {
+    std::vector<Profile_crown> c;
+    for(int k = 0; k < 14; ++k)
+      c.push_back({w[k], 0., 1.5, cusps[k]});
+    return c;
+  };
+  const std::vector<int> full{-7, -6, -5, -4, -3, -2, -1, 1, 2, 3, 4, 5, 6, 7};
+  I::Arch_model_options o;
+  {
+    const I::Arch_model_fit fit = I::fit_arch_model(profile_of(arch(lower, lower_cusps)), o);
+    EXPECT_EQ(positions(fit), full);
+    EXPECT_EQ(fit.jaw, DS::Jaw::LOWER);
+    EXPECT_GT(fit.jaw_confidence, 0.9);
+    EXPECT_NEAR(fit.midline, 4. + 53., 0.6); // the first crown begins at 4 mm
+  }
+  {
+    const I::Arch_model_fit fit = I::fit_arch_model(profile_of(arch(upper, upper_cusps)), o);
+    EXPECT_EQ(positions(fit), full);
+    EXPECT_EQ(fit.jaw, DS::Jaw::UPPER);
+  }
+  {
+    // the lower left first premolar missing, its space open (a gap) or closed (none)
+    std::vector<Profile_crown> open = arch(lower, lower_cusps), closed = open;
+    open[10] = {7.0, -6., 0., 0};
+    closed.erase(closed.begin() + 10);
+    const std::vector<int> expected{-7, -6, -5, -4, -3, -2, -1, 1, 2, 3, 5, 6, 7};
+    EXPECT_EQ(positions(I::fit_arch_model(profile_of(open), o)), expected);
+    // closed: the premolar that is left is the 4 or the 5 (their widths are equal); 13 teeth, the
+    // molars 6 and 7
+    const std::vector<int> got = positions(I::fit_arch_model(profile_of(closed), o));
+    ASSERT_EQ(got.size(), 13u);
+    EXPECT_EQ(std::vector<int>(got.begin(), got.begin() + 10), std::vector<int>(expected.begin(), expected.begin() + 10));
+    EXPECT_EQ(std::vector<int>(got.end() - 2, got.end()), (std::vector<int>{6, 7}));
+  }
+  {
+    // two lower central incisors whose contact is only 0.1 mm deep: their widths split them
+    std::vector<Profile_crown> c = arch(lower, lower_cusps);
+    c[6].dip = 0.1;
+    c[7].dip = 0.1;
+    EXPECT_EQ(positions(I::fit_arch_model(profile_of(c), o)), full);
+  }
+  {
+    // a featureless fold of gum past the last molar, 5 mm wide and as high as the crowns
+    std::vector<Profile_crown> c = arch(lower, lower_cusps);
+    c.push_back({5., 0., 1.5, 0});
+    const I::Arch_model_fit fit = I::fit_arch_model(profile_of(c), o);
+    EXPECT_EQ(positions(fit), full);
+    EXPECT_EQ(fit.segments.back().kind, I::Arch_segment_kind::TISSUE);
+  }
+  // a hint fixes the jaw
+  o.has_jaw_hint = true;
+  o.jaw_hint = DS::Jaw::UPPER;
+  EXPECT_EQ(I::fit_arch_model(profile_of(arch(lower, lower_cusps)), o).jaw, DS::Jaw::UPPER);
 }
 
 // no teeth: a clear Input_error, not a crash
@@ -261,8 +378,7 @@ TEST(ToothDetection, MeshesWithoutTeethAreRejected)
   EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::spoke_spacing(0.)), DS::Parameter_error);
   EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::seed_depth(-1.)), DS::Parameter_error);
   EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::seed_saddle_depth(-0.1)), DS::Parameter_error);
-  EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::interstice_step_margin(-1.)), DS::Parameter_error);
-  EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::interstice_step_concavity(-0.1)), DS::Parameter_error);
+  EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::missing_tooth_cost(-1.)), DS::Parameter_error);
 }
 
 // the bumps of a seed patch's height: one without a feature point is left out when a saddle

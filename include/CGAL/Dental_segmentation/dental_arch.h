@@ -36,28 +36,28 @@ namespace Dental_segmentation {
     every 0.3 mm; each spoke records its highest surface point, and the lowest of the rotations is
     the depth graph (`Dental_arch::depth_profile`). Rotating the spokes is what finds the gap
     between two overlapping or rotated teeth.
-  - **Interstices** are the graph's minima at least `interstice_prominence` mm lower than its
-    maxima within 6 mm on both sides, at least `minimum_tooth_width` apart; a group wider than
-    `maximum_tooth_width` (9.8 mm near the arch's apex) is split at its most prominent inner
-    minimum, except, at an end of the arch, where the two parts' feature points would be centred
-    less than 6 mm apart (closer than two molars can be: they are 8.6 mm wide or more): that group
-    is a last molar made wide by the curve's reach past it, and such a split would cut it at its
-    fossa. When the jaw turns out to be a lower one and a group near the midline is wider than
-    8 mm (lower incisors are 5.4-5.9 mm wide), the arch is fitted again with 8 mm there. A group
-    near the apex with no inner minimum that is at least `interstice_step_margin` wider than that
-    limit holds two incisors, one lower than the other, whose contact is a step of the depth graph
-    rather than a dip: it is split where the graph is most concave (the mean of the graph 1 mm
-    before and after minus its value; at least `interstice_step_concavity`), when both parts reach
-    higher than `feature_depth` below the occlusal plane. A stretch whose highest
-    point is more than `feature_depth` below the occlusal plane is a gap (a missing tooth).
-  - **Orientation.** The midline is, among the arch's apex (the point farthest from the chord
-    between the outermost teeth), the interstices and the gaps within 9 mm of it (a gap's middle
-    and both its ends: a missing central incisor leaves a gap with the midline at one end), the one
-    whose FDI numbering of both sides costs least. The jaw is the `jaw` hint if given,
-    else a vote of two cues: the width of the teeth next to the midline (upper central incisors
-    are about 8.5 mm wide, lower ones about 5.4 mm; threshold 7 mm) and a palate (the share of the
-    plan area inside the arch, 8 mm away from it, that the surface covers; threshold 0.35). The
-    patient's left follows from the jaw, `up` and the anterior direction.
+  - **The arch model** (the manual's section "Steps 1-2 as one model of the arch") chooses the
+    interstices, the teeth's FDI positions and the jaw together, by one dynamic programme along
+    the depth graph. The candidate boundaries are the graph's minima and concave steps and the ends
+    of its stretches that reach within `feature_depth` of the occlusal plane. Each stretch between
+    two chosen boundaries is a tooth at one of 16 positions (8..1 on one side of the midline, 1..8
+    on the other), a gap between two teeth, or tissue before the first tooth or after the last.
+    The cost of a labelling is a negative log-likelihood with few terms: each tooth's width
+    against the typical mesio-distal crown width of its position and jaw (Wheeler's Dental
+    Anatomy) times the patient's tooth size, with the population's spread and
+    `crown_width_tolerance`; each candidate's evidence (a minimum's prominence, a step's concavity)
+    through a logistic, whose midpoint is `interstice_prominence`, paid when it is chosen as a
+    boundary and when it is left inside a tooth; the feature points on each stretch (as many as
+    the position's cusps on a tooth, few elsewhere); a crown's top near the occlusal plane and a
+    gap's gum below it; a gap as wide as the teeth missing there (or none: a closed space);
+    `missing_tooth_cost` per missing position (a third molar's presence costs instead); the
+    midline near the middle of the arch. The jaw is the one whose best labelling costs less, a
+    palate (the share of the plan area inside the arch, 8 mm away from it, that the surface
+    covers) adding evidence for an upper jaw. The result is `Dental_arch::teeth` (each with its
+    FDI number), `Dental_arch::interstices` (the teeth's ends at a minimum or step) and the jaw.
+  - **Orientation.** The midline lies between the model's two sides; anterior points from the
+    middle of the chord between the crowns' ends towards it; the patient's left follows from the
+    jaw, `up` and the anterior direction.
 
   \tparam TriangleMesh a model of `FaceListGraph` with triangle faces
   \param mesh the scan, in mm
@@ -107,47 +107,26 @@ namespace Dental_segmentation {
       \cgalParamDefault{10.0}
     \cgalParamNEnd
     \cgalParamNBegin{interstice_prominence}
-      \cgalParamDescription{mm an interstice lies below the crowns on both sides}
+      \cgalParamDescription{mm: the prominence at which a minimum of the depth graph is as likely an
+        interstice as not (the midpoint of the logistic that weighs a minimum's evidence; its
+        prominence is how much lower it is than the graph's maxima within 6 mm on both sides)}
       \cgalParamType{`double`}
-      \cgalParamDefault{0.5}
+      \cgalParamDefault{0.25}
     \cgalParamNEnd
-    \cgalParamNBegin{minimum_tooth_width}
-      \cgalParamDescription{mm between interstices, at least}
+    \cgalParamNBegin{missing_tooth_cost}
+      \cgalParamDescription{nats: what a missing tooth (positions 1-7) costs the arch model; higher
+        values find teeth where the evidence is weak, lower ones accept gaps and closed spaces}
       \cgalParamType{`double`}
-      \cgalParamDefault{3.5}
+      \cgalParamDefault{3.0}
     \cgalParamNEnd
-    \cgalParamNBegin{maximum_tooth_width}
-      \cgalParamDescription{mm: wider groups are split}
+    \cgalParamNBegin{crown_width_tolerance}
+      \cgalParamDescription{mm: the spread of a crown's width read along the arch, added (in
+        quadrature) to the population's spread of the typical widths}
       \cgalParamType{`double`}
-      \cgalParamDefault{13.0}
-    \cgalParamNEnd
-    \cgalParamNBegin{maximum_incisor_width}
-      \cgalParamDescription{mm: the same limit for the groups within 12 mm of the arch's apex, where
-        the widest tooth is an upper central incisor (8.5 mm); the smaller of the two applies there}
-      \cgalParamType{`double`}
-      \cgalParamDefault{9.8}
-    \cgalParamNEnd
-    \cgalParamNBegin{maximum_lower_incisor_width}
-      \cgalParamDescription{mm: the limit near the apex when the jaw is a lower one (lower incisors
-        are 5.4-5.9 mm wide): the arch is fitted again with it when a group there is wider; not
-        larger than `maximum_incisor_width` (equal turns the second fit off)}
-      \cgalParamType{`double`}
-      \cgalParamDefault{8.0}
-    \cgalParamNEnd
-    \cgalParamNBegin{interstice_step_margin}
-      \cgalParamDescription{mm: a group near the apex with no inner minimum, at least this much wider
-        than the limit there, is split at its step (two incisors, one lower than the other)}
-      \cgalParamType{`double`}
-      \cgalParamDefault{1.5}
-    \cgalParamNEnd
-    \cgalParamNBegin{interstice_step_concavity}
-      \cgalParamDescription{mm: the concavity of the depth graph (over 1 mm on both sides) that such
-        a step needs, at least}
-      \cgalParamType{`double`}
-      \cgalParamDefault{0.05}
+      \cgalParamDefault{0.7}
     \cgalParamNEnd
     \cgalParamNBegin{feature_depth}
-      \cgalParamDescription{mm below the occlusal plane under which a stretch of the arch is a gap}
+      \cgalParamDescription{mm below the occlusal plane under which a stretch of the arch holds no crown}
       \cgalParamType{`double`}
       \cgalParamDefault{4.0}
     \cgalParamNEnd

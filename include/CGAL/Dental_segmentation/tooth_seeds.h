@@ -25,9 +25,9 @@ namespace Dental_segmentation {
 
 /*!
   \ingroup PkgDentalSegmentationTeeth
-  \brief splits the arch into teeth at its interstices and makes one constraint patch per tooth.
+  \brief makes one constraint patch per tooth of the arch model (`Dental_arch::teeth`).
 
-  Each tooth is the stretch of the arch between two interstices (bounded by their rotated
+  Each tooth is the stretch of the arch between its two ends (bounded by their rotated
   spokes, shrunk by 12 % of its width and at least 0.6 mm on both ends, and `spoke_half_length`
   across). Its patch is the top of its crown: the vertices within 1.5 mm (along the arch) of its
   feature points (on the outer side of the two outermost teeth, not past their outermost feature
@@ -46,12 +46,10 @@ namespace Dental_segmentation {
   Values alternate along the arch: 1 for the first, third, ... tooth (Liao's Omega_1),
   0 for the others (Omega_2).
 
-  FDI numbers: on each side of the midline the teeth, in order from it, are matched to positions
-  1 (central incisor) to 8 (third molar) by a dynamic programme on their distance from the midline
-  and their width, against typical crown widths of the jaw; positions may be skipped, so a missing
-  tooth leaves a gap in the numbers instead of shifting them. Each skipped position costs as much
-  as a tooth one standard deviation off in both place and width, so a last molar that fits
-  positions 7 and 8 about equally is numbered 7. The class follows from the position.
+  FDI numbers are the arch model's (`fit_dental_arch()`), which chose each tooth's position
+  together with the interstices; a missing tooth leaves a gap in the numbers. The class follows
+  from the position; the numbering confidence is the jaw's confidence times how well the tooth's
+  width fits its position (exp(-z^2 / 2)).
 
   \tparam TriangleMesh a model of `FaceListGraph` with triangle faces
   \param mesh the scan, in mm

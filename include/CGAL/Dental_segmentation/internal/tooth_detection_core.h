@@ -15,6 +15,7 @@
 // results back to the mesh's descriptors. Compiled once in separate-compilation builds.
 
 #include <CGAL/Dental_segmentation/Error.h>
+#include <CGAL/Dental_segmentation/internal/arch_model.h>
 #include <CGAL/Dental_segmentation/internal/config.h>
 #include <CGAL/Dental_segmentation/tooth_numbering.h>
 
@@ -91,6 +92,31 @@ struct Interstice
 
 /*!
   \ingroup PkgDentalSegmentationTeeth
+  \brief One tooth of the arch model: where it lies along the arch, its FDI number, and how well
+  its width and cusps fit that position.
+*/
+struct Arch_tooth
+{
+  double begin = 0;             ///< arc length of its first end (an interstice, or where a crown-high stretch begins), mm
+  double end = 0;               ///< arc length of its other end, mm
+  int fdi = 0;                  ///< its FDI number (11-48)
+  int position = 0;             ///< 1 (central incisor) .. 8 (third molar)
+  /// its width against the typical width of its position (times the patient's tooth size), in
+  /// standard deviations
+  double width_deviation = 0;
+  std::size_t features = 0;     ///< feature points on it
+  double top = 0;               ///< the depth graph's highest point on it, mm above the occlusal plane
+  double begin_angle = 0;       ///< the spoke's angle at its first end, degrees
+  double end_angle = 0;         ///< the spoke's angle at its other end, degrees
+  /// the evidence of its first end, mm: the prominence of a minimum of the depth graph, or the
+  /// concavity of a step; 0 at the end of a crown-high stretch
+  double begin_prominence = 0;
+  double end_prominence = 0;    ///< the same for its other end
+  double width() const { return end - begin; } ///< mm along the arch
+};
+
+/*!
+  \ingroup PkgDentalSegmentationTeeth
   \brief The dental arch in the occlusal plane, its inspection spokes and the interstices they
   found, and the arch's orientation (midline, anterior, the patient's left, the jaw).
 */
@@ -101,8 +127,16 @@ struct Dental_arch
   /// per sample: the highest surface point on the best spoke (Kondo's depth graph), mm above the
   /// occlusal plane; NaN where no surface lies under the spoke
   std::vector<double> depth_profile;
+  /// per sample: what the interstices are minima of, mm: `depth_profile` plus `spoke_width_weight`
+  /// times the crown's width along the best spoke (within 3 mm of its highest point), which
+  /// narrows at every contact; NaN where no surface lies under the spoke
+  std::vector<double> contact_profile;
   std::vector<double> spoke_angle;      ///< per sample: the angle of the best spoke, degrees
-  std::vector<Interstice> interstices;  ///< in arch order
+  std::vector<Interstice> interstices;  ///< in arch order: the ends of the teeth at a minimum or a step of the depth graph
+  std::vector<Arch_tooth> teeth;        ///< the arch model's teeth, in arch order
+  double tooth_scale = 1;               ///< the patient's tooth size the model chose, times the typical widths
+  double model_cost = 0;                ///< nats: the negative log-likelihood of the model's labelling of the arch
+  double other_jaw_cost = 0;            ///< nats: the same for the best labelling with the other jaw's widths
   double midline_position = 0;          ///< arc length of the midline (between the central incisors), mm
   Epick::Point_3 midline_point;         ///< the midline's point on the curve
   Epick::Vector_3 anterior;             ///< unit, in the plane: from the arch's centre towards the incisors
@@ -110,8 +144,8 @@ struct Dental_arch
   Jaw jaw = Jaw::LOWER;                 ///< the jaw, detected or given
   /// in [0, 1]; 1 when given as a hint
   double jaw_confidence = 0;
-  std::string jaw_source;               ///< `"hint"`, `"incisor width"`, `"palate"`, `"incisor width and palate"`, `"none"`
-  double central_incisor_width = 0;     ///< mm: the median width along the arch of the four teeth nearest the midline (0 when fewer than two)
+  std::string jaw_source;               ///< `"hint"`, `"widths"`, `"widths and palate"`
+  double central_incisor_width = 0;     ///< mm: the median width of the model's central incisors (0 when none)
   double palate_coverage = 0;           ///< share of the plan area inside the arch covered by the surface
   bool symmetric = true;                ///< whether both sides of the midline have teeth (a full arch)
 
@@ -178,13 +212,7 @@ struct Detection_options
   int spoke_rotations = 7;            // spokes tried at each position
   double spoke_angle_step = 10.0;     // degrees between them
   double spoke_width_weight = 0.25;   // weight of the crown's width along a spoke against its height
-  double interstice_prominence = 0.5; // an interstice is this much lower than the crowns on both sides
-  double interstice_step_concavity = 0.05; // a front group with no inner minimum is split at a step this concave
-  double interstice_step_margin = 1.5;      // when it is this much wider than the widest incisor
-  double minimum_tooth_width = 3.5;   // interstices at least this far apart along the arch
-  double maximum_tooth_width = 13.0;  // wider groups are split at their deepest inner minimum
-  double maximum_incisor_width = 9.8; // the same near the arch's apex
-  double maximum_lower_incisor_width = 8.0; // the same near the apex of a lower arch
+  Arch_model_options arch_model;      // the terms of step 2's model of the arch
   bool verbose = false;
 };
 

@@ -455,147 +455,38 @@ struct Tooth_interval
   double width() const { return crown_end - crown_begin; }
 };
 
-// the teeth between consecutive interstices (and the profile's ends) whose crown reaches high
-// enough
-inline std::vector<Tooth_interval> tooth_intervals(const Dental_arch& arch, const Detection_options& o)
+// the arch model's teeth as intervals along the arch; a tooth's crown is where the depth graph
+// stays within 2.5 mm of its top (a gap next to a tooth is not its width)
+inline std::vector<Tooth_interval> tooth_intervals(const Dental_arch& arch)
 {
   std::vector<Tooth_interval> result;
   const std::vector<double>& D = arch.depth_profile;
-  // the crowns' extent: where the spokes reach within feature_depth of the occlusal plane
-  std::size_t first = 0, last = D.size();
-  while(first < D.size() && !(D[first] >= -o.feature_depth))
-    ++first;
-  while(last > first && !(D[last - 1] >= -o.feature_depth))
-    --last;
-  if(first >= last)
-    return result;
-  struct Bound
-  {
-    double s, angle, prominence;
-  };
-  std::vector<Bound> bounds{{arch.spacing * double(first), 0., 0.}};
-  for(const Interstice& i : arch.interstices)
-    bounds.push_back({i.arch_position, i.spoke_angle, i.prominence});
-  bounds.push_back({arch.spacing * double(last - 1), 0., 0.});
-  for(std::size_t k = 0; k + 1 < bounds.size(); ++k)
+  for(const Arch_tooth& a : arch.teeth)
   {
     Tooth_interval t;
-    t.begin = bounds[k].s;
-    t.end = bounds[k + 1].s;
-    t.begin_angle = bounds[k].angle;
-    t.end_angle = bounds[k + 1].angle;
-    t.begin_prominence = bounds[k].prominence;
-    t.end_prominence = bounds[k + 1].prominence;
-    t.top = -std::numeric_limits<double>::infinity();
-    for(std::size_t b = std::size_t(std::ceil(t.begin / arch.spacing)); b < D.size() && double(b) * arch.spacing <= t.end; ++b)
-      if(!std::isnan(D[b]))
-        t.top = std::max(t.top, D[b]);
-    if(t.end - t.begin >= o.minimum_tooth_width && t.top >= -o.feature_depth)
-    {
-      const long b0 = long(std::ceil(t.begin / arch.spacing)), b1 = std::min(long(D.size()) - 1, long(std::floor(t.end / arch.spacing)));
-      long top_bin = b0;
-      for(long b = b0; b <= b1; ++b)
-        if(!std::isnan(D[b]) && D[b] >= D[top_bin])
-          top_bin = b;
-      long lo = top_bin, hi = top_bin;
-      while(lo > b0 && D[lo - 1] >= t.top - 2.5)
-        --lo;
-      while(hi < b1 && D[hi + 1] >= t.top - 2.5)
-        ++hi;
-      t.crown_begin = lo == b0 ? t.begin : arch.spacing * double(lo);
-      t.crown_end = hi == b1 ? t.end : arch.spacing * double(hi);
-      result.push_back(t);
-    }
+    t.begin = a.begin;
+    t.end = a.end;
+    t.begin_angle = a.begin_angle;
+    t.end_angle = a.end_angle;
+    t.begin_prominence = a.begin_prominence;
+    t.end_prominence = a.end_prominence;
+    t.top = a.top;
+    const long b0 = std::max(0L, long(std::ceil(t.begin / arch.spacing))),
+               b1 = std::min(long(D.size()) - 1, long(std::floor(t.end / arch.spacing)));
+    long top_bin = b0;
+    for(long b = b0; b <= b1; ++b)
+      if(!std::isnan(D[b]) && (std::isnan(D[top_bin]) || D[b] >= D[top_bin]))
+        top_bin = b;
+    long lo = top_bin, hi = top_bin;
+    while(lo > b0 && D[lo - 1] >= a.top - 2.5)
+      --lo;
+    while(hi < b1 && D[hi + 1] >= a.top - 2.5)
+      ++hi;
+    t.crown_begin = lo == b0 ? t.begin : arch.spacing * double(lo);
+    t.crown_end = hi == b1 ? t.end : arch.spacing * double(hi);
+    result.push_back(t);
   }
   return result;
-}
-
-// typical mesiodistal crown widths, mm, positions 1..8 (central incisor .. third molar)
-inline const double* typical_widths(Jaw jaw)
-{
-  static const double lower[8] = {5.4, 5.9, 6.9, 7.0, 7.1, 11.0, 10.5, 10.0};
-  static const double upper[8] = {8.5, 6.6, 7.6, 7.0, 6.6, 10.2, 9.2, 8.6};
-  return jaw == Jaw::UPPER ? upper : lower;
-}
-
-// FDI positions 1..8 of the teeth on one side of the midline, from their distances to it and
-// their widths: a dynamic programme over increasing positions that may skip some (a missing tooth
-// leaves a gap in the numbers instead of shifting them). `position[i]` is 0 past the eighth.
-struct Side_numbering
-{
-  double cost = 0;
-  std::vector<int> position;
-  std::vector<double> unit_cost;
-};
-
-inline Side_numbering number_side(const std::vector<double>& dist, const std::vector<double>& width, Jaw jaw)
-{
-  const double* widths = typical_widths(jaw);
-  double expected[9] = {0};
-  double acc = 0;
-  for(int p = 1; p <= 8; ++p)
-  {
-    expected[p] = acc + 0.5 * widths[p - 1];
-    acc += widths[p - 1] + 0.2;
-  }
-  Side_numbering r;
-  const std::size_t m = dist.size();
-  r.position.assign(m, 0);
-  r.unit_cost.assign(m, 0.);
-  if(m == 0)
-    return r;
-  std::vector<std::size_t> order(m);
-  std::iota(order.begin(), order.end(), 0);
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return dist[a] < dist[b]; });
-  auto unit = [&](std::size_t i, int p) {
-    const double sd = 2.0 + 0.08 * expected[p];
-    const double a = (dist[order[i]] - expected[p]) / sd, b = (width[order[i]] - widths[p - 1]) / 1.8;
-    return a * a + b * b;
-  };
-  const double inf = std::numeric_limits<double>::infinity();
-  // a skipped position (a missing tooth) costs as much as a tooth one standard deviation off in
-  // both place and width: teeth are present more often than not, so a tooth whose place and width
-  // fit two positions about equally well takes the one that leaves no gap
-  const double skip = 1.;
-  std::vector<std::array<double, 9> > cost(m);
-  std::vector<std::array<int, 9> > from(m);
-  for(std::size_t i = 0; i < m; ++i)
-    for(int p = 1; p <= 8; ++p)
-    {
-      cost[i][p] = inf;
-      from[i][p] = 0;
-      if(i == 0)
-      {
-        cost[i][p] = unit(i, p) + skip * double(p - 1);
-        continue;
-      }
-      for(int q = 1; q < p; ++q)
-        if(cost[i - 1][q] + unit(i, p) + skip * double(p - q - 1) < cost[i][p])
-        {
-          cost[i][p] = cost[i - 1][q] + unit(i, p) + skip * double(p - q - 1);
-          from[i][p] = q;
-        }
-    }
-  int p_end = 1;
-  for(int p = 1; p <= 8; ++p)
-    if(cost[m - 1][p] < cost[m - 1][p_end])
-      p_end = p;
-  if(!std::isfinite(cost[m - 1][p_end]))
-  {
-    // more than 8 teeth on a side: number the first 8 in order, the others 0, at a high cost
-    for(std::size_t i = 0; i < m; ++i)
-      r.position[order[i]] = i < 8 ? int(i) + 1 : 0;
-    r.cost = 100. * double(m);
-    return r;
-  }
-  r.cost = cost[m - 1][p_end];
-  for(std::size_t i = m; i-- > 0;)
-  {
-    r.position[order[i]] = p_end;
-    r.unit_cost[order[i]] = unit(i, p_end);
-    p_end = from[i][p_end];
-  }
-  return r;
 }
 
 } // namespace detection
@@ -925,20 +816,70 @@ detect_tooth_features(const Prepared_surface& s, const Occlusal_frame& frame, co
 
 namespace detection {
 
-inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusal_frame& frame,
+// the share of the plan area inside the arch (between samples b_lo and b_hi, 8 mm or more from
+// the curve, in 2 mm cells) that the surface covers: a palate; -1 when that area is too small to
+// tell
+inline double palate_coverage(const Prepared_surface& s, const Occlusal_frame& frame, const Plane_curve& pc,
+                              std::size_t b_lo, std::size_t b_hi)
+{
+  const V3 o3 = v3(frame.origin), e1 = v3(frame.first_axis), e2 = v3(frame.second_axis);
+  std::vector<V2> poly(pc.c.begin() + b_lo, pc.c.begin() + b_hi + 1);
+  double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
+  for(const V2& c : poly)
+  {
+    xmin = std::min(xmin, c[0]);
+    xmax = std::max(xmax, c[0]);
+    ymin = std::min(ymin, c[1]);
+    ymax = std::max(ymax, c[1]);
+  }
+  const double cell = 2.;
+  const int nx = std::max(1, int(std::ceil((xmax - xmin) / cell))), ny = std::max(1, int(std::ceil((ymax - ymin) / cell)));
+  std::vector<char> inner(std::size_t(nx) * ny, 0), hit(std::size_t(nx) * ny, 0);
+  std::size_t inner_count = 0;
+  if(poly.size() >= 3 && nx * ny < 200000)
+  {
+    for(int ix = 0; ix < nx; ++ix)
+      for(int iy = 0; iy < ny; ++iy)
+      {
+        const V2 c(xmin + (ix + 0.5) * cell, ymin + (iy + 0.5) * cell);
+        bool in = false;
+        double dmin = std::numeric_limits<double>::infinity();
+        for(std::size_t k = 0, j = poly.size() - 1; k < poly.size(); j = k++)
+        {
+          if(((poly[k][1] > c[1]) != (poly[j][1] > c[1])) &&
+             (c[0] < (poly[j][0] - poly[k][0]) * (c[1] - poly[k][1]) / (poly[j][1] - poly[k][1]) + poly[k][0]))
+            in = !in;
+          dmin = std::min(dmin, (poly[k] - c).squaredNorm());
+        }
+        if(in && dmin > 64.)
+        {
+          inner[std::size_t(ix) * ny + iy] = 1;
+          ++inner_count;
+        }
+      }
+    for(std::size_t v = 0; v < s.p.size(); ++v)
+    {
+      const V2 c = plane_xy(v3(s.p[v]), o3, e1, e2);
+      const int ix = int(std::floor((c[0] - xmin) / cell)), iy = int(std::floor((c[1] - ymin) / cell));
+      if(ix >= 0 && ix < nx && iy >= 0 && iy < ny)
+        hit[std::size_t(ix) * ny + iy] = 1;
+    }
+  }
+  std::size_t covered = 0;
+  for(std::size_t k = 0; k < inner.size(); ++k)
+    covered += inner[k] && hit[k] ? 1 : 0;
+  if(inner_count < 10)
+    return -1; // too small an inner area to tell
+  return double(covered) / double(inner_count);
+}
+
+inline Dental_arch fit_arch(const Prepared_surface& s, const Occlusal_frame& frame,
                 const std::vector<Tooth_feature<std::size_t> >& features, const Detection_options& o)
 {
   using namespace detection;
-  if(!(o.spoke_spacing > 0) || o.spoke_rotations < 1 || !(o.spoke_half_length > 0) ||
-     !(o.minimum_tooth_width > 0) || !(o.maximum_tooth_width > o.minimum_tooth_width) ||
-     !(o.maximum_incisor_width > o.minimum_tooth_width) || !(o.maximum_lower_incisor_width > o.minimum_tooth_width) ||
-     !(o.maximum_lower_incisor_width <= o.maximum_incisor_width) || !(o.interstice_step_margin >= 0) ||
-     !(o.interstice_step_concavity >= 0))
-    throw Parameter_error("dental arch: spoke_spacing, spoke_rotations, spoke_half_length must be positive, "
-                          "maximum_tooth_width, maximum_incisor_width and maximum_lower_incisor_width larger "
-                          "than minimum_tooth_width, maximum_lower_incisor_width not larger than "
-                          "maximum_incisor_width, and interstice_step_margin and interstice_step_concavity "
-                          "zero or more");
+  if(!(o.spoke_spacing > 0) || o.spoke_rotations < 1 || !(o.spoke_half_length > 0))
+    throw Parameter_error("dental arch: spoke_spacing, spoke_rotations and spoke_half_length must be positive");
+  check_arch_model_options(o.arch_model);
   if(features.size() < 2)
     throw Input_error("dental arch: only " + std::to_string(features.size()) +
                       " tooth feature point(s) found; this does not look like a dental arch");
@@ -1152,408 +1093,131 @@ inline Dental_arch fit_dental_arch_once(const Prepared_surface& s, const Occlusa
   smooth(D);
   smooth(H);
   arch.depth_profile = H;
+  arch.contact_profile = D;
   arch.spoke_angle = angle;
 
-  // --- 3. interstices: minima of the depth graph lower than the crowns on both sides ---
-  const long W = long(std::lround(6. / arch.spacing));
-  auto prominence = [&](long b, long lo_limit, long hi_limit) {
-    double left = -std::numeric_limits<double>::infinity(), right = left;
-    for(long k = std::max(lo_limit, b - W); k <= b; ++k)
-      if(!std::isnan(D[k]))
-        left = std::max(left, D[k]);
-    for(long k = b; k <= std::min(hi_limit, b + W); ++k)
-      if(!std::isnan(D[k]))
-        right = std::max(right, D[k]);
-    return std::min(left, right) - D[b];
-  };
-  struct Candidate
+  // --- 3. the arch model: the interstices, the FDI positions and the jaw, chosen together by one
+  // dynamic programme along the depth graph (internal/arch_model.h) ---
+  // the crowns' extent: where the spokes reach within feature_depth of the occlusal plane
+  std::size_t b_lo = 0, b_hi = nb - 1;
+  while(b_lo < nb && !(H[b_lo] >= -o.feature_depth))
+    ++b_lo;
+  while(b_hi > b_lo && !(H[b_hi] >= -o.feature_depth))
+    --b_hi;
+  if(b_lo >= nb)
   {
-    long bin;
-    double prominence;
-  };
-  std::vector<Candidate> candidates;
-  for(long b = 1; b + 1 < long(nb); ++b)
-  {
-    if(std::isnan(D[b]) || std::isnan(D[b - 1]) || std::isnan(D[b + 1]))
-      continue;
-    if(D[b] <= D[b - 1] && D[b] < D[b + 1])
-    {
-      const double p = prominence(b, 0, long(nb) - 1);
-      if(p >= o.interstice_prominence)
-        candidates.push_back({b, p});
-    }
+    b_lo = 0;
+    b_hi = nb - 1;
   }
-  std::sort(candidates.begin(), candidates.end(),
-            [](const Candidate& a, const Candidate& b) { return a.prominence > b.prominence || (a.prominence == b.prominence && a.bin < b.bin); });
-  std::vector<Candidate> accepted;
-  const double min_bins = o.minimum_tooth_width / arch.spacing;
-  for(const Candidate& c : candidates)
-  {
-    bool free = true;
-    for(const Candidate& a : accepted)
-      if(double(std::labs(a.bin - c.bin)) < min_bins)
-        free = false;
-    if(free)
-      accepted.push_back(c);
-  }
-  // groups wider than the widest tooth: split at their most prominent inner minimum. Near the
-  // apex of the arch (the incisors) the widest tooth is an upper central incisor.
-  const long apex_bin = long(apex_of(pc, 0, nb - 1));
-  // the feature points' arc lengths, for the splits of the end groups
-  std::vector<double> feature_s;
+  arch.palate_coverage = palate_coverage(s, frame, pc, b_lo, b_hi);
+  Arch_profile profile;
+  profile.spacing = arch.spacing;
+  profile.contact = D;
+  profile.height = H;
   for(const auto& f : features)
     if(ac.valid[f.vertex])
-      feature_s.push_back(ac.s[f.vertex]);
-  for(int pass = 0; pass < 4; ++pass)
-  {
-    std::sort(accepted.begin(), accepted.end(), [](const Candidate& a, const Candidate& b) { return a.bin < b.bin; });
-    std::vector<long> bounds;
-    // the crowns' extent: where the spokes reach within feature_depth of the occlusal plane
-    long first = 0, last = long(nb) - 1;
-    while(first < long(nb) && !(H[first] >= -o.feature_depth))
-      ++first;
-    while(last > first && !(H[last] >= -o.feature_depth))
-      --last;
-    bounds.push_back(first);
-    for(const Candidate& a : accepted)
-      bounds.push_back(a.bin);
-    bounds.push_back(last);
-    bool changed = false;
-    for(std::size_t k = 0; k + 1 < bounds.size(); ++k)
-    {
-      const long a = bounds[k], b = bounds[k + 1];
-      const bool anterior = std::min(std::labs(a - apex_bin), std::labs(b - apex_bin)) * arch.spacing < 12. ||
-                            (a < apex_bin && apex_bin < b);
-      const double widest = anterior ? std::min(o.maximum_tooth_width, o.maximum_incisor_width) : o.maximum_tooth_width;
-      if(double(b - a) * arch.spacing <= widest)
-        continue;
-      double top = -std::numeric_limits<double>::infinity();
-      for(long x = a; x <= b; ++x)
-        if(!std::isnan(H[x]))
-          top = std::max(top, H[x]);
-      if(top < -o.feature_depth)
-        continue; // a gap, not a tooth
-      // an end group made wide by the curve's reach past the last molar: a split whose two parts'
-      // feature points are centred closer than any two molars can be (their widths are 8.6 mm
-      // or more) cuts that molar at its fossa, and is refused
-      bool before = false, after = false;
-      for(double fs : feature_s)
-      {
-        before = before || fs < arch.spacing * double(a);
-        after = after || fs > arch.spacing * double(b);
-      }
-      const bool end_group = !before || !after;
-      auto halves_one_molar = [&](long x) {
-        double sum[2] = {0, 0};
-        int count[2] = {0, 0};
-        for(double fs : feature_s)
-        {
-          const double bf = fs / arch.spacing;
-          if(bf < double(a) || bf > double(b))
-            continue;
-          const int side = bf < double(x) ? 0 : 1;
-          sum[side] += fs;
-          ++count[side];
-        }
-        return count[0] > 0 && count[1] > 0 && std::abs(sum[0] / count[0] - sum[1] / count[1]) < 6.;
-      };
-      Candidate best{-1, 0.05};
-      for(long x = a + long(min_bins); x <= b - long(min_bins); ++x)
-      {
-        if(std::isnan(D[x]) || std::isnan(D[x - 1]) || std::isnan(D[x + 1]) || !(D[x] <= D[x - 1] && D[x] < D[x + 1]))
-          continue;
-        const double p = prominence(x, a, b);
-        if(p > best.prominence && !(end_group && halves_one_molar(x)))
-          best = {x, p};
-      }
-      // a front group with no inner minimum, wider than the widest incisor by more than
-      // `interstice_step_margin`: two incisors, one lower than the other, whose contact is a step
-      // of the depth graph rather than a dip. Split where the graph is most concave (over 1 mm on
-      // both sides), when both parts reach the crowns' height (a part lower than `feature_depth`
-      // is a missing tooth's gap)
-      if(best.bin < 0 && anterior && !end_group && double(b - a) * arch.spacing >= widest + o.interstice_step_margin)
-      {
-        const long reach = std::max(1L, std::lround(1. / arch.spacing));
-        Candidate step{-1, o.interstice_step_concavity};
-        for(long x = std::max(a + long(min_bins), reach); x <= std::min(b - long(min_bins), long(nb) - 1 - reach); ++x)
-        {
-          if(std::isnan(D[x]) || std::isnan(D[x - reach]) || std::isnan(D[x + reach]))
-            continue;
-          const double concavity = 0.5 * (D[x - reach] + D[x + reach]) - D[x];
-          if(concavity > step.prominence)
-            step = {x, concavity};
-        }
-        double top_before = -std::numeric_limits<double>::infinity(), top_after = top_before;
-        for(long x = a; step.bin >= 0 && x <= b; ++x)
-        {
-          double& part_top = x < step.bin ? top_before : top_after;
-          if(!std::isnan(H[x]))
-            part_top = std::max(part_top, H[x]);
-        }
-        if(step.bin >= 0 && std::min(top_before, top_after) >= -o.feature_depth)
-        {
-          best = step;
-          if(o.verbose)
-            std::cerr << "dental arch: a front group of " << double(b - a) * arch.spacing
-                      << " mm without an inner minimum is split at its step, at " << arch.spacing * double(step.bin)
-                      << " mm (concavity " << step.prominence << " mm; crown tops " << top_before << " and "
-                      << top_after << " mm)\n";
-        }
-      }
-      if(best.bin >= 0)
-      {
-        accepted.push_back(best);
-        changed = true;
-      }
-    }
-    if(!changed)
-      break;
-  }
-  std::sort(accepted.begin(), accepted.end(), [](const Candidate& a, const Candidate& b) { return a.bin < b.bin; });
-  for(const Candidate& c : accepted)
-  {
-    Interstice i;
-    i.arch_position = arch.spacing * double(c.bin);
-    i.point = arch.curve[c.bin];
-    const double a = angle[c.bin] * CGAL_PI / 180.;
-    // the spoke: the normal rotated by the angle towards the tangent (s = s0 + t tan a)
-    const V2 dir = std::cos(a) * pc.N[c.bin] + std::sin(a) * pc.T[c.bin];
-    i.direction = to_vector(dir[0] * e1 + dir[1] * e2);
-    i.spoke_angle = angle[c.bin];
-    i.depth = H[c.bin];
-    i.prominence = c.prominence;
-    arch.interstices.push_back(i);
-  }
+      profile.feature_s.push_back(ac.s[f.vertex]);
+  profile.midline_prior = 0.5 * arch.spacing * double(b_lo + b_hi);
+  profile.palate_coverage = arch.palate_coverage;
+  Arch_model_options mo = o.arch_model;
+  mo.crown_depth = o.feature_depth;
+  mo.has_jaw_hint = o.has_jaw_hint;
+  mo.jaw_hint = o.jaw_hint;
+  const Arch_model_fit fit = fit_arch_model(profile, mo);
+  arch.jaw = fit.jaw;
+  arch.jaw_confidence = fit.jaw_confidence;
+  arch.jaw_source = fit.jaw_source;
+  arch.tooth_scale = fit.scale;
+  arch.model_cost = fit.cost;
+  arch.other_jaw_cost = fit.other_jaw_cost;
+  arch.midline_position = fit.midline;
+  arch.midline_point = arch.point_at(fit.midline);
 
-  // --- 4. orientation: the midline at the arch's apex, anterior, jaw, patient's left ---
-  const std::vector<Tooth_interval> teeth = tooth_intervals(arch, o);
-  double span_lo = teeth.empty() ? 0. : teeth.front().begin, span_hi = teeth.empty() ? arch.length() : teeth.back().end;
-  const std::size_t b_lo = std::size_t(std::lround(span_lo / arch.spacing)),
-                    b_hi = std::min(nb - 1, std::size_t(std::lround(span_hi / arch.spacing)));
-  const V2 chord_a = pc.c[b_lo], chord_b = pc.c[b_hi];
-  const std::size_t apex = apex_of(pc, b_lo, b_hi);
-  double s_mid = arch.spacing * double(apex);
-  double snap = 3.5;
-  for(const Interstice& i : arch.interstices)
-    if(std::abs(i.arch_position - arch.spacing * double(apex)) < snap)
-    {
-      snap = std::abs(i.arch_position - arch.spacing * double(apex));
-      s_mid = i.arch_position;
-    }
-  arch.midline_position = s_mid;
-  arch.midline_point = arch.point_at(s_mid);
-  const std::size_t mb = std::min(nb - 1, std::size_t(std::lround(s_mid / arch.spacing)));
-  V2 anterior2 = pc.c[mb] - 0.5 * (chord_a + chord_b);
+  // --- 4. orientation: anterior (from the middle of the chord between the crowns' ends towards
+  // the midline), the patient's left (from the jaw), and the FDI numbers of the model's teeth ---
+  const std::size_t mb = std::min(nb - 1, std::size_t(std::lround(arch.midline_position / arch.spacing)));
+  V2 anterior2 = pc.c[mb] - 0.5 * (pc.c[b_lo] + pc.c[b_hi]);
   if(anterior2.norm() < 1e-9)
     anterior2 = pc.N[mb];
   anterior2.normalize();
   const V3 anterior = anterior2[0] * e1 + anterior2[1] * e2;
   arch.anterior = to_vector(anterior);
-  std::size_t left_count = 0, right_count = 0;
-  for(const Tooth_interval& t : teeth)
-    (0.5 * (t.begin + t.end) < s_mid ? left_count : right_count) += 1;
-  arch.symmetric = left_count >= 2 && right_count >= 2;
-
-  // jaw cue 1: the width of the incisors, the four teeth nearest the midline (median, which a
-  // merged or split incisor does not move much): upper 6.6-8.5 mm, lower 5.4-5.9 mm; and, free of
-  // the scan's scale, that width over the molars' (the teeth more than 28 mm from the midline)
-  double molar_width = 0;
-  {
-    std::vector<std::pair<double, double> > by_distance; // (distance of the centre, width)
-    for(const Tooth_interval& t : teeth)
-      by_distance.push_back({std::abs(0.5 * (t.crown_begin + t.crown_end) - s_mid), t.width()});
-    std::sort(by_distance.begin(), by_distance.end());
-    std::vector<double> front, back;
-    for(std::size_t k = 0; k < by_distance.size(); ++k)
-    {
-      if(k < 4 && by_distance[k].first < 16.)
-        front.push_back(by_distance[k].second);
-      if(by_distance[k].first > 28.)
-        back.push_back(by_distance[k].second);
-    }
-    auto median = [](std::vector<double> x) {
-      if(x.empty())
-        return 0.;
-      std::sort(x.begin(), x.end());
-      return x.size() % 2 ? x[x.size() / 2] : 0.5 * (x[x.size() / 2 - 1] + x[x.size() / 2]);
-    };
-    arch.central_incisor_width = front.size() >= 2 ? median(front) : 0.;
-    molar_width = back.size() >= 2 ? median(back) : 0.;
-  }
-  // jaw cue 2: a palate, i.e. surface in the plan area inside the arch away from the teeth
-  {
-    std::vector<V2> poly(pc.c.begin() + b_lo, pc.c.begin() + b_hi + 1);
-    double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
-    for(const V2& c : poly)
-    {
-      xmin = std::min(xmin, c[0]);
-      xmax = std::max(xmax, c[0]);
-      ymin = std::min(ymin, c[1]);
-      ymax = std::max(ymax, c[1]);
-    }
-    const double cell = 2.;
-    const int nx = std::max(1, int(std::ceil((xmax - xmin) / cell))), ny = std::max(1, int(std::ceil((ymax - ymin) / cell)));
-    std::vector<char> inner(std::size_t(nx) * ny, 0), hit(std::size_t(nx) * ny, 0);
-    std::size_t inner_count = 0;
-    if(poly.size() >= 3 && nx * ny < 200000)
-    {
-      for(int ix = 0; ix < nx; ++ix)
-        for(int iy = 0; iy < ny; ++iy)
-        {
-          const V2 c(xmin + (ix + 0.5) * cell, ymin + (iy + 0.5) * cell);
-          bool in = false;
-          double dmin = std::numeric_limits<double>::infinity();
-          for(std::size_t k = 0, j = poly.size() - 1; k < poly.size(); j = k++)
-          {
-            if(((poly[k][1] > c[1]) != (poly[j][1] > c[1])) &&
-               (c[0] < (poly[j][0] - poly[k][0]) * (c[1] - poly[k][1]) / (poly[j][1] - poly[k][1]) + poly[k][0]))
-              in = !in;
-            dmin = std::min(dmin, (poly[k] - c).squaredNorm());
-          }
-          if(in && dmin > 64.)
-          {
-            inner[std::size_t(ix) * ny + iy] = 1;
-            ++inner_count;
-          }
-        }
-      for(std::size_t v = 0; v < s.p.size(); ++v)
-      {
-        const V2 c = plane_xy(v3(s.p[v]), o3, e1, e2);
-        const int ix = int(std::floor((c[0] - xmin) / cell)), iy = int(std::floor((c[1] - ymin) / cell));
-        if(ix >= 0 && ix < nx && iy >= 0 && iy < ny)
-          hit[std::size_t(ix) * ny + iy] = 1;
-      }
-    }
-    std::size_t covered = 0;
-    for(std::size_t k = 0; k < inner.size(); ++k)
-      covered += inner[k] && hit[k] ? 1 : 0;
-    arch.palate_coverage = inner_count > 0 ? double(covered) / double(inner_count) : 0.;
-    if(inner_count < 10)
-      arch.palate_coverage = -1; // too small an inner area to tell
-  }
-  if(o.has_jaw_hint)
-  {
-    arch.jaw = o.jaw_hint;
-    arch.jaw_confidence = 1;
-    arch.jaw_source = "hint";
-  }
-  else
-  {
-    double vote = 0;
-    std::string source;
-    // thresholds between the two jaws' ranges measured on 62 real scans (incisors: upper 6.0-9.0
-    // mm, lower mostly 5.0-6.25; over the molars: upper 0.60-1.18, lower mostly 0.40-0.62;
-    // palate coverage: upper mostly above 0.25, lower mostly below 0.2)
-    if(arch.central_incisor_width > 0)
-    {
-      double cue = (arch.central_incisor_width - 6.5) / 0.8;
-      if(molar_width > 0)
-        cue = 0.5 * cue + 0.5 * (arch.central_incisor_width / molar_width - 0.64) / 0.1;
-      vote += std::max(-1., std::min(1., cue));
-      source = "incisor width";
-    }
-    if(arch.palate_coverage >= 0)
-    {
-      // a palate says "upper" more surely than its absence says "lower" (upper scans are
-      // sometimes trimmed)
-      const double cue = std::max(-1., std::min(1., (arch.palate_coverage - 0.25) / 0.1));
-      vote += cue > 0 ? cue : 0.5 * cue;
-      source = source.empty() ? "palate" : source + " and palate";
-    }
-    arch.jaw = vote > 0 ? Jaw::UPPER : Jaw::LOWER;
-    arch.jaw_confidence = clamp01(std::abs(vote));
-    arch.jaw_source = source.empty() ? "none" : source;
-  }
   // the patient's superior direction is `up` for a lower jaw, `-up` for an upper one
   const V3 superior = arch.jaw == Jaw::LOWER ? up : V3(-up);
-  arch.patient_left = to_vector(superior.cross(anterior).normalized());
-  // the midline among the apex, the interstices and the gaps within 9 mm of it (their middles
-  // and both their ends: a missing central incisor leaves a gap whose one end is the midline):
-  // the one whose numbering of both sides costs least (a missing central incisor moves the apex
-  // off the midline)
-  if(!teeth.empty())
+  const V3 left = superior.cross(anterior).normalized();
+  arch.patient_left = to_vector(left);
+  const bool increasing_is_left =
+      (v3(arch.point_at(arch.midline_position + 2.)) - v3(arch.point_at(arch.midline_position - 2.))).dot(left) > 0;
+  auto spoke_direction = [&](long bin) {
+    const double a = angle[bin] * CGAL_PI / 180.;
+    // the spoke: the normal rotated by the angle towards the tangent (s = s0 + t tan a)
+    const V2 dir = std::cos(a) * pc.N[bin] + std::sin(a) * pc.T[bin];
+    return to_vector(dir[0] * e1 + dir[1] * e2);
+  };
+  std::size_t first_side = 0, second_side = 0;
+  std::vector<double> central_widths;
+  for(const Arch_segment& g : fit.segments)
   {
-    const double s_apex = arch.midline_position;
-    std::vector<double> candidates{s_apex};
-    for(const Interstice& i : arch.interstices)
-      if(std::abs(i.arch_position - s_apex) < 9.)
-        candidates.push_back(i.arch_position);
-    for(std::size_t k = 0; k + 1 < teeth.size(); ++k)
-    {
-      const double g = 0.5 * (teeth[k].crown_end + teeth[k + 1].crown_begin);
-      // a gap within 9 mm of the apex (its nearer end: a missing 8.5 mm central incisor and a
-      // crowded front can put its middle further off)
-      const double off = std::max({0., teeth[k].crown_end - s_apex, s_apex - teeth[k + 1].crown_begin});
-      if(teeth[k + 1].crown_begin - teeth[k].crown_end > 3. && off < 9.)
-      {
-        candidates.push_back(g);
-        candidates.push_back(teeth[k].crown_end);
-        candidates.push_back(teeth[k + 1].crown_begin);
-      }
-    }
-    double best_cost = std::numeric_limits<double>::infinity();
-    for(double c : candidates)
-    {
-      std::vector<double> dl, wl, dr, wr;
-      for(const Tooth_interval& t : teeth)
-      {
-        const double centre = 0.5 * (t.crown_begin + t.crown_end);
-        (centre > c ? dl : dr).push_back(std::abs(centre - c));
-        (centre > c ? wl : wr).push_back(t.width());
-      }
-      const double cost = number_side(dl, wl, arch.jaw).cost + number_side(dr, wr, arch.jaw).cost +
-                          std::pow((c - s_apex) / 4., 2);
-      if(cost < best_cost)
-      {
-        best_cost = cost;
-        arch.midline_position = c;
-      }
-    }
-    arch.midline_point = arch.point_at(arch.midline_position);
+    if(g.kind != Arch_segment_kind::TOOTH)
+      continue;
+    const Arch_candidate& cb = fit.candidates[g.first];
+    const Arch_candidate& ce = fit.candidates[g.last];
+    Arch_tooth t;
+    t.begin = g.begin;
+    t.end = g.end;
+    t.position = g.position;
+    t.fdi = fdi_number(arch.jaw, g.second_side != increasing_is_left, g.position);
+    t.width_deviation = g.width_z;
+    t.features = g.features;
+    t.begin_angle = angle[cb.bin];
+    t.end_angle = angle[ce.bin];
+    t.begin_prominence = std::max(cb.prominence, cb.concavity);
+    t.end_prominence = std::max(ce.prominence, ce.concavity);
+    t.top = -std::numeric_limits<double>::infinity();
+    for(long x = cb.bin; x <= ce.bin; ++x)
+      if(!std::isnan(H[x]))
+        t.top = std::max(t.top, H[x]);
+    arch.teeth.push_back(t);
+    (g.second_side ? second_side : first_side) += 1;
+    if(g.position == 1)
+      central_widths.push_back(g.end - g.begin);
   }
+  // the interstices: the ends of the teeth at a minimum or a step of the depth graph
+  for(const Arch_candidate& c : fit.candidates)
+  {
+    if(!c.chosen || (c.kind != Arch_candidate_kind::MINIMUM && c.kind != Arch_candidate_kind::STEP))
+      continue;
+    Interstice i;
+    i.arch_position = arch.spacing * double(c.bin);
+    i.point = arch.curve[c.bin];
+    i.direction = spoke_direction(c.bin);
+    i.spoke_angle = angle[c.bin];
+    i.depth = H[c.bin];
+    i.prominence = std::max(c.prominence, c.concavity);
+    arch.interstices.push_back(i);
+  }
+  arch.symmetric = first_side >= 2 && second_side >= 2;
+  std::sort(central_widths.begin(), central_widths.end());
+  arch.central_incisor_width = central_widths.empty() ? 0. : central_widths[central_widths.size() / 2];
   if(o.verbose)
-    std::cerr << "dental arch: " << arch.length() << " mm, " << arch.interstices.size() << " interstices, "
-              << teeth.size() << " teeth, midline at " << s_mid << " mm, incisor width "
-              << arch.central_incisor_width << " (molars " << molar_width << "), palate " << arch.palate_coverage << " -> " << to_string(arch.jaw)
-              << " (" << arch.jaw_source << ", " << arch.jaw_confidence << ")\n";
+  {
+    std::cerr << "dental arch: " << arch.length() << " mm, " << arch.teeth.size() << " teeth (";
+    for(const Arch_tooth& t : arch.teeth)
+      std::cerr << " " << t.fdi;
+    std::cerr << " ), midline at " << arch.midline_position << " mm, tooth size x" << arch.tooth_scale << ", palate "
+              << arch.palate_coverage << " -> " << to_string(arch.jaw) << " (" << arch.jaw_source << ", "
+              << arch.jaw_confidence << "; cost " << arch.model_cost << " nats, the other jaw " << arch.other_jaw_cost << ")\n";
+  }
   return arch;
 }
 
 } // namespace detection
 
-// the arch, fitted once; for a lower jaw fitted again with the narrower limit on the front groups
-// (lower incisors are 5.4-5.9 mm wide, upper central ones 8.5: the first fit cannot use the
-// lower limit before it knows the jaw, which it reads off these widths), keeping the first
-// fit's jaw vote
 CGAL_DENTAL_SEGMENTATION_DECL Dental_arch
 fit_dental_arch(const Prepared_surface& s, const Occlusal_frame& frame,
                 const std::vector<Tooth_feature<std::size_t> >& features, const Detection_options& o)
 {
-  Dental_arch arch = detection::fit_dental_arch_once(s, frame, features, o);
-  if(arch.jaw != Jaw::LOWER || !(o.maximum_lower_incisor_width < o.maximum_incisor_width) || arch.curve.size() < 2)
-    return arch;
-  // only when a group near the midline is wider than that limit
-  bool wide = false;
-  for(const detection::Tooth_interval& t : detection::tooth_intervals(arch, o))
-    wide = wide || (t.width() > o.maximum_lower_incisor_width &&
-                    std::min(std::abs(t.begin - arch.midline_position), std::abs(t.end - arch.midline_position)) < 12.);
-  if(!wide)
-    return arch;
-  Detection_options lower = o;
-  lower.maximum_incisor_width = o.maximum_lower_incisor_width;
-  lower.has_jaw_hint = true;
-  lower.jaw_hint = Jaw::LOWER;
-  Dental_arch again = detection::fit_dental_arch_once(s, frame, features, lower);
-  if(again.interstices.size() == arch.interstices.size())
-    return arch;
-  again.jaw_confidence = arch.jaw_confidence;
-  again.jaw_source = arch.jaw_source;
-  again.central_incisor_width = arch.central_incisor_width;
-  again.palate_coverage = arch.palate_coverage;
-  if(o.verbose)
-    std::cerr << "dental arch: a lower jaw, fitted again with front groups of at most "
-              << o.maximum_lower_incisor_width << " mm: " << again.interstices.size() << " interstices\n";
-  return again;
+  return detection::fit_arch(s, frame, features, o);
 }
 
 CGAL_DENTAL_SEGMENTATION_DECL std::vector<Tooth_seed<std::size_t> >
@@ -1571,9 +1235,8 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
     return seeds;
   const Plane_curve pc = plane_curve(arch, frame);
   const Arch_coordinates ac = arch_coordinates(s, frame, pc, std::max(8., o.spoke_half_length + 2.));
-  const std::vector<Tooth_interval> teeth = tooth_intervals(arch, o);
+  const std::vector<Tooth_interval> teeth = tooth_intervals(arch);
   const double T = o.spoke_half_length;
-  const V3 left = v3(arch.patient_left);
   // which interval a vertex is in, through the rotated spokes at both ends
   std::vector<int> owner(s.p.size(), -1);
   std::vector<double> margin(teeth.size());
@@ -1595,6 +1258,7 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
     }
   }
   std::vector<Tooth_interval> seed_interval; // each seed's tooth along the arch
+  std::vector<std::size_t> seed_tooth;       // and its index in arch.teeth
   // a seed's confidence: the weaker of its two interstices' prominences (an end counts 1 mm), over 1 mm
   auto interstice_confidence = [](const Tooth_interval& t) {
     const double pb = t.begin_prominence > 0 ? t.begin_prominence : 1.;
@@ -1696,13 +1360,51 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
       if(members.empty())
         continue;
     }
-    // the crown top: connected parts of {h >= top - seed_depth} in the interval; all parts at
-    // least a fifth the size of the largest
+    // the crown top: each feature point's cap, the vertices connected to it within `seed_radius`
+    // (geodesic) and down to `seed_depth` below it (a molar's buccal and lingual cusps stand at
+    // different heights, and each is a top of the crown); without feature points, the interval's
+    // part down to `seed_depth` below its highest point
+    std::vector<char> in_cap(s.p.size(), 0);
+    if(features_of[k].empty())
+    {
+      for(std::size_t v : members)
+        in_cap[v] = ac.h[v] >= top - o.seed_depth;
+    }
+    else
+      for(std::size_t i : features_of[k])
+      {
+        const std::size_t f = features[i].vertex;
+        const double floor = ac.h[f] - o.seed_depth;
+        typedef std::pair<double, std::size_t> Item;
+        std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
+        std::unordered_map<std::size_t, double> dist{{f, 0.}};
+        queue.push({0., f});
+        while(!queue.empty())
+        {
+          const Item it = queue.top();
+          queue.pop();
+          if(it.first > dist[it.second])
+            continue;
+          in_cap[it.second] = 1;
+          for(std::size_t w : s.neighbours[it.second])
+          {
+            if(!member[w] || ac.h[w] < floor)
+              continue;
+            const double d = it.first + (v3(s.p[w]) - v3(s.p[it.second])).norm();
+            if(d <= o.seed_radius && (!dist.count(w) || d < dist[w]))
+            {
+              dist[w] = d;
+              queue.push({d, w});
+            }
+          }
+        }
+      }
+    // its connected parts; all parts at least a fifth the size of the largest
     std::vector<int> comp(s.p.size(), -1);
     std::vector<std::size_t> sizes;
     for(std::size_t v : members)
     {
-      if(comp[v] >= 0 || ac.h[v] < top - o.seed_depth)
+      if(comp[v] >= 0 || !in_cap[v])
         continue;
       const int id = int(sizes.size());
       std::vector<std::size_t> stack{v};
@@ -1714,7 +1416,7 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
         stack.pop_back();
         ++count;
         for(std::size_t y : s.neighbours[x])
-          if(comp[y] < 0 && member[y] && ac.h[y] >= top - o.seed_depth)
+          if(comp[y] < 0 && member[y] && in_cap[y])
           {
             comp[y] = id;
             stack.push_back(y);
@@ -1795,6 +1497,7 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
     seed.confidence = interstice_confidence(teeth[k]);
     seeds.push_back(seed);
     seed_interval.push_back(teeth[k]);
+    seed_tooth.push_back(k);
   }
   // the outermost groups are the last molars, with several cusps and as high as their
   // neighbours; a group there with a single feature point that is narrow or lower than its
@@ -1837,11 +1540,13 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
   {
     seeds.erase(seeds.begin());
     seed_interval.erase(seed_interval.begin());
+    seed_tooth.erase(seed_tooth.begin());
   }
   while(seeds.size() > 2 && gum_fold(seeds.size() - 1, seeds.size() - 2))
   {
     seeds.pop_back();
     seed_interval.pop_back();
+    seed_tooth.pop_back();
   }
   // alternate values along the arch
   for(std::size_t k = 0; k < seeds.size(); ++k)
@@ -1849,41 +1554,12 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
     seeds[k].order = k;
     seeds[k].value = k % 2 == 0 ? 1. : 0.;
   }
-  // FDI numbering: on each side of the midline (along the arch), positions 1..8 from
-  // number_side(); the side from the patient's left
+  // FDI numbers: the arch model's
+  for(std::size_t k = 0; k < seeds.size(); ++k)
   {
-    const double sm = arch.midline_position;
-    const V3 step = v3(arch.point_at(sm + 2.)) - v3(arch.point_at(sm - 2.));
-    const bool increasing_is_left = step.dot(left) > 0;
-    std::vector<std::size_t> il, ir;
-    std::vector<double> dl, wl, dr, wr;
-    for(std::size_t k = 0; k < seeds.size(); ++k)
-    {
-      const double centre = 0.5 * (seed_interval[k].crown_begin + seed_interval[k].crown_end);
-      const bool after = centre > sm;
-      if(after == increasing_is_left)
-      {
-        il.push_back(k);
-        dl.push_back(std::abs(centre - sm));
-        wl.push_back(seed_interval[k].width());
-      }
-      else
-      {
-        ir.push_back(k);
-        dr.push_back(std::abs(centre - sm));
-        wr.push_back(seed_interval[k].width());
-      }
-    }
-    for(int side = 0; side < 2; ++side)
-    {
-      const std::vector<std::size_t>& idx = side == 0 ? ir : il;
-      const Side_numbering n = number_side(side == 0 ? dr : dl, side == 0 ? wr : wl, arch.jaw);
-      for(std::size_t i = 0; i < idx.size(); ++i)
-      {
-        seeds[idx[i]].fdi = n.position[i] > 0 ? fdi_number(arch.jaw, side == 0, n.position[i]) : 0;
-        seeds[idx[i]].numbering_confidence = clamp01(std::exp(-0.5 * n.unit_cost[i]) * arch.jaw_confidence);
-      }
-    }
+    const Arch_tooth& t = arch.teeth[seed_tooth[k]];
+    seeds[k].fdi = t.fdi;
+    seeds[k].numbering_confidence = clamp01(std::exp(-0.5 * t.width_deviation * t.width_deviation) * arch.jaw_confidence);
   }
   for(auto& seed : seeds)
     seed.tooth_class = seed.fdi > 0 ? tooth_class_of_fdi(seed.fdi) : Tooth_class::MOLAR;

@@ -177,18 +177,13 @@ Detection_options detection_options(const NamedParameters& np)
   o.spoke_rotations = choose_parameter(get_parameter(np, internal_np::spoke_rotations), o.spoke_rotations);
   o.spoke_angle_step = choose_parameter(get_parameter(np, internal_np::spoke_angle_step), o.spoke_angle_step);
   o.spoke_width_weight = choose_parameter(get_parameter(np, internal_np::spoke_width_weight), o.spoke_width_weight);
-  o.interstice_prominence =
-      choose_parameter(get_parameter(np, internal_np::interstice_prominence), o.interstice_prominence);
-  o.interstice_step_margin =
-      choose_parameter(get_parameter(np, internal_np::interstice_step_margin), o.interstice_step_margin);
-  o.interstice_step_concavity =
-      choose_parameter(get_parameter(np, internal_np::interstice_step_concavity), o.interstice_step_concavity);
-  o.minimum_tooth_width = choose_parameter(get_parameter(np, internal_np::minimum_tooth_width), o.minimum_tooth_width);
-  o.maximum_tooth_width = choose_parameter(get_parameter(np, internal_np::maximum_tooth_width), o.maximum_tooth_width);
-  o.maximum_incisor_width =
-      choose_parameter(get_parameter(np, internal_np::maximum_incisor_width), o.maximum_incisor_width);
-  o.maximum_lower_incisor_width =
-      choose_parameter(get_parameter(np, internal_np::maximum_lower_incisor_width), o.maximum_lower_incisor_width);
+  // the arch model: all its terms at once (for experiments), then the documented ones
+  o.arch_model = choose_parameter(get_parameter(np, internal_np::arch_model_options), o.arch_model);
+  o.arch_model.evidence_half =
+      choose_parameter(get_parameter(np, internal_np::interstice_prominence), o.arch_model.evidence_half);
+  o.arch_model.missing_cost = choose_parameter(get_parameter(np, internal_np::missing_tooth_cost), o.arch_model.missing_cost);
+  o.arch_model.width_measurement =
+      choose_parameter(get_parameter(np, internal_np::crown_width_tolerance), o.arch_model.width_measurement);
   o.verbose = choose_parameter(get_parameter(np, internal_np::verbose), o.verbose);
   return o;
 }
