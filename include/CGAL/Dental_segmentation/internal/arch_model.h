@@ -73,6 +73,7 @@ struct Arch_model_options
   double gap_spread = 1.0;           //   give or take this
   double midline_spread = 4.0;       // mm: SD of the midline about the arch's apex
   double palate_weight = 2.0;        // how much a palate says upper, its absence lower
+  double palate_vault = 1.5;         // mm: a palate's vault is deeper than this
   double maximum_tooth_width = 16.0; // no segment wider is a tooth
   bool has_jaw_hint = false;
   Jaw jaw_hint = Jaw::LOWER;
@@ -86,6 +87,7 @@ struct Arch_profile
   std::vector<double> feature_s; // arc lengths of the feature points
   double midline_prior = 0;      // arc length where the midline is expected: the middle of the crowns' extent
   double palate_coverage = -1;   // share of the plan area inside the arch covered by surface; < 0 unknown
+  double palate_vault = 0;       // mm: how much deeper that surface lies in the middle than near the teeth
 };
 
 enum class Arch_candidate_kind
@@ -152,7 +154,8 @@ inline double* arch_model_term(Arch_model_options& o, const std::string& name)
       {"gap_width_spread", &o.gap_width_spread}, {"maximum_gap_width", &o.maximum_gap_width},
       {"interstice_width", &o.interstice_width}, {"tooth_top", &o.tooth_top}, {"tooth_top_spread", &o.tooth_top_spread},
       {"gap_top", &o.gap_top}, {"gap_spread", &o.gap_spread}, {"midline_spread", &o.midline_spread},
-      {"palate_weight", &o.palate_weight}, {"maximum_tooth_width", &o.maximum_tooth_width}};
+      {"palate_weight", &o.palate_weight}, {"palate_vault", &o.palate_vault},
+      {"maximum_tooth_width", &o.maximum_tooth_width}};
   for(const auto& t : terms)
     if(name == t.first)
       return t.second;
@@ -164,7 +167,7 @@ inline void check_arch_model_options(const Arch_model_options& o)
 {
   const double positive[] = {o.width_measurement, o.scale_spread, o.evidence_slope, o.step_slope, o.cusp_detection,
                              o.tissue_features, o.tooth_top_spread, o.gap_spread, o.gap_width_spread, o.midline_spread,
-                             o.maximum_tooth_width, o.maximum_gap_width};
+                             o.maximum_tooth_width, o.maximum_gap_width, o.palate_vault};
   const double non_negative[] = {o.missing_cost, o.evidence_half, o.step_half, o.tissue_cost, o.palate_weight,
                                  o.interstice_width, o.step_maximum_slope};
   bool ok = o.step_ceiling > 0 && o.step_ceiling < 1;
@@ -526,12 +529,16 @@ inline Arch_model_fit fit_arch_model(const Arch_profile& profile, const Arch_mod
   double best[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   Labelling best_labelling_of[2];
   double best_scale[2] = {1, 1};
-  // a palate says upper: +1 at a coverage of 0.35 and more, -1 at 0.15 and less; its absence says
-  // lower less surely (upper scans are sometimes trimmed)
+  // a palate says upper: an inner area covered by surface (+1 at a coverage of 0.35 and more, -1
+  // at 0.15 and less) that deepens into a vault (+1 at 3 mm and more, -1 at none: the flat base
+  // filling a plaster cast's tongue space covers the area but is no vault); its absence says lower
+  // less surely (upper scans are sometimes trimmed)
   double palate = 0;
   if(profile.palate_coverage >= 0)
   {
-    const double cue = std::max(-1., std::min(1., (profile.palate_coverage - 0.25) / 0.1));
+    const double covered = std::max(-1., std::min(1., (profile.palate_coverage - 0.25) / 0.1));
+    const double vault = std::max(-1., std::min(1., (profile.palate_vault - o.palate_vault) / o.palate_vault));
+    const double cue = std::min(covered, vault);
     palate = o.palate_weight * (cue > 0 ? cue : 0.5 * cue);
   }
   // two passes: the first expects the midline in the middle of the crowns' extent, the second in

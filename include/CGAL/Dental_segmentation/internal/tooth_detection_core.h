@@ -146,7 +146,10 @@ struct Dental_arch
   double jaw_confidence = 0;
   std::string jaw_source;               ///< `"hint"`, `"widths"`, `"widths and palate"`
   double central_incisor_width = 0;     ///< mm: the median width of the model's central incisors (0 when none)
-  double palate_coverage = 0;           ///< share of the plan area inside the arch covered by the surface
+  double palate_coverage = 0;           ///< share of the plan area inside the arch covered by the surface (-1: too small an area to tell)
+  /// mm: how much deeper that surface lies 16 mm or more from the arch than 8-12 mm from it (a
+  /// palate's vault deepens towards its middle; a plaster cast's flat base does not)
+  double palate_vault = 0;
   bool symmetric = true;                ///< whether both sides of the midline have teeth (a full arch)
 
   /// the arch's length, mm.

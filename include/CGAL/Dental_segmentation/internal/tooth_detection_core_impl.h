@@ -816,13 +816,21 @@ detect_tooth_features(const Prepared_surface& s, const Occlusal_frame& frame, co
 
 namespace detection {
 
-// the share of the plan area inside the arch (between samples b_lo and b_hi, 8 mm or more from
-// the curve, in 2 mm cells) that the surface covers: a palate; -1 when that area is too small to
-// tell
-inline double palate_coverage(const Prepared_surface& s, const Occlusal_frame& frame, const Plane_curve& pc,
-                              std::size_t b_lo, std::size_t b_hi)
+// the palate: over the plan area inside the arch (between samples b_lo and b_hi, 8 mm or more from
+// the curve, in 2 mm cells), the share that the surface covers (-1 when that area is too small to
+// tell), and how much deeper the surface lies 16 mm or more from the curve than 8-12 mm from it
+// (the top surface of each covered cell, mm; 0 when either band is empty): a palate's vault
+// deepens towards its middle, the flat base filling a plaster cast's tongue space does not
+struct Palate
 {
-  const V3 o3 = v3(frame.origin), e1 = v3(frame.first_axis), e2 = v3(frame.second_axis);
+  double coverage = -1;
+  double vault = 0;
+};
+
+inline Palate palate_of(const Prepared_surface& s, const Occlusal_frame& frame, const Plane_curve& pc,
+                        std::size_t b_lo, std::size_t b_hi)
+{
+  const V3 o3 = v3(frame.origin), up = v3(frame.up), e1 = v3(frame.first_axis), e2 = v3(frame.second_axis);
   std::vector<V2> poly(pc.c.begin() + b_lo, pc.c.begin() + b_hi + 1);
   double xmin = std::numeric_limits<double>::infinity(), xmax = -xmin, ymin = xmin, ymax = -xmin;
   for(const V2& c : poly)
@@ -834,7 +842,8 @@ inline double palate_coverage(const Prepared_surface& s, const Occlusal_frame& f
   }
   const double cell = 2.;
   const int nx = std::max(1, int(std::ceil((xmax - xmin) / cell))), ny = std::max(1, int(std::ceil((ymax - ymin) / cell)));
-  std::vector<char> inner(std::size_t(nx) * ny, 0), hit(std::size_t(nx) * ny, 0);
+  std::vector<double> distance(std::size_t(nx) * ny, -1.); // to the curve, for the inner cells
+  std::vector<double> top(std::size_t(nx) * ny, -std::numeric_limits<double>::infinity());
   std::size_t inner_count = 0;
   if(poly.size() >= 3 && nx * ny < 200000)
   {
@@ -853,7 +862,7 @@ inline double palate_coverage(const Prepared_surface& s, const Occlusal_frame& f
         }
         if(in && dmin > 64.)
         {
-          inner[std::size_t(ix) * ny + iy] = 1;
+          distance[std::size_t(ix) * ny + iy] = std::sqrt(dmin);
           ++inner_count;
         }
       }
@@ -862,15 +871,36 @@ inline double palate_coverage(const Prepared_surface& s, const Occlusal_frame& f
       const V2 c = plane_xy(v3(s.p[v]), o3, e1, e2);
       const int ix = int(std::floor((c[0] - xmin) / cell)), iy = int(std::floor((c[1] - ymin) / cell));
       if(ix >= 0 && ix < nx && iy >= 0 && iy < ny)
-        hit[std::size_t(ix) * ny + iy] = 1;
+      {
+        double& t = top[std::size_t(ix) * ny + iy];
+        t = std::max(t, (v3(s.p[v]) - o3).dot(up));
+      }
     }
   }
-  std::size_t covered = 0;
-  for(std::size_t k = 0; k < inner.size(); ++k)
-    covered += inner[k] && hit[k] ? 1 : 0;
+  Palate palate;
   if(inner_count < 10)
-    return -1; // too small an inner area to tell
-  return double(covered) / double(inner_count);
+    return palate; // too small an inner area to tell
+  std::size_t covered = 0, near = 0, far = 0;
+  double near_sum = 0, far_sum = 0;
+  for(std::size_t k = 0; k < distance.size(); ++k)
+  {
+    if(distance[k] < 0 || !std::isfinite(top[k]))
+      continue;
+    ++covered;
+    if(distance[k] <= 12.)
+    {
+      near_sum += top[k];
+      ++near;
+    }
+    else if(distance[k] >= 16.)
+    {
+      far_sum += top[k];
+      ++far;
+    }
+  }
+  palate.coverage = double(covered) / double(inner_count);
+  palate.vault = near > 0 && far > 0 ? near_sum / double(near) - far_sum / double(far) : 0.;
+  return palate;
 }
 
 inline Dental_arch fit_arch(const Prepared_surface& s, const Occlusal_frame& frame,
@@ -1109,7 +1139,9 @@ inline Dental_arch fit_arch(const Prepared_surface& s, const Occlusal_frame& fra
     b_lo = 0;
     b_hi = nb - 1;
   }
-  arch.palate_coverage = palate_coverage(s, frame, pc, b_lo, b_hi);
+  const Palate palate = palate_of(s, frame, pc, b_lo, b_hi);
+  arch.palate_coverage = palate.coverage;
+  arch.palate_vault = palate.vault;
   Arch_profile profile;
   profile.spacing = arch.spacing;
   profile.contact = D;
@@ -1119,6 +1151,7 @@ inline Dental_arch fit_arch(const Prepared_surface& s, const Occlusal_frame& fra
       profile.feature_s.push_back(ac.s[f.vertex]);
   profile.midline_prior = 0.5 * arch.spacing * double(b_lo + b_hi);
   profile.palate_coverage = arch.palate_coverage;
+  profile.palate_vault = arch.palate_vault;
   Arch_model_options mo = o.arch_model;
   mo.crown_depth = o.feature_depth;
   mo.has_jaw_hint = o.has_jaw_hint;
@@ -1205,7 +1238,7 @@ inline Dental_arch fit_arch(const Prepared_surface& s, const Occlusal_frame& fra
     for(const Arch_tooth& t : arch.teeth)
       std::cerr << " " << t.fdi;
     std::cerr << " ), midline at " << arch.midline_position << " mm, tooth size x" << arch.tooth_scale << ", palate "
-              << arch.palate_coverage << " -> " << to_string(arch.jaw) << " (" << arch.jaw_source << ", "
+              << arch.palate_coverage << " (vault " << arch.palate_vault << " mm) -> " << to_string(arch.jaw) << " (" << arch.jaw_source << ", "
               << arch.jaw_confidence << "; cost " << arch.model_cost << " nats, the other jaw " << arch.other_jaw_cost << ")\n";
   }
   return arch;
@@ -1521,14 +1554,13 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
   };
   auto gum_fold = [&](std::size_t k, std::size_t neighbour) {
     const double above = (v3(seeds[k].tip) - v3(seeds[neighbour].tip)).dot(up3);
-    // a group of several feature points is a fold only when it is lower than its neighbour and
-    // hardly parted from it (an interstice under 0.3 mm deep: the gum rising behind a last molar;
-    // real end molars that much lower are parted by 0.41 mm or more on the 62 real scans)
-    // or when its patch faces sideways more than a molar's occlusal surface does (a mean tilt over
-    // 45 degrees: 47.1 on a fin of soft tissue standing where a second molar would be, 42.5 at
-    // most on the real end molars of the 62 real scans; one case, so a thin margin)
+    // a group of several feature points is a fold only when its patch faces sideways more than a
+    // molar's occlusal surface does (a mean tilt over 45 degrees). (A rule that also dropped an
+    // end group more than 1 mm lower than its neighbour and parted from it by an interstice under
+    // 0.3 mm deep lost more real last molars than folds with the arch model: the model's weaker
+    // interstices are chosen where the old thresholds chose none.)
     const bool fold = seeds[k].features.size() < 2 ? (seed_interval[k].width() < 6. || above < -1.)
-                                                   : ((seeds[k].confidence < 0.3 && above < -1.) || patch_tilt(seeds[k]) > 45.);
+                                                   : patch_tilt(seeds[k]) > 45.;
     if(fold && o.verbose)
       std::cerr << "tooth seeds: the end group at " << seeds[k].arch_position << " mm (width " << seed_interval[k].width()
                 << ", " << seeds[k].features.size() << " feature point(s), " << above
