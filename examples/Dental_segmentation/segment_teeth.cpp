@@ -172,8 +172,8 @@ int main(int argc, char** argv)
       ->capture_default_str();
   app.add_flag("--quiet", quiet, "print nothing but errors");
   std::vector<std::string> settings;
-  app.add_option("--set", settings, "a term of the arch model, model.TERM=VALUE (internal/arch_model.h; for experiments "
-                                    "such as scripts/fold_out.py); repeatable");
+  app.add_option("--set", settings, "a term of the arch model, model.TERM=VALUE (internal/arch_model.h), or "
+                                    "seed_radius=MM, seed_depth=MM: for experiments such as scripts/fold_out.py; repeatable");
   try
   {
     app.parse(argc, argv);
@@ -183,16 +183,21 @@ int main(int argc, char** argv)
     return app.exit(e) == 0 ? OK : COMMAND_LINE;
   }
   DS::internal::Arch_model_options model;
+  DS::internal::Detection_options detection; // its seed_radius and seed_depth
   for(const std::string& kv : settings)
   {
     const auto eq = kv.find('=');
-    double* term = eq != std::string::npos && kv.rfind("model.", 0) == 0
-                       ? DS::internal::arch_model_term(model, kv.substr(6, eq - 6)) : nullptr;
+    const std::string name = kv.substr(0, eq);
+    double* term = eq == std::string::npos ? nullptr
+                   : name.rfind("model.", 0) == 0 ? DS::internal::arch_model_term(model, name.substr(6))
+                   : name == "seed_radius" ? &detection.seed_radius
+                   : name == "seed_depth" ? &detection.seed_depth : nullptr;
     char* end = nullptr;
     const double value = term ? std::strtod(kv.c_str() + eq + 1, &end) : 0.;
     if(!term || end == kv.c_str() + eq + 1 || *end != '\0')
     {
-      std::cerr << "segment_teeth: --set " << kv << ": expected model.TERM=VALUE with TERM a term of the arch model\n";
+      std::cerr << "segment_teeth: --set " << kv << ": expected model.TERM=VALUE with TERM a term of the arch model, "
+                   "seed_radius=VALUE or seed_depth=VALUE\n";
       return COMMAND_LINE;
     }
     *term = value;
@@ -221,7 +226,8 @@ int main(int argc, char** argv)
     std::unique_ptr<Segmentation> s;
     try
     {
-      const auto np = P::refinement_band(refinement_band, P::progress_callback(progress, P::arch_model_options(model)));
+      const auto np = P::refinement_band(refinement_band, P::progress_callback(progress, P::arch_model_options(model,
+                                         P::seed_radius(detection.seed_radius, P::seed_depth(detection.seed_depth)))));
       // the hints, when given
       if(!jaw.empty() && up.size() == 3)
         s.reset(new Segmentation(scan.mesh, P::jaw(jaw == "upper" ? DS::Jaw::UPPER : DS::Jaw::LOWER,

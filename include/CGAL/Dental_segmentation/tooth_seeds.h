@@ -29,20 +29,22 @@ namespace Dental_segmentation {
 
   Each tooth is the stretch of the arch between its two ends (bounded by their rotated
   spokes, shrunk by 12 % of its width and at least 0.6 mm on both ends, and `spoke_half_length`
-  across). Its patch is the top of its crown: the vertices within 1.5 mm (along the arch) of its
-  feature points (on the outer side of the two outermost teeth, not past their outermost feature
-  point: the retromolar gum behind a last molar can rise as high as its distal edge), down to `seed_depth` below its highest feature point, within `seed_radius`
-  (geodesic) of its feature points, in connected parts, keeping the part of the tip and every part
-  with a feature point at least a fifth of the largest (in the two outermost teeth, only those not
-  wholly past the tip's part along the arch: that is the retromolar pad), minus the bumps of its
-  height without a feature point that a saddle more than `seed_saddle_depth` below their top parts
-  from the rest (the edge of the next crown, reached over a part above the depth cut: two lower
-  incisor groups on the 62 real scans reached onto the next incisor that way), minus the patch's
-  rim (one ring); so a molar's cusps form one patch or a few large ones, never isolated points. An
-  outermost group is dropped as a fold of gum or cheek past the arch's end when it has a single
-  feature point and is narrower than 6 mm or more than 1 mm lower than its neighbour, or when it
-  is more than 1 mm lower and parted from its neighbour by an interstice under 0.3 mm deep, or
-  when its patch's vertex normals are more than 45 degrees from the occlusal direction on average.
+  across). Its patch is the top of its crown: the union of its feature points' caps, each the
+  vertices connected to the feature point within `seed_radius` (geodesic) and down to
+  `seed_depth` below it (a molar's buccal and lingual cusps stand at different heights, and each
+  is a top of the crown), within 1.5 mm (along the arch) of the tooth's feature points and, on the
+  outer side of the two outermost teeth, not past their outermost feature point (the retromolar
+  gum behind a last molar can rise as high as its distal edge); a tooth without feature points
+  takes its stretch's part down to `seed_depth` below its highest point. Of the patch's connected
+  parts it keeps the tip's and every part with a feature point at least a fifth of the largest (in
+  the two outermost teeth, only those not wholly past the tip's part along the arch: that is the
+  retromolar pad), minus the bumps of its height without a feature point that a saddle more than
+  `seed_saddle_depth` below their top parts from the rest (the edge of the next crown reached over
+  the contact), minus the patch's rim (one ring); so a molar's cusps form one patch or a few large
+  ones, never isolated points. An outermost group is dropped as a fold of gum or cheek past the
+  arch's end when it has a single feature point and is narrower than 6 mm or more than 1 mm lower
+  than its neighbour, or when its patch's vertex normals are more than 45 degrees from the
+  occlusal direction on average.
   Values alternate along the arch: 1 for the first, third, ... tooth (Liao's Omega_1),
   0 for the others (Omega_2).
 
@@ -56,9 +58,8 @@ namespace Dental_segmentation {
   \param frame its occlusal frame
   \param features its feature points (each is attached to the tooth it lies on)
   \param arch its arch, from `fit_dental_arch()`
-  \param np optional named parameters: `vertex_point_map`, `seed_depth` (mm below the tooth's
-         highest feature point, default 1.5), `seed_radius` (mm, geodesic from its feature points,
-         default 3.0), `seed_saddle_depth` (mm, default 0.3; at least 0), and the spoke parameters of `fit_dental_arch()`, which must be the same as there
+  \param np optional named parameters: `vertex_point_map`, `seed_depth` (mm below each feature
+         point, default 1.5), `seed_radius` (mm, geodesic from each feature point, default 2.5), `seed_saddle_depth` (mm, default 0.3; at least 0), and the spoke parameters of `fit_dental_arch()`, which must be the same as there
   \returns the teeth in arch order
 */
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>

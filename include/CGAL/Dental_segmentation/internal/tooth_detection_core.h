@@ -206,7 +206,7 @@ struct Detection_options
   double feature_sharpness = 0.15;    // and stand at least this much above their surroundings
   double feature_rim_margin = 3.0;    // and lie at least this far (graph distance) from the scan's rim
   bool seed_erosion = true;           // drop the rim of each patch (one ring)
-  double seed_radius = 3.0;           // and within this geodesic distance of the tooth's feature points
+  double seed_radius = 2.5;           // each feature point's cap reaches this far (geodesic)
   double seed_depth = 1.5;            // a seed patch is the crown top down to this depth below the tooth's tip
   double seed_saddle_depth = 0.3;     // and leaves out bumps without a feature point parted from the rest by a deeper saddle
   double arch_smoothing = 6.0;        // the arch curve's kernel width along the arch
