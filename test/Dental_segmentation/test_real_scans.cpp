@@ -137,8 +137,8 @@ TEST(RealScans, HarmonicFieldKeepsTheMaximumPrinciple)
   }
 }
 
-// Steps 1 and 2 on every real scan: floors under the measured scores (96.4 % of teeth with exactly
-// one group, 0.2 % spurious groups, 99.1 % of seed vertices in their own tooth, 33 of the 38 full
+// Steps 1 and 2 on every real scan: floors under the measured scores (97.8 % of teeth with exactly
+// one group, 0.2 % spurious groups, 99.75 % of seed vertices in their own tooth, 38 of the 40 full
 // arches numbered 7-7; see the manual), so that a change that loses or misnumbers teeth fails here.
 TEST(RealScans, ToothSeedsFindTheTeeth)
 {
@@ -180,18 +180,18 @@ TEST(RealScans, ToothSeedsFindTheTeeth)
             << " spurious of " << total.groups << " groups, seed precision " << total.precision() << ", "
             << total.on_gingiva << " seed vertices on the gingiva; "
             << numbered_as_full_set << " of " << full_arches << " arches of 14 numbered 7-7\n";
-  // measured 833 of 854 with the arch model and per-cusp caps (838 with the rules the model
-  // replaced, and the patches cut at one depth below the tooth's highest tip)
-  EXPECT_GE(double(total.correct), 0.97 * double(total.ground_truth_teeth));
+  // measured 835 of 854 with the arch model and per-cusp caps of 2.5 mm (838 with the rules the
+  // model replaced, and the patches cut at one depth below the tooth's highest tip)
+  EXPECT_GE(double(total.correct), 0.972 * double(total.ground_truth_teeth));
   EXPECT_LE(double(total.spurious), 0.01 * double(total.groups));
   EXPECT_GE(total.precision(), 0.99);
-  // measured 67 of 23399, on folds of gum past last molars that have feature points (7 of 18889 with
-  // the patches cut at one depth below the tooth's highest tip, which left upper molars' buccal
-  // cusps out of their patches)
-  EXPECT_LE(total.on_gingiva, 90u);
-  // measured 3: teeth of the arch model that reach over the next tooth's cusp
-  EXPECT_LE(total.merged, 4u);
-  // measured 36 of 41 (33 of 38 before the step splits of front groups, 30 before a skipped
+  // measured 31 of 19356, mostly on folds of gum past last molars that have feature points (7 of
+  // 18889 with the patches cut at one depth below the tooth's highest tip, which left upper
+  // molars' buccal cusps out of their patches)
+  EXPECT_LE(total.on_gingiva, 50u);
+  // measured 1: a tooth of the arch model that reaches over the next tooth's cusp
+  EXPECT_LE(total.merged, 3u);
+  // measured 38 of 40 with the arch model (36 of 41 before it; 33 of 38 before the step splits of front groups, 30 before a skipped
   // position had a cost); the other 5 skip a premolar on
   // both sides or a canine, with third molars (orthodontic extractions, most likely), and keep
   // that numbering at any gap cost up to 3
@@ -241,7 +241,7 @@ TEST(RealScans, SegmentationAccuracyFloors)
   const double n = double(files.size());
   std::cout << "segment_teeth on " << files.size() << " scans: TSA_binary " << tsa / n << ", found " << found << " of "
             << teeth << ", mean IoU " << iou / n << ", boundary " << boundary / double(with_boundary) << " mm\n";
-  // measured 0.969, 830 of 854, 0.932 and 0.180 mm (0.954, 815, 0.909, 0.229 before the arch
+  // measured 0.970, 831 of 854, 0.931 and 0.184 mm (0.954, 815, 0.909, 0.229 before the arch
   // model and the per-cusp caps of the seed patches)
   EXPECT_GE(tsa / n, 0.96);
   EXPECT_GE(double(found), 0.96 * double(teeth));
@@ -295,7 +295,7 @@ TEST(RealScans, JawAndFdiNumbers)
   EXPECT_GE(jaw_right + 1, jaw_known);
   if(!fs::is_directory(originals))
     return; // no tooth positions to check the numbers against
-  // measured 574 of 583 without and with the hint (the FDI numbers were not scored before)
+  // measured 573 of 583 without and with the hint (548 of 586 before the arch model)
   EXPECT_GE(double(right[0]), 0.97 * double(checked[0]));
   EXPECT_GE(double(right[1]), 0.97 * double(checked[1]));
   EXPECT_GT(checked[0], 500u);
