@@ -15,8 +15,9 @@
 //
 // The arch is cut into segments at candidate boundaries (the depth graph's minima and concave
 // steps, and the ends of its crown-high runs). A segment is a tooth at one of 16 slots (positions
-// 8..1 on the side where the arch starts, then 1..8), a gap (no crown), or soft tissue as high as
-// a crown. The cost of a labelling is a negative log-likelihood of a few terms, in nats:
+// 8..1 on the side where the arch starts, then 1..8), a gap between two teeth, or tissue before
+// the first tooth or after the last. The cost of a labelling is a negative log-likelihood of a
+// few terms, in nats:
 //  - each tooth's width against the typical mesio-distal crown width of its position and jaw
 //    (Wheeler's Dental Anatomy, Nelson & Ash), times the patient's tooth-size scale, with the
 //    population spread plus our measurement's;
@@ -27,8 +28,9 @@
 //    more often than not);
 //  - the feature points (cusp tips, incisal edges) in each segment: as many as the position's
 //    cusps on a tooth, few elsewhere (Poisson);
-//  - a crown's top near the occlusal plane, a gap's gum well below it;
-//  - the midline lies near the arch's apex;
+//  - a crown's top near the occlusal plane, a gap's gum well below it, and a gap as wide as the
+//    teeth missing in it (or none: a closed space);
+//  - the midline lies in the middle of the arch;
 //  - the jaw: its width table, and a palate as further evidence.
 // Plain arrays in, plain structs out; no CGAL type, so that it can be unit-tested alone.
 
@@ -71,7 +73,7 @@ struct Arch_model_options
   double tooth_top_spread = 0.75;    //   give or take this
   double gap_top = -3.0;             // mm: the gum in a gap between teeth is at most this high,
   double gap_spread = 1.0;           //   give or take this
-  double midline_spread = 4.0;       // mm: SD of the midline about the arch's apex
+  double midline_spread = 4.0;       // mm: SD of the midline about the middle of the arch
   double palate_weight = 2.0;        // how much a palate says upper, its absence lower
   double palate_vault = 1.5;         // mm: a palate's vault is deeper than this
   double maximum_tooth_width = 16.0; // no segment wider is a tooth
@@ -126,7 +128,6 @@ struct Arch_segment
   bool second_side = false;        // teeth: on the side of the midline where the arch ends
   std::size_t features = 0;        // feature points in it
   double width_z = 0;              // teeth: (width - expected) / spread
-  double cost = 0;                 // all its terms, without those of its two ends
 };
 
 struct Arch_model_fit

@@ -313,28 +313,6 @@ inline Plane_curve plane_curve(const Dental_arch& arch, const Occlusal_frame& fr
   return pc;
 }
 
-// the apex of the curve between samples lo and hi: the sample farthest from the chord between
-// them ((lo + hi) / 2 when the chord is degenerate)
-inline std::size_t apex_of(const Plane_curve& pc, std::size_t lo, std::size_t hi)
-{
-  const V2 chord = pc.c[hi] - pc.c[lo];
-  std::size_t apex = (lo + hi) / 2;
-  if(chord.norm() <= 0)
-    return apex;
-  const V2 cn = V2(-chord[1], chord[0]).normalized();
-  double far = -1;
-  for(std::size_t b = lo; b <= hi; ++b)
-  {
-    const double d = std::abs((pc.c[b] - pc.c[lo]).dot(cn));
-    if(d > far)
-    {
-      far = d;
-      apex = b;
-    }
-  }
-  return apex;
-}
-
 // a polynomial curve (x(u), y(u)) of degree `d` fitted to weighted points with parameters u in [-1, 1]
 inline std::array<Eigen::VectorXd, 2> fit_polynomial_curve(const std::vector<V2>& q, const std::vector<double>& u,
                                                           const std::vector<double>& w, int d)
