@@ -216,6 +216,12 @@ int main(int argc, char** argv)
     if(!scan.report.unchanged())
       std::fprintf(stderr, "segment_teeth: warning: %s: the mesh was repaired (%s); every face of the file keeps a label\n",
                    in.c_str(), scan.report.summary().c_str());
+    if(!quiet)
+    {
+      std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", "read", 1e3 * scan.times.read);
+      std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", "repair", 1e3 * scan.times.repair);
+      std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", "mesh", 1e3 * scan.times.mesh);
+    }
     namespace P = DS::parameters;
     const std::function<void(const std::string&, double)> progress = [&](const std::string& stage, double seconds) {
       if(!quiet)
@@ -253,7 +259,11 @@ int main(int argc, char** argv)
     if(!seeds_file.empty())
       apply_seeds_file(seeds_file, *s);
 
+    CGAL::Real_timer output_timer;
+    output_timer.start();
     const std::vector<int> labels = scan.labels_on_input_faces(CGAL::make_property_map(s->face_labels()));
+    if(!quiet)
+      std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", "labels on the file", 1e3 * output_timer.time());
     if(!quiet)
     {
       const auto& t = s->times();
@@ -289,10 +299,14 @@ int main(int argc, char** argv)
     {
       if(!out.empty())
       {
+        output_timer.reset();
         DS::IO::write_labeled_PLY(out, scan.input, labels,
                                   {"segment_teeth: label 0 = gingiva, 1..K = teeth in arch order"});
         if(!quiet)
+        {
+          std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", "write", 1e3 * output_timer.time());
           std::printf("wrote %s\n", out.c_str());
+        }
       }
       if(!json_file.empty())
       {

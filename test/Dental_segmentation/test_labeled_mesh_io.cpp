@@ -7,6 +7,9 @@
 #include <CGAL/IO/polygon_soup_io.h>
 
 #include <iostream>
+#include <algorithm>
+#include <cstdint>
+#include <fstream>
 #include <iterator>
 
 namespace DS = CGAL::Dental_segmentation;
@@ -324,4 +327,123 @@ TEST(LabeledMeshIO, DuplicateFacesAreLeftOut)
   const std::vector<int> back = scan.labels_on_input_faces(CGAL::make_property_map(mesh_labels));
   EXPECT_EQ(back.size(), 4u);
   EXPECT_EQ(back[3], 0); // its twin's
+}
+
+namespace {
+
+// a binary PLY of the square soup, written byte by byte in a chosen layout
+std::string binary_square_ply(const std::string& name, bool big_endian, bool doubles, bool label_first,
+                              bool extra_element)
+{
+  const auto soup = square_soup();
+  std::string header = std::string("ply\nformat ") + (big_endian ? "binary_big_endian" : "binary_little_endian") +
+                       " 1.0\ncomment a test\nelement vertex 5\nproperty " + (doubles ? "double" : "float") +
+                       " x\nproperty " + (doubles ? "double" : "float") + " y\nproperty uchar flag\nproperty " +
+                       (doubles ? "double" : "float") + " z\nelement face 3\n";
+  header += label_first ? "property short label\nproperty list uchar int vertex_indices\n"
+                        : "property list int uint vertex_indices\nproperty int label\n";
+  if(extra_element)
+    header += "element material 2\nproperty uchar red\n";
+  header += "end_header\n";
+  std::string body;
+  auto put = [&](const void* p, std::size_t n) {
+    std::string b(static_cast<const char*>(p), n);
+    if(big_endian)
+      std::reverse(b.begin(), b.end());
+    body += b;
+  };
+  for(const auto& p : soup.points)
+  {
+    for(int k = 0; k < 3; ++k)
+    {
+      if(k == 2)
+        body.push_back(char(1)); // flag, before z
+      if(doubles)
+        put(&p[k], 8);
+      else
+      {
+        const float f = float(p[k]);
+        put(&f, 4);
+      }
+    }
+  }
+  for(std::size_t j = 0; j < soup.triangles.size(); ++j)
+  {
+    if(label_first)
+    {
+      const std::int16_t l = std::int16_t(soup.face_labels[j]);
+      put(&l, 2);
+      body.push_back(char(3));
+    }
+    else
+    {
+      const std::int32_t n = 3;
+      put(&n, 4);
+    }
+    for(std::size_t v : soup.triangles[j])
+    {
+      const std::int32_t i = std::int32_t(v);
+      put(&i, 4);
+    }
+    if(!label_first)
+    {
+      const std::int32_t l = soup.face_labels[j];
+      put(&l, 4);
+    }
+  }
+  if(extra_element)
+    body += std::string("\x05\x06", 2);
+  return test_helpers::write_text(name, header + body);
+}
+
+} // namespace
+
+// binary PLYs are read at once when their layout allows it: labels before or after the indices,
+// float or double coordinates, other scalar properties and elements, both byte orders, the same
+// soup each time
+TEST(LabeledMeshIO, BinaryPLYLayoutsReadAlike)
+{
+  const auto soup = square_soup();
+  for(int big = 0; big < 2; ++big)
+    for(int doubles = 0; doubles < 2; ++doubles)
+      for(int label_first = 0; label_first < 2; ++label_first)
+        for(int extra = 0; extra < 2; ++extra)
+        {
+          SCOPED_TRACE(std::to_string(big) + std::to_string(doubles) + std::to_string(label_first) + std::to_string(extra));
+          const auto s = DS::IO::read_triangle_soup(binary_square_ply("layout.ply", big, doubles, label_first, extra));
+          EXPECT_EQ(s.points, soup.points);
+          EXPECT_EQ(s.triangles, soup.triangles);
+          EXPECT_EQ(s.face_labels, soup.face_labels);
+          EXPECT_EQ(s.comments, std::vector<std::string>{"a test"});
+        }
+  // a truncated body is an error, not a short soup
+  const std::string path = binary_square_ply("layout.ply", false, false, false, false);
+  std::ifstream in(path, std::ios::binary);
+  std::string all((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  const std::string cut = test_helpers::write_text("truncated.ply", all.substr(0, all.size() - 6));
+  EXPECT_THROW(DS::IO::read_triangle_soup(cut), DS::Input_error);
+}
+
+// the one-pass check that lets a clean soup skip PMP's orientation: clean meshes pass; a flipped
+// face, an edge of three faces and two fans on one point do not
+TEST(LabeledMeshIO, CleanSoupsAreRecognised)
+{
+  using DS::IO::internal::is_oriented_manifold_soup;
+  typedef std::vector<std::vector<std::size_t> > Polygons;
+  // a square of two triangles, and a closed tetrahedron
+  EXPECT_TRUE(is_oriented_manifold_soup(4, Polygons{{0, 1, 2}, {0, 2, 3}}));
+  EXPECT_TRUE(is_oriented_manifold_soup(4, Polygons{{0, 2, 1}, {0, 1, 3}, {1, 2, 3}, {0, 3, 2}}));
+  EXPECT_FALSE(is_oriented_manifold_soup(4, Polygons{{0, 1, 2}, {0, 3, 2}}));          // flipped
+  EXPECT_FALSE(is_oriented_manifold_soup(5, Polygons{{0, 1, 2}, {1, 0, 3}, {0, 1, 4}})); // three faces on 0-1
+  EXPECT_FALSE(is_oriented_manifold_soup(5, Polygons{{0, 1, 2}, {0, 3, 4}}));          // two fans at 0
+  // a generated jaw is clean, and reads into the same mesh as through PMP's repair
+  const DS::Synthetic_jaw& jaw = test_helpers::small_jaw();
+  const DS::IO::Triangle_soup soup = DS::IO::triangle_soup_of_mesh(jaw.mesh);
+  Polygons p;
+  for(const auto& t : soup.triangles)
+    p.push_back({t[0], t[1], t[2]});
+  EXPECT_TRUE(is_oriented_manifold_soup(soup.points.size(), p));
+  const DS::IO::Repaired_soup r = DS::IO::repair_triangle_soup(soup, true);
+  EXPECT_TRUE(r.report.unchanged());
+  EXPECT_EQ(r.triangles, soup.triangles);
 }

@@ -23,8 +23,10 @@
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/Kernel_traits.h>
+#include <CGAL/Real_timer.h>
 #include <CGAL/property_map.h>
 
+#include <algorithm>
 #include <array>
 #include <cstddef>
 #include <cstdint>
@@ -70,6 +72,81 @@ inline std::vector<std::size_t> weld_by_position(const std::vector<std::array<do
     representative[i] = first.emplace(key, i).first->second;
   }
   return representative;
+}
+
+// whether a soup of triangles on `n` points is already an oriented 2-manifold, so that it needs no
+// orientation and no cut of non-manifold simplices: every directed edge in at most one triangle
+// (then an edge has at most two triangles, oriented alike), and around every point its triangles
+// form one fan (its link, the edges opposite it, one path or one cycle). One sort of the directed
+// edges and one pass over the corners.
+inline bool is_oriented_manifold_soup(std::size_t n, const std::vector<std::vector<std::size_t> >& polygons)
+{
+  std::vector<std::uint64_t> directed;
+  directed.reserve(3 * polygons.size());
+  for(const auto& t : polygons)
+    for(std::size_t k = 0; k < 3; ++k)
+      directed.push_back(std::uint64_t(t[k]) * std::uint64_t(n) + std::uint64_t(t[(k + 1) % 3]));
+  std::sort(directed.begin(), directed.end());
+  if(std::adjacent_find(directed.begin(), directed.end()) != directed.end())
+    return false;
+  // the corners around each point (CSR), then each point's link: a -> b for a triangle (p, a, b)
+  std::vector<std::size_t> first(n + 1, 0);
+  for(const auto& t : polygons)
+    for(std::size_t v : t)
+      ++first[v + 1];
+  for(std::size_t i = 0; i < n; ++i)
+    first[i + 1] += first[i];
+  std::vector<std::size_t> fill(first.begin(), first.end() - 1), corner(3 * polygons.size());
+  for(std::size_t f = 0; f < polygons.size(); ++f)
+    for(std::size_t k = 0; k < 3; ++k)
+      corner[fill[polygons[f][k]]++] = 3 * f + k;
+  std::vector<std::size_t> next(n), stamp(n, std::size_t(-1)), has_in(n, std::size_t(-1));
+  for(std::size_t p = 0; p < n; ++p)
+  {
+    const std::size_t k = first[p + 1] - first[p];
+    if(k == 0)
+      continue;
+    std::size_t start = std::size_t(-1);
+    for(std::size_t c = first[p]; c < first[p + 1]; ++c)
+    {
+      const auto& t = polygons[corner[c] / 3];
+      const std::size_t i = corner[c] % 3;
+      const std::size_t a = t[(i + 1) % 3], b = t[(i + 2) % 3];
+      next[a] = b;
+      stamp[a] = p;
+      has_in[b] = p;
+    }
+    // the link's vertices with no incoming edge start its paths: one at most, then a walk from
+    // it (or, for a cycle, from anywhere) must pass every edge
+    std::size_t starts = 0;
+    for(std::size_t c = first[p]; c < first[p + 1]; ++c)
+    {
+      const auto& t = polygons[corner[c] / 3];
+      const std::size_t a = t[(corner[c] % 3 + 1) % 3];
+      if(has_in[a] != p)
+      {
+        ++starts;
+        start = a;
+      }
+    }
+    if(starts > 1)
+      return false;
+    if(start == std::size_t(-1))
+    {
+      const auto& t = polygons[corner[first[p]] / 3];
+      start = t[(corner[first[p]] % 3 + 1) % 3];
+    }
+    std::size_t steps = 0;
+    for(std::size_t x = start; stamp[x] == p && steps <= k; x = next[x])
+    {
+      ++steps;
+      if(starts == 0 && next[x] == start)
+        break;
+    }
+    if(steps != k)
+      return false;
+  }
+  return true;
 }
 
 // a soup's points as `Point`s and its triangles as polygons of three indices, the form of CGAL's
@@ -253,6 +330,14 @@ struct Scan
   /// for each face of `mesh`, in the order of `faces(mesh)`, its input face.
   std::vector<std::size_t> input_face;
   Repair_report report; ///< what the repair changed
+  /// seconds spent by `read_scan()`: reading the file into `input`, repairing the soup, and
+  /// building `mesh`
+  struct Times
+  {
+    double read = 0;   ///< the file into `input`
+    double repair = 0; ///< the checks and repairs of the soup
+    double mesh = 0;   ///< building `mesh` and the face maps
+  } times;
 
   /// `true` when the file had per-face labels.
   bool has_labels() const { return !input.face_labels.empty(); }
@@ -387,12 +472,19 @@ void read_scan(const std::string& filename, Scan<TriangleMesh>& scan,
 {
   const bool merge = parameters::choose_parameter(
       parameters::get_parameter(np, internal_np::merge_duplicate_points), true);
+  CGAL::Real_timer timer;
+  timer.start();
   scan.input = read_triangle_soup(filename);
+  scan.times.read = timer.time();
+  timer.reset();
   Repaired_soup repaired = repair_triangle_soup(scan.input, merge);
   if(repaired.triangles.empty())
     throw Input_error(filename + ": no valid triangle is left after the repair (all " +
                       std::to_string(scan.input.triangles.size()) + " faces are degenerate)");
+  scan.times.repair = timer.time();
+  timer.reset();
   build_scan_mesh(repaired, scan);
+  scan.times.mesh = timer.time();
 }
 
 /*!

@@ -155,6 +155,21 @@ struct PLY_layout
   bool ascii = false;
   bool big_endian = false;
   std::vector<std::vector<std::pair<std::size_t, bool> > > lists;
+  // for the bulk reader of binary files: per element its name and count, per property its name,
+  // its type (for a list: its items' type) and for a list its count's type
+  struct Property
+  {
+    std::string name, type, count_type;
+  };
+  struct Element
+  {
+    std::string name;
+    unsigned long long count = 0;
+    std::vector<Property> properties;
+  };
+  std::vector<Element> elements;
+  std::size_t header_bytes = 0;
+  std::vector<std::string> comments; // the header's comment lines, without "comment "
 };
 
 // Checks a PLY header before CGAL's reader sees it (which trusts it: a property before any
@@ -212,6 +227,7 @@ inline PLY_layout check_PLY_header(const std::string& filename, std::istream& is
       e.count = std::stoull(count);
       elements.push_back(e);
       layout.lists.emplace_back();
+      layout.elements.push_back({e.name, e.count, {}});
     }
     else if(keyword == "property")
     {
@@ -232,20 +248,35 @@ inline PLY_layout check_PLY_header(const std::string& filename, std::istream& is
         const bool is_signed = count_type == "char" || count_type == "int8" || count_type == "short" ||
                                count_type == "int16" || count_type == "int" || count_type == "int32";
         layout.lists.back().push_back({bytes, is_signed});
+        std::string name;
+        words >> name;
+        layout.elements.back().properties.push_back({name, item_type, count_type});
       }
       else if((bytes = PLY_type_size(type)) == 0)
         fail("a property has an unknown type '" + type + "'");
       else
+      {
         layout.lists.back().push_back({0, false});
+        std::string name;
+        words >> name;
+        layout.elements.back().properties.push_back({name, type, ""});
+      }
       elements.back().min_bytes += layout.ascii ? 2 : bytes; // ASCII: at least one digit and a separator
     }
     else if(keyword == "end_header")
       ended = true;
+    else if(keyword == "comment")
+    {
+      const std::string text = line.size() > 8 ? line.substr(8) : std::string();
+      if(!text.empty())
+        layout.comments.push_back(text);
+    }
     else if(keyword != "comment" && keyword != "obj_info" && !keyword.empty())
       fail("unknown header line '" + line.substr(0, 40) + "'");
   }
   if(!ended)
     fail("no 'end_header'");
+  layout.header_bytes = header_bytes;
   if(!has_format)
     fail("no 'format' line");
   const unsigned long long body = static_cast<unsigned long long>(std::max<std::streamoff>(0, file_size - static_cast<std::streamoff>(header_bytes)));
@@ -357,8 +388,198 @@ inline void check_OFF_header(const std::string& filename, std::istream& is, std:
   is.seekg(0, std::ios::beg);
 }
 
+// A binary PLY's body read at once and decoded in place: the common case of a scan (one vertex
+// element with float or double x, y, z, one face element with a list of vertex indices and maybe an
+// integer label before or after it, any other scalar properties and elements without lists). Returns false, having
+// read nothing, for any other layout; throws Input_error for a truncated body or a face that is
+// not a triangle, as the generic reader does.
+inline bool read_binary_PLY_bulk(const std::string& filename, std::istream& is, const PLY_layout& layout,
+                                 Triangle_soup& soup)
+{
+  if(layout.ascii)
+    return false;
+  struct Field
+  {
+    std::size_t offset = 0, size = 0; // scalars: where in the item, and how many bytes
+    char kind = 'i';                  // 'f' floating point, 'i' signed, 'u' unsigned
+  };
+  auto field_of = [](const std::string& type) {
+    Field f;
+    f.size = PLY_type_size(type);
+    f.kind = type.find("float") != std::string::npos || type == "double" ? 'f'
+             : type[0] == 'u' ? 'u' : 'i';
+    return f;
+  };
+  // the elements: each a fixed-size item, except the face element's one list (its indices)
+  std::size_t vertex_element = layout.elements.size(), face_element = layout.elements.size();
+  for(std::size_t e = 0; e < layout.elements.size(); ++e)
+  {
+    const std::string& n = layout.elements[e].name;
+    if((n == "vertex" || n == "vertices") && vertex_element == layout.elements.size())
+      vertex_element = e;
+    else if((n == "face" || n == "faces") && face_element == layout.elements.size())
+      face_element = e;
+  }
+  if(vertex_element == layout.elements.size() || face_element == layout.elements.size())
+    return false;
+  Field xyz[3], label, count, index;
+  bool has[3] = {false, false, false}, has_label = false, has_list = false, label_after_list = false;
+  std::size_t before_list = 0, after_list = 0; // face item bytes before and after the list
+  std::vector<std::size_t> item_bytes(layout.elements.size(), 0);
+  for(std::size_t e = 0; e < layout.elements.size(); ++e)
+    for(const PLY_layout::Property& p : layout.elements[e].properties)
+    {
+      if(!p.count_type.empty())
+      {
+        if(e != face_element || has_list || (p.name != "vertex_indices" && p.name != "vertex_index"))
+          return false;
+        has_list = true;
+        count = field_of(p.count_type);
+        index = field_of(p.type);
+        if(index.kind == 'f')
+          return false;
+        continue;
+      }
+      Field f = field_of(p.type);
+      std::size_t& at = e == face_element ? (has_list ? after_list : before_list) : item_bytes[e];
+      f.offset = at;
+      at += f.size;
+      if(e == vertex_element)
+        for(int k = 0; k < 3; ++k)
+          if(p.name == std::string(1, char('x' + k)))
+          {
+            if(f.kind != 'f')
+              return false;
+            xyz[k] = f;
+            has[k] = true;
+          }
+      if(e == face_element && p.name == "label")
+      {
+        if(f.kind == 'f')
+          return false;
+        label = f;
+        has_label = true;
+        label_after_list = has_list;
+      }
+    }
+  if(!has[0] || !has[1] || !has[2] || !has_list)
+    return false;
+  // the body at once
+  is.clear();
+  is.seekg(0, std::ios::end);
+  const std::streamoff size = is.tellg();
+  const std::streamoff body_size = size - std::streamoff(layout.header_bytes);
+  if(body_size < 0)
+    return false;
+  std::vector<unsigned char> body(static_cast<std::size_t>(body_size));
+  is.seekg(std::streamoff(layout.header_bytes), std::ios::beg);
+  is.read(reinterpret_cast<char*>(body.data()), body_size);
+  if(is.gcount() != body_size)
+    return false;
+  const bool swap = layout.big_endian != [] {
+    const std::uint16_t probe = 1;
+    unsigned char first = 0;
+    std::memcpy(&first, &probe, 1);
+    return first != 1;
+  }();
+  auto truncated = [&](const std::string& element, unsigned long long item, unsigned long long count_) {
+    return Input_error(filename + ": the PLY file is truncated or corrupt (element '" + element + "', item " +
+                       std::to_string(item) + " of " + std::to_string(count_) + ")");
+  };
+  auto as_double = [&](const unsigned char* at, const Field& f) {
+    unsigned char c[8];
+    std::memcpy(c, at + f.offset, f.size);
+    if(swap)
+      std::reverse(c, c + f.size);
+    if(f.size == 4)
+    {
+      float x;
+      std::memcpy(&x, c, 4);
+      return double(x);
+    }
+    double x;
+    std::memcpy(&x, c, 8);
+    return x;
+  };
+  auto as_integer = [&](const unsigned char* at, const Field& f) {
+    unsigned char c[8] = {0, 0, 0, 0, 0, 0, 0, 0};
+    std::memcpy(c, at + f.offset, f.size);
+    if(swap)
+      std::reverse(c, c + f.size);
+    unsigned long long u = 0;
+    for(std::size_t k = 0; k < f.size; ++k)
+      u |= static_cast<unsigned long long>(c[k]) << (8 * k);
+    long long v = static_cast<long long>(u);
+    if(f.kind == 'i' && f.size < 8 && (u >> (8 * f.size - 1)) != 0)
+      v -= static_cast<long long>(1ull << (8 * f.size));
+    return v;
+  };
+  std::size_t at = 0;
+  for(std::size_t e = 0; e < layout.elements.size(); ++e)
+  {
+    const PLY_layout::Element& el = layout.elements[e];
+    if(e != face_element)
+    {
+      if(item_bytes[e] * el.count > body.size() - at)
+        throw truncated(el.name, (body.size() - at) / std::max<std::size_t>(1, item_bytes[e]), el.count);
+      if(e == vertex_element)
+      {
+        soup.points.resize(el.count);
+        for(unsigned long long j = 0; j < el.count; ++j, at += item_bytes[e])
+          for(int k = 0; k < 3; ++k)
+            soup.points[j][k] = as_double(body.data() + at, xyz[k]);
+      }
+      else
+        at += item_bytes[e] * el.count;
+      continue;
+    }
+    soup.triangles.resize(el.count);
+    if(has_label)
+      soup.face_labels.resize(el.count);
+    for(unsigned long long j = 0; j < el.count; ++j)
+    {
+      if(before_list + count.size > body.size() - at)
+        throw truncated(el.name, j, el.count);
+      if(has_label && !label_after_list)
+        soup.face_labels[j] = static_cast<int>(as_integer(body.data() + at, label));
+      at += before_list;
+      const long long n = as_integer(body.data() + at, count);
+      at += count.size;
+      if(n < 0 || n > maximum_face_size)
+        throw Input_error(filename + ": the PLY file is corrupt (element '" + el.name + "', item " +
+                          std::to_string(j) + ": a list of " + std::to_string(n) +
+                          " values; only triangle meshes are supported)");
+      if(std::size_t(n) * index.size > body.size() - at)
+        throw truncated(el.name, j, el.count);
+      if(n != 3)
+        throw Input_error(filename + ": face " + std::to_string(j) + " has " + std::to_string(n) +
+                          " vertices; only triangle meshes are supported");
+      for(std::size_t k = 0; k < 3; ++k, at += index.size)
+      {
+        const long long v = as_integer(body.data() + at, index);
+        if(v < 0)
+          throw Input_error(filename + ": face " + std::to_string(j) + " has a negative vertex index");
+        soup.triangles[j][k] = static_cast<std::size_t>(v);
+      }
+      if(after_list > body.size() - at)
+        throw truncated(el.name, j, el.count);
+      if(has_label && label_after_list)
+        soup.face_labels[j] = static_cast<int>(as_integer(body.data() + at, label));
+      at += after_list;
+    }
+  }
+  return true;
+}
+
 inline void read_PLY_soup(const std::string& filename, std::istream& is, const PLY_layout& layout, Triangle_soup& soup)
 {
+  if(read_binary_PLY_bulk(filename, is, layout, soup))
+  {
+    soup.comments = layout.comments;
+    return;
+  }
+  is.clear();
+  is.seekg(0, std::ios::beg);
   CGAL::IO::internal::PLY_reader reader(false);
   if(!reader.init(is))
     throw Input_error(filename + ": not a valid PLY file (bad or incomplete header)");
@@ -583,31 +804,38 @@ CGAL_DENTAL_SEGMENTATION_DECL Repaired_soup repair_triangle_soup(const Triangle_
       representative[i] = i;
 
   // 2. faces that repeat a vertex, and faces on the same three points as an earlier face, are left out
-  std::set<std::array<std::size_t, 3> > corners;
-  std::vector<std::vector<std::size_t> > polygons;
-  polygons.reserve(soup.triangles.size());
-  std::vector<std::size_t> input_face;
-  input_face.reserve(soup.triangles.size());
+  std::vector<std::pair<std::array<std::size_t, 3>, std::size_t> > keys; // sorted corners, face
+  keys.reserve(soup.triangles.size());
   for(std::size_t j = 0; j < soup.triangles.size(); ++j)
   {
-    const std::size_t a = representative[soup.triangles[j][0]];
-    const std::size_t b = representative[soup.triangles[j][1]];
-    const std::size_t c = representative[soup.triangles[j][2]];
-    if(a == b || b == c || a == c)
+    std::array<std::size_t, 3> key{{representative[soup.triangles[j][0]], representative[soup.triangles[j][1]],
+                                    representative[soup.triangles[j][2]]}};
+    if(key[0] == key[1] || key[1] == key[2] || key[0] == key[2])
     {
       ++report.degenerate_faces;
       continue;
     }
-    std::array<std::size_t, 3> key{{a, b, c}};
     std::sort(key.begin(), key.end());
-    if(!corners.insert(key).second)
-    {
-      ++report.duplicate_faces;
-      continue;
-    }
-    polygons.push_back({a, b, c});
-    input_face.push_back(j);
+    keys.push_back({key, j});
   }
+  std::sort(keys.begin(), keys.end());
+  std::vector<char> kept_face(soup.triangles.size(), 0);
+  for(std::size_t i = 0; i < keys.size(); ++i)
+    if(i == 0 || keys[i].first != keys[i - 1].first)
+      kept_face[keys[i].second] = 1;
+    else
+      ++report.duplicate_faces;
+  std::vector<std::vector<std::size_t> > polygons;
+  polygons.reserve(keys.size());
+  std::vector<std::size_t> input_face;
+  input_face.reserve(keys.size());
+  for(std::size_t j = 0; j < soup.triangles.size(); ++j)
+    if(kept_face[j])
+    {
+      polygons.push_back({representative[soup.triangles[j][0]], representative[soup.triangles[j][1]],
+                          representative[soup.triangles[j][2]]});
+      input_face.push_back(j);
+    }
 
   // 3. unused points are left out, the others keep their order
   std::vector<std::size_t> new_index(soup.points.size(), std::size_t(-1));
@@ -628,10 +856,13 @@ CGAL_DENTAL_SEGMENTATION_DECL Repaired_soup repair_triangle_soup(const Triangle_
     for(std::size_t& v : p)
       v = new_index[v];
 
-  // 4. orientation and non-manifold simplices (CGAL PMP)
-  internal::Counting_orientation_visitor visitor(&report);
-  CGAL::Polygon_mesh_processing::orient_polygon_soup(points, polygons,
-                                                     CGAL::parameters::visitor(visitor));
+  // 4. orientation and non-manifold simplices: nothing to do for an oriented 2-manifold soup (the
+  // common case, checked in one pass), else CGAL PMP's orient_polygon_soup()
+  if(!internal::is_oriented_manifold_soup(points.size(), polygons))
+  {
+    internal::Counting_orientation_visitor visitor(&report);
+    CGAL::Polygon_mesh_processing::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor));
+  }
 
   out.points.reserve(points.size());
   for(const Point& p : points)
