@@ -5,6 +5,7 @@
 
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/IO/polygon_soup_io.h>
+#include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
 
 #include <iostream>
 #include <algorithm>
@@ -446,4 +447,73 @@ TEST(LabeledMeshIO, CleanSoupsAreRecognised)
   const DS::IO::Repaired_soup r = DS::IO::repair_triangle_soup(soup, true);
   EXPECT_TRUE(r.report.unchanged());
   EXPECT_EQ(r.triangles, soup.triangles);
+}
+
+namespace {
+struct Whole_soup_counts
+{
+  std::size_t edges = 0, vertices = 0, reversed = 0;
+};
+struct Counting : public CGAL::Polygon_mesh_processing::Default_orientation_visitor
+{
+  Whole_soup_counts* c;
+  explicit Counting(Whole_soup_counts* counts) : c(counts) {}
+  void non_manifold_edge(std::size_t, std::size_t, std::size_t) { ++c->edges; }
+  void non_manifold_vertex(std::size_t, std::size_t) { ++c->vertices; }
+  void polygon_orientation_reversed(std::size_t) { ++c->reversed; }
+};
+} // namespace
+
+// defects in a large clean soup are repaired around them only, with what PMP on the whole soup
+// would report: a grid of 40 x 40 squares with one triangle flipped, one edge given a third
+// triangle and one point where two fans meet
+TEST(LabeledMeshIO, DefectsAreRepairedWhereTheyAre)
+{
+  DS::IO::Triangle_soup soup;
+  const int n = 40;
+  for(int j = 0; j <= n; ++j)
+    for(int i = 0; i <= n; ++i)
+      soup.points.push_back({{double(i), double(j), 0.}});
+  auto at = [&](int i, int j) { return std::size_t(j * (n + 1) + i); };
+  for(int j = 0; j < n; ++j)
+    for(int i = 0; i < n; ++i)
+    {
+      soup.triangles.push_back({{at(i, j), at(i + 1, j), at(i + 1, j + 1)}});
+      soup.triangles.push_back({{at(i, j), at(i + 1, j + 1), at(i, j + 1)}});
+    }
+  std::swap(soup.triangles[500][1], soup.triangles[500][2]); // flipped
+  soup.points.push_back({{10.5, 10.5, 3.}});                  // a fin on the edge (10,10)-(11,11)
+  soup.triangles.push_back({{at(10, 10), at(11, 11), soup.points.size() - 1}});
+  // a cone standing on the grid's point (30, 30): two fans there
+  soup.points.push_back({{30., 30., 5.}});
+  soup.points.push_back({{31., 30., 5.}});
+  soup.points.push_back({{30., 31., 5.}});
+  const std::size_t a = soup.points.size() - 3;
+  soup.triangles.push_back({{at(30, 30), a + 1, a + 2}});
+  soup.triangles.push_back({{a, a + 2, a + 1}});
+  const DS::IO::Repaired_soup local = DS::IO::repair_triangle_soup(soup, false);
+  // PMP on the whole soup
+  std::vector<CGAL::Epick::Point_3> points;
+  std::vector<std::vector<std::size_t> > polygons;
+  for(const auto& p : soup.points)
+    points.emplace_back(p[0], p[1], p[2]);
+  for(const auto& t : soup.triangles)
+    polygons.push_back({t[0], t[1], t[2]});
+  Whole_soup_counts whole;
+  CGAL::Polygon_mesh_processing::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(Counting(&whole)));
+  EXPECT_EQ(local.points.size(), points.size());
+  EXPECT_EQ(local.triangles.size(), soup.triangles.size());
+  EXPECT_EQ(local.report.non_manifold_edges, whole.edges);
+  EXPECT_EQ(local.report.non_manifold_vertices, whole.vertices);
+  EXPECT_EQ(local.report.reoriented_faces, whole.reversed);
+  EXPECT_GE(whole.edges, 1u);
+  EXPECT_GE(whole.vertices, 1u);
+  EXPECT_GE(whole.reversed, 1u);
+  std::vector<std::vector<std::size_t> > result;
+  for(const auto& t : local.triangles)
+    result.push_back({t[0], t[1], t[2]});
+  EXPECT_TRUE(DS::IO::internal::is_oriented_manifold_soup(local.points.size(), result));
+  // away from the defects nothing changed
+  for(std::size_t f = 0; f < 400; ++f)
+    EXPECT_EQ(local.triangles[f], soup.triangles[f]);
 }

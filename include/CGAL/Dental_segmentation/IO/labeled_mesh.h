@@ -74,21 +74,26 @@ inline std::vector<std::size_t> weld_by_position(const std::vector<std::array<do
   return representative;
 }
 
-// whether a soup of triangles on `n` points is already an oriented 2-manifold, so that it needs no
-// orientation and no cut of non-manifold simplices: every directed edge in at most one triangle
-// (then an edge has at most two triangles, oriented alike), and around every point its triangles
-// form one fan (its link, the edges opposite it, one path or one cycle). One sort of the directed
-// edges and one pass over the corners.
-inline bool is_oriented_manifold_soup(std::size_t n, const std::vector<std::vector<std::size_t> >& polygons)
+// the points of a soup of triangles on `n` points around which it is not an oriented 2-manifold,
+// in increasing order: the two ends of a directed edge that is in more than one triangle (its
+// triangles disagree in orientation, or the edge has more than two), and the points whose
+// triangles do not form one fan (their link, the edges opposite them, is not one path or one
+// cycle). One sort of the directed edges and one pass over the corners.
+inline std::vector<std::size_t> non_manifold_points(std::size_t n, const std::vector<std::vector<std::size_t> >& polygons)
 {
+  std::vector<char> bad(n, 0);
   std::vector<std::uint64_t> directed;
   directed.reserve(3 * polygons.size());
   for(const auto& t : polygons)
     for(std::size_t k = 0; k < 3; ++k)
       directed.push_back(std::uint64_t(t[k]) * std::uint64_t(n) + std::uint64_t(t[(k + 1) % 3]));
   std::sort(directed.begin(), directed.end());
-  if(std::adjacent_find(directed.begin(), directed.end()) != directed.end())
-    return false;
+  for(std::size_t i = 1; i < directed.size(); ++i)
+    if(directed[i] == directed[i - 1])
+    {
+      bad[std::size_t(directed[i] / n)] = 1;
+      bad[std::size_t(directed[i] % n)] = 1;
+    }
   // the corners around each point (CSR), then each point's link: a -> b for a triangle (p, a, b)
   std::vector<std::size_t> first(n + 1, 0);
   for(const auto& t : polygons)
@@ -104,9 +109,8 @@ inline bool is_oriented_manifold_soup(std::size_t n, const std::vector<std::vect
   for(std::size_t p = 0; p < n; ++p)
   {
     const std::size_t k = first[p + 1] - first[p];
-    if(k == 0)
+    if(k == 0 || bad[p])
       continue;
-    std::size_t start = std::size_t(-1);
     for(std::size_t c = first[p]; c < first[p + 1]; ++c)
     {
       const auto& t = polygons[corner[c] / 3];
@@ -118,7 +122,7 @@ inline bool is_oriented_manifold_soup(std::size_t n, const std::vector<std::vect
     }
     // the link's vertices with no incoming edge start its paths: one at most, then a walk from
     // it (or, for a cycle, from anywhere) must pass every edge
-    std::size_t starts = 0;
+    std::size_t starts = 0, start = std::size_t(-1);
     for(std::size_t c = first[p]; c < first[p + 1]; ++c)
     {
       const auto& t = polygons[corner[c] / 3];
@@ -129,24 +133,33 @@ inline bool is_oriented_manifold_soup(std::size_t n, const std::vector<std::vect
         start = a;
       }
     }
-    if(starts > 1)
-      return false;
     if(start == std::size_t(-1))
     {
       const auto& t = polygons[corner[first[p]] / 3];
       start = t[(corner[first[p]] % 3 + 1) % 3];
     }
     std::size_t steps = 0;
-    for(std::size_t x = start; stamp[x] == p && steps <= k; x = next[x])
+    for(std::size_t x = start; starts <= 1 && stamp[x] == p && steps <= k; x = next[x])
     {
       ++steps;
       if(starts == 0 && next[x] == start)
         break;
     }
-    if(steps != k)
-      return false;
+    if(starts > 1 || steps != k)
+      bad[p] = 1;
   }
-  return true;
+  std::vector<std::size_t> out;
+  for(std::size_t p = 0; p < n; ++p)
+    if(bad[p])
+      out.push_back(p);
+  return out;
+}
+
+// whether a soup of triangles on `n` points is already an oriented 2-manifold, so that it needs no
+// orientation and no cut of non-manifold simplices
+inline bool is_oriented_manifold_soup(std::size_t n, const std::vector<std::vector<std::size_t> >& polygons)
+{
+  return non_manifold_points(n, polygons).empty();
 }
 
 // a soup's points as `Point`s and its triangles as polygons of three indices, the form of CGAL's

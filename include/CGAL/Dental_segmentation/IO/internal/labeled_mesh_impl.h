@@ -26,6 +26,7 @@
 #include <cmath>
 #include <cstring>
 #include <fstream>
+#include <map>
 #include <set>
 #include <sstream>
 #include <unordered_map>
@@ -731,6 +732,185 @@ void put_le(std::ostream& os, T value)
   os.write(reinterpret_cast<const char*>(bytes), sizeof(T));
 }
 
+// what PMP's soup orientation did on a part of a soup (in that part's indices); PMP copies its
+// visitor, so the record is kept apart
+struct Local_orientation_record
+{
+  std::size_t non_manifold_edges = 0;
+  std::vector<std::size_t> non_manifold_vertices;
+  std::vector<std::pair<std::size_t, std::size_t> > duplicated; // (old, new)
+};
+struct Local_orientation_visitor : public CGAL::Polygon_mesh_processing::Default_orientation_visitor
+{
+  Local_orientation_record* record;
+  explicit Local_orientation_visitor(Local_orientation_record* r) : record(r) {}
+  void non_manifold_edge(std::size_t, std::size_t, std::size_t) { ++record->non_manifold_edges; }
+  void non_manifold_vertex(std::size_t v, std::size_t) { record->non_manifold_vertices.push_back(v); }
+  void duplicated_vertex(std::size_t v, std::size_t w) { record->duplicated.push_back({v, w}); }
+};
+
+// Orients and makes 2-manifold only the part of a soup around its non-manifold points `bad`, with
+// CGAL PMP's orient_polygon_soup() on the triangles within two rings of them: the rest of a scan
+// is already an oriented 2-manifold (the common case: a few bad spots in a clean scan), and PMP on
+// the whole soup takes most of the time of reading it. Points of that part that PMP duplicates are
+// kept only when all their triangles are in the part (elsewhere PMP saw only some of their fans);
+// each connected piece of the part keeps the orientation that most of its edges with the rest
+// agree with. Returns false, leaving the soup as it was, when the result is still not an oriented
+// 2-manifold (then PMP must see the whole soup).
+template <typename Point>
+bool orient_around(std::vector<Point>& points, std::vector<std::vector<std::size_t> >& polygons,
+                   const std::vector<std::size_t>& bad, Repair_report& report)
+{
+  const std::size_t n = points.size(), m = polygons.size();
+  std::vector<std::size_t> first(n + 1, 0);
+  for(const auto& t : polygons)
+    for(std::size_t v : t)
+      ++first[v + 1];
+  for(std::size_t i = 0; i < n; ++i)
+    first[i + 1] += first[i];
+  std::vector<std::size_t> fill(first.begin(), first.end() - 1), star(3 * m);
+  for(std::size_t f = 0; f < m; ++f)
+    for(std::size_t v : polygons[f])
+      star[fill[v]++] = f;
+  // the part: the triangles around the bad points, and two rings more
+  std::vector<char> in_part(m, 0), seen(n, 0);
+  std::vector<std::size_t> frontier = bad, part;
+  for(std::size_t v : bad)
+    seen[v] = 1;
+  for(int ring = 0; ring < 3; ++ring)
+  {
+    std::vector<std::size_t> next;
+    for(std::size_t v : frontier)
+      for(std::size_t c = first[v]; c < first[v + 1]; ++c)
+        if(!in_part[star[c]])
+        {
+          in_part[star[c]] = 1;
+          part.push_back(star[c]);
+          for(std::size_t w : polygons[star[c]])
+            if(!seen[w])
+            {
+              seen[w] = 1;
+              next.push_back(w);
+            }
+        }
+    frontier.swap(next);
+  }
+  std::sort(part.begin(), part.end());
+  // the part as a soup of its own
+  std::vector<std::size_t> local(n, std::size_t(-1)), global;
+  std::vector<Point> part_points;
+  std::vector<std::vector<std::size_t> > part_polygons;
+  for(std::size_t f : part)
+  {
+    std::vector<std::size_t> t;
+    for(std::size_t v : polygons[f])
+    {
+      if(local[v] == std::size_t(-1))
+      {
+        local[v] = global.size();
+        global.push_back(v);
+        part_points.push_back(points[v]);
+      }
+      t.push_back(local[v]);
+    }
+    part_polygons.push_back(t);
+  }
+  const std::vector<std::vector<std::size_t> > before = polygons;
+  const std::size_t points_before = points.size();
+  Local_orientation_record visitor;
+  CGAL::Polygon_mesh_processing::orient_polygon_soup(part_points, part_polygons,
+                                                     CGAL::parameters::visitor(Local_orientation_visitor(&visitor)));
+  auto interior = [&](std::size_t v) { // all its triangles in the part
+    for(std::size_t c = first[v]; c < first[v + 1]; ++c)
+      if(!in_part[star[c]])
+        return false;
+    return true;
+  };
+  // the part's new points: kept for interior points, else the original again
+  std::vector<std::size_t> to_global(global);
+  to_global.resize(part_points.size(), std::size_t(-1));
+  std::size_t kept = 0;
+  for(const auto& d : visitor.duplicated)
+  {
+    const std::size_t original = to_global[d.first];
+    if(interior(original))
+    {
+      to_global[d.second] = points.size();
+      points.push_back(points[original]);
+      ++kept;
+    }
+    else
+      to_global[d.second] = original;
+  }
+  for(std::size_t i = 0; i < part.size(); ++i)
+    for(std::size_t k = 0; k < 3; ++k)
+      polygons[part[i]][k] = to_global[part_polygons[i][k]];
+  // each connected piece of the part: the orientation most of its edges with the rest agree with
+  {
+    std::map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t> > edge_faces; // the part's edges
+    for(std::size_t f : part)
+      for(std::size_t k = 0; k < 3; ++k)
+      {
+        const std::size_t a = polygons[f][k], b = polygons[f][(k + 1) % 3];
+        edge_faces[{std::min(a, b), std::max(a, b)}].push_back(f);
+      }
+    boost::disjoint_sets_with_storage<> pieces(m);
+    for(const auto& ef : edge_faces)
+      for(std::size_t i = 1; i < ef.second.size(); ++i)
+        pieces.union_set(ef.second[0], ef.second[i]);
+    std::map<std::size_t, long> vote; // piece -> agreeing minus disagreeing edges with the rest
+    for(std::size_t f : part)
+      for(std::size_t k = 0; k < 3; ++k)
+      {
+        const std::size_t a = polygons[f][k], b = polygons[f][(k + 1) % 3];
+        for(std::size_t c = first[std::min(a, points_before - 1)]; a < points_before && c < first[a + 1]; ++c)
+        {
+          const std::size_t g = star[c];
+          if(in_part[g])
+            continue;
+          for(std::size_t j = 0; j < 3; ++j)
+          {
+            if(polygons[g][j] == b && polygons[g][(j + 1) % 3] == a)
+              ++vote[pieces.find_set(f)];
+            else if(polygons[g][j] == a && polygons[g][(j + 1) % 3] == b)
+              --vote[pieces.find_set(f)];
+          }
+        }
+      }
+    for(std::size_t f : part)
+      if(vote[pieces.find_set(f)] < 0)
+        std::reverse(polygons[f].begin(), polygons[f].end());
+  }
+  if(!non_manifold_points(points.size(), polygons).empty())
+  {
+    polygons = before;
+    points.resize(points_before);
+    return false;
+  }
+  report.non_manifold_edges += visitor.non_manifold_edges;
+  for(std::size_t v : visitor.non_manifold_vertices)
+    report.non_manifold_vertices += v < global.size() && interior(global[v]) ? 1 : 0;
+  report.duplicated_points += kept;
+  // a triangle is reoriented when its corners, taken back to the original points, turn the other way
+  std::vector<std::size_t> original(points.size());
+  for(std::size_t v = 0; v < points_before; ++v)
+    original[v] = v;
+  for(const auto& d : visitor.duplicated)
+    if(to_global[d.second] >= points_before)
+      original[to_global[d.second]] = to_global[d.first];
+  for(std::size_t f : part)
+  {
+    const auto& t = polygons[f];
+    const auto& o = before[f];
+    std::size_t k = 0;
+    while(k < 3 && o[k] != original[t[0]])
+      ++k;
+    if(k < 3 && o[(k + 1) % 3] != original[t[1]])
+      ++report.reoriented_faces;
+  }
+  return true;
+}
+
 } // namespace internal
 
 CGAL_DENTAL_SEGMENTATION_DECL Triangle_soup read_triangle_soup(const std::string& filename)
@@ -857,8 +1037,10 @@ CGAL_DENTAL_SEGMENTATION_DECL Repaired_soup repair_triangle_soup(const Triangle_
       v = new_index[v];
 
   // 4. orientation and non-manifold simplices: nothing to do for an oriented 2-manifold soup (the
-  // common case, checked in one pass), else CGAL PMP's orient_polygon_soup()
-  if(!internal::is_oriented_manifold_soup(points.size(), polygons))
+  // common case, checked in one pass); CGAL PMP's orient_polygon_soup() around the points where it
+  // is not, or on the whole soup when that is not enough
+  const std::vector<std::size_t> bad = internal::non_manifold_points(points.size(), polygons);
+  if(!bad.empty() && !internal::orient_around(points, polygons, bad, report))
   {
     internal::Counting_orientation_visitor visitor(&report);
     CGAL::Polygon_mesh_processing::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor));
