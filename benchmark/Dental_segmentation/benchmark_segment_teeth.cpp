@@ -1,11 +1,18 @@
-// benchmark_segment_teeth: per-stage and total times of segment_teeth, single-threaded, on
-// generated jaws of --faces faces and on scan files, each as a ratio to the floor (reading the
-// scan, or nothing for a generated jaw, plus one SimplicialLDLT factorisation of the cotangent
-// Laplacian, see benchmark_floor.h), the time of a correction (a gingiva seed and update()) and
-// the process's peak memory so far.
+// benchmark_segment_teeth: the whole segment_teeth command and the method alone, per stage, on scan
+// files and generated jaws, each as a ratio to a floor measured in the same run; the time of 20
+// corrections; the process's peak memory. Medians of --repeat runs.
 //
-//   benchmark_segment_teeth [SCAN ...] [--faces 10000,100000]   (the scans first: --faces takes what follows)
+// The floor: a plain read of the file into arrays (a binary PLY's bytes decoded with no check
+// and no repair; for other formats and generated jaws, nothing) plus one SimplicialLDLT analyse +
+// factorise + solve of the plain cotangent Laplacian of the scan (benchmark_floor.h). The whole
+// command is what `segment_teeth SCAN -o OUT.ply --json OUT.json` does: read, repair, build the
+// mesh, segment, map the labels back to the file's faces, write the labelled PLY and the JSON.
+//
+//   benchmark_segment_teeth [SCAN ...] [--faces 10000,100000] [--repeat 3] [--corrections 20]
+//   benchmark_segment_teeth --executable PATH/segment_teeth --folder DIR [--repeat 3]
+//       (the executable end to end on every scan of DIR, as a process: min / median / max per size)
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
+#include <CGAL/Dental_segmentation/IO/teeth3ds_json.h>
 #include <CGAL/Dental_segmentation/Synthetic_jaw.h>
 #include <CGAL/Dental_segmentation/segment_teeth.h>
 #include "benchmark_floor.h"
@@ -14,10 +21,16 @@
 
 #include <sys/resource.h>
 
+#include <algorithm>
 #include <cstdio>
+#include <cstdlib>
+#include <filesystem>
 #include <iostream>
+#include <map>
+#include <random>
 
 namespace DS = CGAL::Dental_segmentation;
+namespace fs = std::filesystem;
 typedef DS::Synthetic_jaw::Mesh Mesh;
 
 namespace {
@@ -29,58 +42,255 @@ double peak_mb()
   return double(u.ru_maxrss) / 1024.;
 }
 
-void bench(const std::string& name, const Mesh& mesh, double read_time)
+double median(std::vector<double> x)
 {
-  const double floor = read_time + benchmark_floor::floor_time(mesh);
-  const double t0 = benchmark_floor::now();
-  DS::Segmentation<Mesh> s(mesh);
-  const double total = benchmark_floor::now() - t0;
-  const auto t = s.times(); // a copy: update() below replaces them
-  // a correction: the first seed of the middle tooth becomes gingiva
-  double correction = 0;
-  if(!s.teeth().empty())
+  if(x.empty())
+    return 0;
+  std::sort(x.begin(), x.end());
+  return x.size() % 2 ? x[x.size() / 2] : 0.5 * (x[x.size() / 2 - 1] + x[x.size() / 2]);
+}
+
+// one run's times, seconds
+struct Run
+{
+  double plain_read = 0, floor_ldlt = 0;                  // the floor's two parts
+  double read = 0, repair = 0, mesh = 0;                   // read_scan()
+  double detection = 0, cut = 0, factor = 0, solve = 0, boundaries = 0, method = 0;
+  double labels = 0, write = 0;                            // back on the file's faces, the two files
+  double whole = 0;                                        // all of the command
+  std::size_t faces = 0, teeth = 0;
+};
+
+// 20 corrections of the segmentation `s`, as a user makes them: a gingiva seed on a tooth, a
+// tooth's seed on the gingiva next to it, a new tooth, a removal; the times of each, seconds
+std::vector<double> corrections(DS::Segmentation<Mesh>& s, const Mesh& mesh, int count)
+{
+  std::vector<double> times;
+  std::mt19937 random(7);
+  std::vector<Mesh::Vertex_index> all(mesh.vertices().begin(), mesh.vertices().end());
+  for(int k = 0; k < count && !s.teeth().empty(); ++k)
   {
-    const auto nearest = s.nearest_vertex(s.teeth()[s.teeth().size() / 2].seed_points.front());
-    const double c0 = benchmark_floor::now();
-    s.add_seed(nearest, 0);
-    s.update();
-    correction = benchmark_floor::now() - c0;
+    const auto& teeth = s.teeth();
+    const auto& tooth = teeth[std::size_t(random()) % teeth.size()];
+    const Mesh::Vertex_index on_tooth = s.nearest_vertex(tooth.seed_points[std::size_t(random()) % tooth.seed_points.size()]);
+    const double t0 = benchmark_floor::now();
+    try
+    {
+      switch(k % 4)
+      {
+      case 0: // this spot is gingiva
+        s.add_seed(on_tooth, 0);
+        break;
+      case 1: // this spot belongs to the tooth (a vertex of the mesh, maybe cut away: then another)
+        s.add_seed(s.nearest_vertex(mesh.point(all[std::size_t(random()) % all.size()])), tooth.label);
+        break;
+      case 2: // a new tooth here
+        s.add_seed(on_tooth, int(teeth.size()) + 1);
+        break;
+      default: // remove the seeds around here
+        s.remove_seeds(on_tooth, 1.);
+      }
+      s.update();
+    }
+    catch(const DS::Parameter_error&)
+    {
+      continue; // a vertex cut away with the gingiva: not a correction a user could make
+    }
+    times.push_back(benchmark_floor::now() - t0);
   }
-  std::printf("%-36s %8zu %6zu %7.0f %7.0f %7.0f %7.0f %7.1f %7.0f %7.0f %6.2f %7.0f %7.0f\n", name.c_str(),
-              std::size_t(mesh.number_of_faces()), s.teeth().size(), 1e3 * t.detection, 1e3 * t.cut, 1e3 * t.factor,
-              1e3 * t.solve, 1e3 * t.boundaries, 1e3 * total, 1e3 * floor, total / floor, 1e3 * correction, peak_mb());
+  return times;
+}
+
+Run run_file(const std::string& file, const fs::path& out_dir)
+{
+  Run r;
+  const double t_start = benchmark_floor::now();
+  DS::IO::Scan<Mesh> scan;
+  DS::IO::read_scan(file, scan);
+  r.read = scan.times.read;
+  r.repair = scan.times.repair;
+  r.mesh = scan.times.mesh;
+  const double t0 = benchmark_floor::now();
+  DS::Segmentation<Mesh> s(scan.mesh);
+  r.method = benchmark_floor::now() - t0;
+  const auto& t = s.times();
+  r.detection = t.detection;
+  r.cut = t.cut;
+  r.factor = t.factor;
+  r.solve = t.solve;
+  r.boundaries = t.boundaries;
+  double t1 = benchmark_floor::now();
+  const std::vector<int> labels = scan.labels_on_input_faces(CGAL::make_property_map(s.face_labels()));
+  r.labels = benchmark_floor::now() - t1;
+  t1 = benchmark_floor::now();
+  DS::IO::write_labeled_PLY((out_dir / "out.ply").string(), scan.input, labels, {"benchmark_segment_teeth"});
+  std::vector<int> fdi(s.teeth().size() + 1, 0);
+  for(const auto& tooth : s.teeth())
+    fdi[std::size_t(tooth.label)] = tooth.fdi;
+  DS::IO::write_teeth3ds_json((out_dir / "out.json").string(),
+                              DS::IO::teeth3ds_labels_from_face_labels(scan.input.points.size(), scan.input.triangles,
+                                                                       labels, fdi, "", DS::to_string(s.detection().arch.jaw)));
+  r.write = benchmark_floor::now() - t1;
+  r.whole = benchmark_floor::now() - t_start;
+  r.faces = scan.input.triangles.size();
+  r.teeth = s.teeth().size();
+  // the floor, last: it does not warm the caches for the command
+  const double p0 = benchmark_floor::now();
+  const bool plain = benchmark_floor::plain_read(file);
+  r.plain_read = plain ? benchmark_floor::now() - p0 : 0.;
+  r.floor_ldlt = benchmark_floor::floor_time(scan.mesh);
+  return r;
+}
+
+Run run_generated(std::size_t faces)
+{
+  Run r;
+  DS::Synthetic_jaw_options o;
+  o.number_of_faces = faces;
+  o.seed = 1;
+  const DS::Synthetic_jaw jaw = DS::make_synthetic_jaw(o);
+  const double t0 = benchmark_floor::now();
+  DS::Segmentation<Mesh> s(jaw.mesh);
+  r.method = r.whole = benchmark_floor::now() - t0;
+  const auto& t = s.times();
+  r.detection = t.detection;
+  r.cut = t.cut;
+  r.factor = t.factor;
+  r.solve = t.solve;
+  r.boundaries = t.boundaries;
+  r.faces = jaw.mesh.number_of_faces();
+  r.teeth = s.teeth().size();
+  r.floor_ldlt = benchmark_floor::floor_time(jaw.mesh);
+  return r;
+}
+
+void print(const std::string& name, const std::vector<Run>& runs, const std::vector<double>& correction)
+{
+  auto med = [&](double Run::*field) {
+    std::vector<double> x;
+    for(const Run& r : runs)
+      x.push_back(r.*field);
+    return median(x);
+  };
+  const double floor = med(&Run::plain_read) + med(&Run::floor_ldlt);
+  const double whole = med(&Run::whole), method = med(&Run::method);
+  std::printf("%-28s %8zu %5zu | %6.0f %6.0f %6.0f | %6.0f %6.0f %6.0f %6.0f %6.1f %6.0f | %6.0f %6.0f | %6.0f %5.2f %6.0f %5.2f %6.0f",
+              name.substr(0, 28).c_str(), runs.front().faces, runs.front().teeth, 1e3 * med(&Run::read),
+              1e3 * med(&Run::repair), 1e3 * med(&Run::mesh), 1e3 * med(&Run::detection), 1e3 * med(&Run::cut),
+              1e3 * med(&Run::factor), 1e3 * med(&Run::boundaries), 1e3 * med(&Run::solve), 1e3 * method,
+              1e3 * med(&Run::labels), 1e3 * med(&Run::write), 1e3 * whole, whole / floor, 1e3 * method, method / floor,
+              1e3 * floor);
+  if(!correction.empty())
+    std::printf(" | %5.1f %5.1f", 1e3 * median(correction), 1e3 * *std::max_element(correction.begin(), correction.end()));
+  else
+    std::printf(" |     -     -");
+  std::printf(" %7.0f\n", peak_mb());
+}
+
+// --folder: the executable on every scan of a folder, as a user runs it, grouped by face count
+int run_folder(const std::string& executable, const std::string& folder, int repeat)
+{
+  std::map<std::size_t, std::vector<double> > by_size; // faces rounded to a power of 10 -> seconds
+  std::size_t scans = 0;
+  const fs::path out = fs::temp_directory_path() / "benchmark_segment_teeth";
+  fs::create_directories(out);
+  for(const auto& e : fs::recursive_directory_iterator(folder))
+  {
+    const std::string ext = e.path().extension().string();
+    if(!e.is_regular_file() || (ext != ".ply" && ext != ".obj" && ext != ".stl" && ext != ".off"))
+      continue;
+    std::size_t faces = 0;
+    try
+    {
+      faces = DS::IO::read_triangle_soup(e.path().string()).triangles.size();
+    }
+    catch(const DS::Error&)
+    {
+      continue;
+    }
+    std::size_t bucket = 1;
+    while(bucket * 10 <= faces)
+      bucket *= 10;
+    const std::string command = "'" + executable + "' '" + e.path().string() + "' -o '" + (out / "out.ply").string() +
+                                "' --json '" + (out / "out.json").string() + "' --quiet > /dev/null 2>&1";
+    for(int k = 0; k < repeat; ++k)
+    {
+      const double t0 = benchmark_floor::now();
+      const int rc = std::system(command.c_str());
+      const double t = benchmark_floor::now() - t0;
+      if(rc == 0)
+        by_size[bucket].push_back(t);
+    }
+    ++scans;
+  }
+  std::printf("%zu scans of %s, %d run(s) each, `segment_teeth SCAN -o OUT.ply --json OUT.json --quiet` as a process:\n",
+              scans, folder.c_str(), repeat);
+  std::printf("%-22s %6s %9s %9s %9s\n", "faces", "runs", "min s", "median s", "max s");
+  for(auto& [bucket, t] : by_size)
+  {
+    std::sort(t.begin(), t.end());
+    std::printf("%9zu - %-10zu %6zu %9.3f %9.3f %9.3f\n", bucket, 10 * bucket - 1, t.size(), t.front(), median(t), t.back());
+  }
+  return 0;
 }
 
 } // namespace
 
 int main(int argc, char** argv)
 {
-  CLI::App app{"Per-stage times of segment_teeth, with the ratio to a read + SimplicialLDLT floor."};
-  std::vector<std::size_t> faces{10000, 100000};
+  CLI::App app{"The whole segment_teeth command and the method, per stage, as ratios to a floor measured in the same run."};
+  std::vector<std::size_t> faces;
   std::vector<std::string> files;
+  int repeat = 3, correction_count = 20;
+  std::string executable, folder;
   app.add_option("--faces", faces, "generated jaws of these face counts")->delimiter(',');
   app.add_option("scans", files, "scan files");
+  app.add_option("--repeat", repeat, "runs per scan (medians are printed)")->check(CLI::Range(1, 100));
+  app.add_option("--corrections", correction_count, "corrections timed per scan (first run only)")->check(CLI::Range(0, 1000));
+  app.add_option("--executable", executable, "with --folder: the segment_teeth executable");
+  app.add_option("--folder", folder, "run the executable on every scan of this folder instead");
   CLI11_PARSE(app, argc, argv);
-  std::printf("%-36s %8s %6s %7s %7s %7s %7s %7s %7s %7s %6s %7s %7s\n", "mesh", "faces", "teeth", "detect", "cut",
-              "factor", "solve", "bounds", "total", "floor", "ratio", "correct", "peak_MB");
-  std::printf("%-36s %8s %6s %7s %7s %7s %7s %7s %7s %7s %6s %7s %7s\n", "", "", "", "ms", "ms", "ms", "ms", "ms", "ms",
-              "ms", "", "ms", "");
+  if(!folder.empty())
+  {
+    if(executable.empty())
+    {
+      std::cerr << "benchmark_segment_teeth: --folder needs --executable PATH/segment_teeth\n";
+      return 1;
+    }
+    return run_folder(executable, folder, repeat);
+  }
+  if(files.empty() && faces.empty())
+    faces = {10000, 100000};
+  std::printf("%-28s %8s %5s | %6s %6s %6s | %6s %6s %6s %6s %6s %6s | %6s %6s | %6s %5s %6s %5s %6s | %5s %5s %7s\n",
+              "mesh", "faces", "teeth", "read", "repair", "mesh", "detect", "cut", "factor", "bounds", "solve", "method",
+              "labels", "write", "whole", "/flr", "method", "/flr", "floor", "corr", "worst", "peak_MB");
+  std::printf("%-28s %8s %5s | %6s %6s %6s | %6s %6s %6s %6s %6s %6s | %6s %6s | %6s %5s %6s %5s %6s | %5s %5s %7s\n", "",
+              "", "", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "", "ms", "", "ms", "med", "ms", "");
   try
   {
-    for(std::size_t n : faces)
-    {
-      DS::Synthetic_jaw_options o;
-      o.number_of_faces = n;
-      o.seed = 1;
-      const DS::Synthetic_jaw jaw = DS::make_synthetic_jaw(o);
-      bench("generated lower intraoral", jaw.mesh, 0.);
-    }
+    const fs::path out = fs::temp_directory_path() / "benchmark_segment_teeth";
+    fs::create_directories(out);
     for(const std::string& f : files)
     {
-      const double t0 = benchmark_floor::now();
-      DS::IO::Scan<Mesh> scan;
-      DS::IO::read_scan(f, scan);
-      bench(f.substr(f.find_last_of('/') + 1), scan.mesh, benchmark_floor::now() - t0);
+      std::vector<Run> runs;
+      for(int k = 0; k < repeat; ++k)
+        runs.push_back(run_file(f, out));
+      std::vector<double> correction;
+      if(correction_count > 0)
+      {
+        DS::IO::Scan<Mesh> scan;
+        DS::IO::read_scan(f, scan);
+        DS::Segmentation<Mesh> s(scan.mesh);
+        correction = corrections(s, scan.mesh, correction_count);
+      }
+      print(fs::path(f).filename().string(), runs, correction);
+    }
+    for(std::size_t n : faces)
+    {
+      std::vector<Run> runs;
+      for(int k = 0; k < repeat; ++k)
+        runs.push_back(run_generated(n));
+      print("generated lower intraoral", runs, {});
     }
   }
   catch(const DS::Error& e)
@@ -88,5 +298,9 @@ int main(int argc, char** argv)
     std::cerr << "benchmark_segment_teeth: " << e.what() << std::endl;
     return 2;
   }
+  std::printf("floor: a plain read of the file into arrays (binary PLY; 0 for other formats and generated jaws) + one\n"
+              "SimplicialLDLT analyse, factorise and solve of the plain cotangent Laplacian; whole: read, repair, mesh,\n"
+              "method, labels and the two files of `segment_teeth SCAN -o OUT.ply --json OUT.json`; corr: median and worst\n"
+              "of the corrections (gingiva seed, tooth seed, new tooth, removal; each with update()).\n");
   return 0;
 }
