@@ -177,6 +177,10 @@ int main(int argc, char** argv)
         run<DS::Concavity_aware_cotangent_weights<>, DS::Cholmod_field_solver>(
             mm.first, m, mm.second.second, DS::Concavity_aware_cotangent_weights<>(), "concavity", fm.first,
             fm.second, repeat, floor, rows, "cholmod");
+      if(fm.first == DS::Constraint_form::HARD)
+        run<DS::Concavity_aware_cotangent_weights<>, DS::Cholmod_updatable_field_solver>(
+            mm.first, m, mm.second.second, DS::Concavity_aware_cotangent_weights<>(), "concavity", fm.first,
+            fm.second, repeat, floor, rows, "updatable");
 #endif
     }
   }

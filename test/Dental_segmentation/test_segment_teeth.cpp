@@ -297,7 +297,13 @@ TEST(SegmentTeeth, CorrectionsWithUpdate)
   s.remove_seeds(v, radius + 0.01);
   s.update();
   EXPECT_EQ(s.teeth().size(), K - 1);
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+  // the default solver modifies the factor in place: no new factorisation
+  EXPECT_EQ(s.harmonic_field().number_of_factorizations(), factorizations);
+  EXPECT_GT(s.harmonic_field().number_of_updates(), 0u);
+#else
   EXPECT_GT(s.harmonic_field().number_of_factorizations(), factorizations);
+#endif
   // the faces of the removed tooth are now mostly gingiva or its neighbours'
   for(const auto& t : s.teeth())
     EXPECT_LT(iou(g.mesh, s.face_labels(), t.label, before, t4.label), 0.5);
@@ -315,6 +321,48 @@ TEST(SegmentTeeth, CorrectionsWithUpdate)
   EXPECT_THROW(s.add_seed(v, int(K) + 2), DS::Parameter_error);
   EXPECT_THROW(s.add_seed(v, -1), DS::Parameter_error);
   EXPECT_THROW(s.remove_seeds(v, -1.), DS::Parameter_error);
+}
+
+// a correction gives the labels a segmentation that factors its system again gives: the same
+// field (to rounding) whether the factor is modified in place or computed anew
+TEST(SegmentTeeth, CorrectionsInPlaceMatchFactoringAgain)
+{
+  const DS::Synthetic_jaw g = posed_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 312);
+  DS::Segmentation<Mesh> s(g.mesh);
+  DS::Segmentation<Mesh, DS::Concavity_aware_cotangent_weights<>, DS::Simplicial_LDLT_field_solver> f(g.mesh);
+  ASSERT_EQ(s.face_labels(), f.face_labels());
+  ASSERT_GE(s.teeth().size(), 10u);
+  // a gingiva seed on tooth 2, a removal of tooth 5's seeds, a new tooth where tooth 5 was, a
+  // seed moved between two teeth
+  const auto centre = [&](const DS::Segmented_tooth& t) {
+    CGAL::Epick::Vector_3 sum(0, 0, 0);
+    for(const Point& p : t.seed_points)
+      sum = sum + (p - CGAL::ORIGIN);
+    return CGAL::ORIGIN + sum / double(t.seed_points.size());
+  };
+  const Point c2 = centre(s.teeth()[1]), c5 = centre(s.teeth()[4]), c7 = centre(s.teeth()[6]);
+  const int l8 = s.teeth()[7].label;
+  for(int step = 0; step < 4; ++step)
+  {
+    const auto apply = [&](auto& seg) {
+      switch(step)
+      {
+      case 0: seg.add_seed(seg.nearest_vertex(c2), 0); break;
+      case 1: seg.remove_seeds(seg.nearest_vertex(c5), 2.5); break;
+      case 2: seg.add_seed(seg.nearest_vertex(c5), int(seg.teeth().size()) + 1); break;
+      default: seg.add_seed(seg.nearest_vertex(c7), l8); break;
+      }
+      seg.update();
+    };
+    apply(s);
+    apply(f);
+    EXPECT_EQ(s.face_labels(), f.face_labels()) << "after correction " << step;
+    EXPECT_EQ(s.teeth().size(), f.teeth().size()) << "after correction " << step;
+  }
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+  EXPECT_EQ(s.harmonic_field().number_of_factorizations(), 1u);
+#endif
+  EXPECT_GE(f.harmonic_field().number_of_factorizations(), 3u);
 }
 
 // what is not a dental arch, and bad parameters

@@ -29,11 +29,14 @@
 #include <Eigen/Sparse>
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
 #include <Eigen/CholmodSupport>
+#include <CGAL/Dental_segmentation/internal/updatable_factor.h>
 #endif
 #include <boost/pending/disjoint_sets.hpp>
 
 #include <cmath>
 #include <map>
+#include <memory>
+#include <type_traits>
 #include <vector>
 
 namespace CGAL {
@@ -78,7 +81,47 @@ typedef internal::Default_field_solver Simplicial_LDLT_field_solver;
 /// reference BLAS it is slower than the default on these systems.
 typedef CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<CGAL::Eigen_sparse_matrix<double>::EigenType> >
     Cholmod_field_solver;
+
+/// \ingroup PkgDentalSegmentationHarmonicField
+/// SuiteSparse CHOLMOD's simplicial LDL' factorisation, modified in place when the *set* of
+/// constrained vertices changes (row deletion and addition, rank-2 updates) instead of factored
+/// again: a new or removed constraint costs about a tenth of a millisecond more than a solve. For
+/// the `HARD` constraint form (with the others it factors as `Simplicial_LDLT_field_solver`
+/// does); after `Harmonic_field::maximum_updates` modifications the system is factored again.
+/// Available with CHOLMOD, as `Cholmod_field_solver`; `Segmentation`'s default then.
+struct Cholmod_updatable_field_solver
+{
+};
 #endif
+
+/// \ingroup PkgDentalSegmentationHarmonicField
+/// The solver `Segmentation` uses by default: `Cholmod_updatable_field_solver` when the package is
+/// built with CHOLMOD (corrections without a new factorisation), else
+/// `Simplicial_LDLT_field_solver`.
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+typedef Cholmod_updatable_field_solver Default_segmentation_field_solver;
+#else
+typedef Simplicial_LDLT_field_solver Default_segmentation_field_solver;
+#endif
+
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+template <typename SolverTraits>
+struct Is_updatable_solver : std::false_type
+{
+};
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+template <>
+struct Is_updatable_solver<Cholmod_updatable_field_solver> : std::true_type
+{
+};
+#endif
+// the solver of the factored system: the updatable one's non-HARD forms factor with the default
+template <typename SolverTraits>
+using Factoring_solver = typename std::conditional<Is_updatable_solver<SolverTraits>::value, Default_field_solver,
+                                                   SolverTraits>::type;
+} // namespace internal
+/// \endcond
 
 /*!
   \ingroup PkgDentalSegmentationHarmonicField
@@ -254,6 +297,39 @@ public:
       if(!constrained_component[m_component[i]])
         ++m_number_of_unconstrained;
 
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+    if(updatable())
+    {
+      // every vertex of a constrained component, the constrained ones with identity rows
+      m_active.assign(n, -1);
+      m_active_vertices.clear();
+      for(std::size_t i = 0; i < n; ++i)
+        if(constrained_component[m_component[i]])
+        {
+          m_active[i] = static_cast<long>(m_active_vertices.size());
+          m_active_vertices.push_back(i);
+        }
+      std::vector<Eigen::Triplet<double> > lt;
+      for(int col = 0; col < m_L.outerSize(); ++col)
+        for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, col); it; ++it)
+        {
+          const long r = m_active[std::size_t(it.row())], c = m_active[std::size_t(it.col())];
+          if(r >= 0 && c >= 0)
+            lt.emplace_back(int(r), int(c), it.value());
+        }
+      Eigen::SparseMatrix<double> La(long(m_active_vertices.size()), long(m_active_vertices.size()));
+      La.setFromTriplets(lt.begin(), lt.end());
+      std::vector<char> fixed(m_active_vertices.size(), 0);
+      for(const auto& c : m_constraints)
+        fixed[std::size_t(m_active[c.first])] = 1;
+      m_updatable.reset(new internal::Updatable_factor(La, fixed));
+      m_updates_since_factor = 0;
+      m_set_changed = false;
+      m_factored = true;
+      ++m_factorizations;
+      return;
+    }
+#endif
     const int m = int(m_unknowns.size());
     Eigen::SparseMatrix<double> A(m, m);
     if(m > 0)
@@ -289,8 +365,8 @@ public:
       }
       A.makeCompressed();
     }
-    m_A = typename SolverTraits::Matrix(A);
-    m_solver = SolverTraits();
+    m_A = typename Solver::Matrix(A);
+    m_solver = Solver();
     double D = 0;
     if(m > 0 && !m_solver.factor(m_A, D))
       throw Error("Harmonic_field::precompute(): the factorisation failed (the system is not positive definite)");
@@ -308,11 +384,18 @@ public:
   template <typename VertexFieldMap>
   void update(VertexFieldMap field)
   {
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+    if(updatable())
+    {
+      update_updatable(field);
+      return;
+    }
+#endif
     if(!m_factored || m_set_changed)
       precompute();
     const std::size_t n = m_vertices.size();
     const int m = int(m_unknowns.size());
-    typename SolverTraits::Vector b(m), x(m);
+    typename Solver::Vector b(m), x(m);
     for(int r = 0; r < m; ++r)
       b[r] = 0.;
     const double w2 = m_w * m_w;
@@ -358,8 +441,84 @@ public:
   Constraint_form constraint_form() const { return m_form; }
   /// how many times the system was factored.
   std::size_t number_of_factorizations() const { return m_factorizations; }
+  /// with `Cholmod_updatable_field_solver`: how many vertices became constrained or free in the
+  /// factored system without a new factorisation (since the last one); 0 otherwise.
+  std::size_t number_of_updates() const { return m_updates_since_factor; }
+  /// with `Cholmod_updatable_field_solver`: the system is factored again when more vertices than
+  /// this would change.
+  static constexpr std::size_t maximum_updates = 2000;
 
 private:
+  typedef internal::Factoring_solver<SolverTraits> Solver;
+
+  // whether the factored system is modified in place (CHOLMOD's updates, HARD form)
+  bool updatable() const { return internal::Is_updatable_solver<SolverTraits>::value && m_form == Constraint_form::HARD; }
+
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+  // update() with the updatable factor: the vertices whose constraint came or went since the last
+  // solve change the factored system in place, unless a component gains its first constraint or
+  // loses its last, or too many change: then the system is factored again
+  template <typename VertexFieldMap>
+  void update_updatable(VertexFieldMap field)
+  {
+    const std::size_t n = m_vertices.size();
+    if(m_factored && m_set_changed && m_updatable)
+    {
+      std::vector<std::size_t> added, removed;
+      std::vector<char> component_has(n, 0);
+      bool refactor = false;
+      for(const auto& c : m_constraints)
+      {
+        component_has[m_component[c.first]] = 1;
+        if(m_active[c.first] < 0)
+          refactor = true; // a component without a constraint at the factorisation
+        else if(!m_updatable->is_constrained(std::size_t(m_active[c.first])))
+          added.push_back(std::size_t(m_active[c.first]));
+      }
+      for(std::size_t a = 0; a < m_active_vertices.size() && !refactor; ++a)
+      {
+        const std::size_t i = m_active_vertices[a];
+        if(!component_has[m_component[i]])
+          refactor = true; // a component lost its last constraint
+        else if(m_updatable->is_constrained(a) && m_constraints.count(i) == 0)
+          removed.push_back(a);
+      }
+      refactor = refactor || m_updates_since_factor + added.size() + removed.size() > maximum_updates;
+      if(!refactor)
+      {
+        for(std::size_t a : added)
+          m_updatable->constrain(a);
+        for(std::size_t a : removed)
+          m_updatable->free(a);
+        m_updates_since_factor += added.size() + removed.size();
+        m_set_changed = false;
+      }
+    }
+    if(!m_factored || m_set_changed || !m_updatable)
+      precompute();
+    // b: the constraint values at constrained vertices, -L_fc x_c at free ones
+    std::vector<double> b(m_active_vertices.size(), 0.), x;
+    for(const auto& c : m_constraints)
+    {
+      b[std::size_t(m_active[c.first])] = c.second;
+      for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, int(c.first)); it; ++it)
+      {
+        const std::size_t j = std::size_t(it.row());
+        if(j != c.first && m_constraints.count(j) == 0 && m_active[j] >= 0)
+          b[std::size_t(m_active[j])] -= it.value() * c.second;
+      }
+    }
+    m_updatable->solve(b, x);
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const double value = m_active[i] >= 0 ? x[std::size_t(m_active[i])] : m_unconstrained_value;
+      if(!std::isfinite(value))
+        throw Error("Harmonic_field::update(): the solution is not finite (degenerate mesh or weights)");
+      put(field, m_vertices[i], value);
+    }
+  }
+#endif
+
   const TriangleMesh& m_mesh;
   VertexPointMap m_vpm;
   Constraint_form m_form;
@@ -373,8 +532,14 @@ private:
   std::vector<long> m_row;
   std::vector<std::size_t> m_unknowns;
   std::size_t m_number_of_unconstrained = 0;
-  typename SolverTraits::Matrix m_A;
-  SolverTraits m_solver;
+  typename Solver::Matrix m_A;
+  Solver m_solver;
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+  std::unique_ptr<internal::Updatable_factor> m_updatable;
+  std::vector<long> m_active;                              // vertex -> its row there, -1 when none
+  std::vector<std::size_t> m_active_vertices;
+#endif
+  std::size_t m_updates_since_factor = 0;
   bool m_set_changed = true;
   bool m_factored = false;
   std::size_t m_factorizations = 0;

@@ -109,11 +109,12 @@ struct Segmentation_weights<Concavity_aware_cotangent_weights<ConcavityTest>, Na
 
   \tparam TriangleMesh a model of `FaceListGraph` with triangle faces
   \tparam WeightTraits a model of `HarmonicFieldWeights`
-  \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d`, as for `Harmonic_field`
+  \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d`, as for `Harmonic_field`, or
+          `Cholmod_updatable_field_solver`; the default is `Default_segmentation_field_solver`
 */
 template <typename TriangleMesh,
           typename WeightTraits = Concavity_aware_cotangent_weights<>,
-          typename SolverTraits = Simplicial_LDLT_field_solver>
+          typename SolverTraits = Default_segmentation_field_solver>
 class Segmentation
 {
 public:

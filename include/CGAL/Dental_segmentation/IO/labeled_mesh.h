@@ -343,14 +343,16 @@ struct Scan
   /// for each face of `mesh`, in the order of `faces(mesh)`, its input face.
   std::vector<std::size_t> input_face;
   Repair_report report; ///< what the repair changed
-  /// seconds spent by `read_scan()`: reading the file into `input`, repairing the soup, and
-  /// building `mesh`
+  /// seconds spent by `read_scan()` in each of its stages.
   struct Times
   {
     double read = 0;   ///< the file into `input`
     double repair = 0; ///< the checks and repairs of the soup
     double mesh = 0;   ///< building `mesh` and the face maps
-  } times;
+  };
+  /// seconds spent by `read_scan()`: reading the file into `input`, repairing the soup, and
+  /// building `mesh`.
+  Times times;
 
   /// `true` when the file had per-face labels.
   bool has_labels() const { return !input.face_labels.empty(); }
