@@ -20,6 +20,7 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <random>
 #include <set>
 
 namespace DS = CGAL::Dental_segmentation;
@@ -299,4 +300,73 @@ TEST(RealScans, JawAndFdiNumbers)
   EXPECT_GE(double(right[0]), 0.97 * double(checked[0]));
   EXPECT_GE(double(right[1]), 0.97 * double(checked[1]));
   EXPECT_GT(checked[0], 500u);
+}
+
+// corrections on real scans (the largest, and one of each dataset): twenty of the kinds the
+// benchmark times (a gingiva seed on a tooth, a tooth's seed somewhere, a new tooth, a removal),
+// each with update(), give the labels of a segmentation that extracts every tooth again; and most
+// corrections leave most teeth as they were
+TEST(RealScans, CorrectionsGiveTheLabelsOfAFreshExtraction)
+{
+  const auto all = eval_files();
+  if(all.empty())
+    GTEST_SKIP() << "no real scans: set DENTAL_SEGMENTATION_EVAL_DIR; skipped";
+  std::vector<fs::path> files;
+  std::set<std::string> datasets;
+  for(const auto& f : all)
+    if(f.filename() == "Example_01.ply" || datasets.insert(f.parent_path().filename().string()).second)
+      files.push_back(f);
+  std::size_t corrections = 0, refined = 0, teeth = 0;
+  for(const auto& f : files)
+  {
+    const std::size_t refined_before = refined, teeth_before = teeth;
+    SCOPED_TRACE(f.string());
+    DS::IO::Scan<Mesh> scan;
+    DS::IO::read_scan(f.string(), scan);
+    DS::Segmentation<Mesh> s(scan.mesh), fresh(scan.mesh);
+    ASSERT_EQ(s.face_labels(), fresh.face_labels());
+    std::mt19937 random(11);
+    std::vector<Mesh::Vertex_index> vertices(scan.mesh.vertices().begin(), scan.mesh.vertices().end());
+    for(int k = 0; k < 20 && !s.teeth().empty(); ++k)
+    {
+      const auto& tooth = s.teeth()[std::size_t(random()) % s.teeth().size()];
+      const Mesh::Vertex_index on_tooth = s.nearest_vertex(tooth.seed_points[std::size_t(random()) % tooth.seed_points.size()]);
+      const Mesh::Vertex_index anywhere = s.nearest_vertex(scan.mesh.point(vertices[std::size_t(random()) % vertices.size()]));
+      const int label = tooth.label, added = int(s.teeth().size()) + 1;
+      const auto apply = [&](DS::Segmentation<Mesh>& seg) {
+        switch(k % 4)
+        {
+        case 0: seg.add_seed(on_tooth, 0); break;
+        case 1: seg.add_seed(anywhere, label); break;
+        case 2: seg.add_seed(on_tooth, added); break;
+        default: seg.remove_seeds(on_tooth, 1.);
+        }
+      };
+      try
+      {
+        apply(s);
+        apply(fresh);
+      }
+      catch(const DS::Parameter_error&)
+      {
+        continue; // a vertex the gingiva cut removed
+      }
+      s.update();
+      fresh.update_all();
+      ++corrections;
+      refined += s.recomputed_teeth().second;
+      teeth += s.teeth().size();
+      ASSERT_EQ(s.face_labels(), fresh.face_labels()) << "correction " << k;
+    }
+    std::cout << f.filename().string() << ": " << refined - refined_before << " of " << teeth - teeth_before
+              << " teeth refined again\n";
+    // on the 100k-face scan a correction reaches a few teeth (a removal's field reaches farther
+    // on the small scans, where the whole extraction takes 10-20 ms anyway)
+    if(f.filename() == "Example_01.ply")
+      EXPECT_LT(double(refined - refined_before), 0.5 * double(teeth - teeth_before));
+  }
+  ASSERT_GT(corrections, 40u);
+  std::cout << corrections << " corrections on " << files.size() << " scans: " << refined << " of " << teeth
+            << " teeth refined again\n";
+  EXPECT_LT(double(refined), 0.7 * double(teeth));
 }

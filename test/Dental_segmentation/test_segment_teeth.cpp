@@ -358,6 +358,13 @@ TEST(SegmentTeeth, CorrectionsInPlaceMatchFactoringAgain)
     apply(f);
     EXPECT_EQ(s.face_labels(), f.face_labels()) << "after correction " << step;
     EXPECT_EQ(s.teeth().size(), f.teeth().size()) << "after correction " << step;
+    // and those of a segmentation that extracts every tooth again
+    const auto recomputed = s.recomputed_teeth();
+    EXPECT_LT(recomputed.second, s.teeth().size()) << "after correction " << step << ": every tooth refined again";
+    const std::vector<int> incremental = s.face_labels();
+    s.update_all();
+    EXPECT_EQ(s.recomputed_teeth().first, s.teeth().size());
+    EXPECT_EQ(incremental, s.face_labels()) << "after correction " << step;
   }
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
   EXPECT_EQ(s.harmonic_field().number_of_factorizations(), 1u);

@@ -311,6 +311,13 @@ public:
   }
   /// seconds per stage of the last run
   const Times& times() const { return m_state->times; }
+  /// of the last run (the construction or the last `update()`): how many teeth had their family of
+  /// isoloops computed, and how many their boundary refined; the others kept theirs, as the
+  /// correction did not reach them (see the manual's section on corrections)
+  std::pair<std::size_t, std::size_t> recomputed_teeth() const
+  {
+    return {m_state->boundary_cache.computed_families, m_state->boundary_cache.computed_refinements};
+  }
   /// @}
 
   /// \name Correction
@@ -380,7 +387,13 @@ public:
   }
 
   /// solves the field for the current seeds (factoring again only when the set of constrained
-  /// vertices changed) and extracts the boundaries and labels again.
+  /// vertices changed, and with the default solver not even then) and extracts the boundaries
+  /// and labels again, for the teeth the change reaches: a tooth keeps its family of isoloops when
+  /// the field is on the same side of every level at every vertex that family's flood explored
+  /// and no seed there changed, and its refined boundary when the labels, seeds and level it
+  /// read are the same and the field moved by less than 1e-5 where it read it
+  /// (`recomputed_teeth()` says how many were computed). The labels are those of a fresh
+  /// `Segmentation` with the same seeds, up to a tie between two cuts within that tolerance.
   void update()
   {
     CGAL::Real_timer total, timer;
@@ -400,6 +413,14 @@ public:
       m_state->times.solve = 0;
     }
     m_state->times.total = total.time();
+  }
+
+  /// as `update()`, but every tooth's isoloops and refinement are computed again, as a fresh
+  /// `Segmentation` with these seeds computes them.
+  void update_all()
+  {
+    m_state->boundary_cache = internal::Boundary_cache();
+    update();
   }
   /// @}
 
@@ -433,6 +454,8 @@ private:
     std::vector<int> face_labels;
     std::vector<std::string> warnings;
     internal::Boundary_options options;
+    // what the last extraction of the boundaries read, so that a correction redoes only what it changes
+    internal::Boundary_cache boundary_cache;
     Times times;
     bool constraints_changed = false; // by a correction, since the field's constraints were set
     bool verbose = false;
@@ -549,7 +572,8 @@ private:
     seeds_and_values(seeds, values);
     std::vector<Tooth_boundary> boundaries;
     const std::vector<int> kept_labels =
-        internal::extract_tooth_boundaries(st.cut.mesh, st.phi, seeds, values, st.options, boundaries);
+        internal::extract_tooth_boundaries(st.cut.mesh, st.phi, seeds, values, st.options, boundaries,
+                                           &st.boundary_cache);
     st.face_labels = st.cut.labels_on_input_faces(kept_labels);
     st.teeth.assign(st.records.size(), Segmented_tooth());
     std::vector<double> area(st.records.size() + 1, 0.);

@@ -18,6 +18,7 @@
 #include <CGAL/Dental_segmentation/internal/gingiva_cut_core.h>
 
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -82,15 +83,69 @@ struct Boundary_options
   double refinement_core = 0.3;
 };
 
+// What extract_tooth_boundaries() keeps from one call to the next on the same mesh, so that after
+// a correction it redoes only what the change of the field reaches: the mesh's areas, centroids
+// and edge cut costs, and per tooth what its isoloop family and its refinement read.
+//
+// A tooth's family is a function of which side of each level (and of 0.5 + the first level) the
+// field is at the vertices its flood explored, and of whose seeds those are: when none of them
+// changed, the family, its choice and its region are the same, exactly (the loops' lengths and
+// gradients stay those of the field they were measured on). A tooth's refinement reads the labels
+// of its faces, of its band and of the faces around the band, the seeds there, its level and the
+// field at their vertices: when the labels, seeds and level are the same and the field moved by
+// less than `refinement_tolerance` at every one of those vertices, its cut is the same (up to a
+// tie between two cuts within that tolerance) and it is replayed.
+struct Boundary_cache
+{
+  double refinement_tolerance = 1e-5;
+  // of the mesh
+  const void* mesh = nullptr;
+  std::size_t vertices = 0, faces = 0;
+  std::vector<double> vertex_area, face_area;
+  std::vector<Epick::Point_3> centroid;
+  std::vector<double> cut_cost;
+  double cut_cost_curvature = 0;
+  Boundary_options options;
+  // per tooth of the last call
+  struct Family
+  {
+    std::vector<std::size_t> seeds;
+    int side = 1;
+    std::vector<std::size_t> zone;  // the vertices the flood explored or stopped at
+    std::vector<int> zone_bucket;   // how many levels the field was above there
+    std::vector<char> zone_seed;    // 0 none, 1 the tooth's own seed only, 2 another tooth's
+    Tooth_boundary boundary;        // levels, chosen, level, method, stability
+    std::vector<std::size_t> region; // the region at the chosen level (the seeds for "seeds")
+  };
+  struct Refinement
+  {
+    std::vector<std::size_t> seeds;
+    int side = 1;
+    double level = 0;
+    std::size_t own_faces = 0;                            // faces of the tooth when it started
+    std::vector<std::pair<std::size_t, int> > labels;     // face, its label then (-1 - tooth index)
+    std::vector<std::pair<std::size_t, double> > field;   // vertex, field then
+    std::vector<std::pair<std::size_t, char> > seed_code; // band face, 1 own seed, 2 another's, 3 both
+    std::vector<std::pair<std::size_t, int> > writes;     // face, its label after (-1 - tooth index)
+  };
+  std::vector<Family> families;
+  std::vector<Refinement> refinements;
+  bool refined = false; // the refinements are of the last call
+  // of the last call: how many teeth's families and refinements were computed (not replayed)
+  std::size_t computed_families = 0, computed_refinements = 0;
+};
+
 // `field` and `seeds` are by vertex index of `mesh`, `values` the teeth's constraint values (0 or
 // 1). Fills one `Tooth_boundary` per tooth and returns the kept faces' labels (0 = gingiva, t + 1
 // = tooth t): a face belongs to a tooth when two or three of its vertices are in the tooth's
 // region at its chosen level, and then, when `refinement_band` > 0, each tooth's boundary moves
-// onto the minimum cut of the refinement.
+// onto the minimum cut of the refinement. With a `cache` (kept by the caller between calls on the
+// same mesh), only what changed is computed again.
 CGAL_DENTAL_SEGMENTATION_DECL std::vector<int>
 extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double>& field,
                          const std::vector<std::vector<std::size_t> >& seeds, const std::vector<double>& values,
-                         const Boundary_options& options, std::vector<Tooth_boundary>& boundaries);
+                         const Boundary_options& options, std::vector<Tooth_boundary>& boundaries,
+                         Boundary_cache* cache = nullptr);
 
 // The kept mesh cut exactly along each tooth's chosen isoline: a copy of `mesh` whose edges
 // crossed by tooth t's level (on its side of the field) are split where the linearly interpolated

@@ -39,6 +39,7 @@
 #include <cstdlib>
 #include <functional>
 #include <queue>
+#include <map>
 #include <unordered_map>
 
 namespace CGAL {
@@ -61,32 +62,6 @@ inline double face_side_value(const Mesh& mesh, const std::vector<double>& field
   for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
     x += side_value(field[v], side) / 3.;
   return x;
-}
-
-// the vertices of tooth t's region at level c: flood from its seeds over {side value > c}
-inline std::vector<char> region_at(const Mesh& mesh, const std::vector<double>& field,
-                                   const std::vector<std::size_t>& seeds, int side, double c)
-{
-  std::vector<char> in(mesh.number_of_vertices(), 0);
-  std::vector<std::size_t> stack;
-  for(std::size_t v : seeds)
-    if(!in[v] && side_value(field[v], side) > c)
-    {
-      in[v] = 1;
-      stack.push_back(v);
-    }
-  while(!stack.empty())
-  {
-    const std::size_t v = stack.back();
-    stack.pop_back();
-    for(Vertex u : CGAL::vertices_around_target(mesh.halfedge(Vertex(static_cast<Mesh::size_type>(v))), mesh))
-      if(!in[u] && side_value(field[u], side) > c)
-      {
-        in[u] = 1;
-        stack.push_back(u);
-      }
-  }
-  return in;
 }
 
 // A minimum s-t cut (Boykov-Kolmogorov max flow): node i costs cost[i][1] on the source side,
@@ -163,167 +138,208 @@ inline std::vector<double> edge_cut_costs(const Mesh& mesh, const std::vector<Ep
   return cost;
 }
 
-// Moves each tooth's boundary onto the minimum of (cut cost along the boundary) + (a term keeping
-// it near its isoloop), within `band` mm of it: one binary graph cut per tooth, in order, between
-// the tooth and whatever surrounds it. Seed faces keep their owner. Labels by kept face.
-inline void refine_labels(const Mesh& mesh, const std::vector<double>& field,
-                          const std::vector<std::vector<std::size_t> >& seeds, const std::vector<double>& values,
-                          const std::vector<double>& chosen_level, const std::vector<double>& face_area,
-                          const Boundary_options& o, std::vector<int>& label)
+// The refinement of tooth t: its boundary moves onto the minimum of (cut cost along the boundary)
+// + (a term keeping it near its isoloop), within `band` mm of it, by one binary graph cut between
+// the tooth and whatever surrounds it. Seed faces keep their owner. `label` by kept face, changed
+// in place; `faces_of` counts the faces per label. When `record` is given, what the step read and
+// wrote goes there (labels as -1 - tooth index, 0 the gingiva).
+struct Refinement_workspace
 {
-  const std::size_t nf = mesh.number_of_faces(), T = seeds.size();
-  std::vector<Epick::Point_3> centroid(nf);
-  for(Face f : mesh.faces())
+  std::vector<double> distance;
+  std::vector<std::size_t> node;
+  std::vector<std::size_t> face_stamp, vertex_stamp;
+  std::size_t stamp = 0;
+};
+
+inline int coded_label(int l) { return l > 0 ? -l : 0; }  // label t + 1 -> -1 - t
+inline int decoded_label(int c) { return c < 0 ? -c : 0; }
+
+inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std::size_t t,
+                         const std::vector<long>& seed_owner, int side, double chosen_level,
+                         const std::vector<Epick::Point_3>& centroid, const std::vector<double>& cut_cost,
+                         const std::vector<double>& face_area, const Boundary_options& o, std::vector<int>& label,
+                         std::vector<std::size_t>& faces_of, Refinement_workspace& w,
+                         Boundary_cache::Refinement* record)
+{
+  const std::size_t nf = mesh.number_of_faces();
+  if(w.distance.size() != nf)
   {
-    const auto h = mesh.halfedge(f);
-    centroid[f] = CGAL::centroid(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
-                                 mesh.point(mesh.target(mesh.next(h))));
+    w.distance.assign(nf, std::numeric_limits<double>::infinity());
+    w.node.assign(nf, std::size_t(-1));
+    w.face_stamp.assign(nf, 0);
+    w.vertex_stamp.assign(mesh.number_of_vertices(), 0);
+    w.stamp = 0;
   }
-  const std::vector<double> cut_cost = edge_cut_costs(mesh, centroid, o.refinement_curvature);
-  // the owner of each seed vertex (-1 none, -2 several)
-  std::vector<long> seed_owner(mesh.number_of_vertices(), -1);
-  for(std::size_t t = 0; t < T; ++t)
-    for(std::size_t v : seeds[t])
-      seed_owner[v] = seed_owner[v] == -1 || seed_owner[v] == long(t) ? long(t) : -2;
-  std::vector<std::array<double, 2> > cost;
+  ++w.stamp;
+  const int tooth = int(t) + 1;
+  const auto face_psi = [&](Face f) { return face_side_value(mesh, field, f, side); };
+  const auto read_face = [&](Face f) {
+    if(record == nullptr || w.face_stamp[f] == w.stamp)
+      return;
+    w.face_stamp[f] = w.stamp;
+    record->labels.emplace_back(std::size_t(f), coded_label(label[f]));
+    for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+      if(w.vertex_stamp[v] != w.stamp)
+      {
+        w.vertex_stamp[v] = w.stamp;
+        record->field.emplace_back(std::size_t(v), field[v]);
+      }
+  };
+  if(record != nullptr)
+    record->own_faces = faces_of[std::size_t(tooth)];
+  // the band: faces within `band` of the tooth's boundary (Dijkstra over face centroids), but
+  // not the tooth's core, whose field is more than `refinement_core` above the chosen level
+  std::vector<std::size_t> band;
+  typedef std::pair<double, std::size_t> Entry;
+  std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+  for(Face f : mesh.faces())
+    if(label[f] == tooth)
+    {
+      read_face(f);
+      for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+      {
+        const Face g = mesh.face(mesh.opposite(h));
+        if(g != Mesh::null_face() && label[g] != tooth)
+        {
+          for(Face x : {f, g})
+            if(w.distance[x] > 0)
+            {
+              w.distance[x] = 0;
+              queue.emplace(0., std::size_t(x));
+            }
+        }
+      }
+    }
+  while(!queue.empty())
+  {
+    const Entry e = queue.top();
+    queue.pop();
+    const Face f(static_cast<Mesh::size_type>(e.second));
+    if(e.first > w.distance[f])
+      continue;
+    w.node[f] = band.size();
+    band.push_back(f);
+    read_face(f);
+    for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+    {
+      const Face g = mesh.face(mesh.opposite(h));
+      if(g == Mesh::null_face())
+        continue;
+      read_face(g);
+      const double d = e.first + std::sqrt(CGAL::squared_distance(centroid[f], centroid[g]));
+      if(d <= o.refinement_band && d < w.distance[g] && face_psi(g) <= chosen_level + o.refinement_core)
+      {
+        w.distance[g] = d;
+        queue.emplace(d, std::size_t(g));
+      }
+    }
+  }
+  if(band.empty())
+    return;
+  std::vector<std::array<double, 2> > cost(band.size(), std::array<double, 2>{{0., 0.}});
   std::vector<std::pair<std::size_t, std::size_t> > graph_edges;
   std::vector<double> graph_weights;
-  std::vector<double> distance(nf, std::numeric_limits<double>::infinity());
-  std::vector<std::size_t> node(nf, std::size_t(-1));
-  for(std::size_t t = 0; t < T; ++t)
+  const double big = 1e9;
+  for(std::size_t i = 0; i < band.size(); ++i)
   {
-    if(chosen_level[t] <= 0)
-      continue;
-    const int tooth = int(t) + 1;
-    const int side = values[t] > 0.5 ? 1 : 0;
-    const auto face_psi = [&](Face f) { return face_side_value(mesh, field, f, side); };
-    // the band: faces within `band` of the tooth's boundary (Dijkstra over face centroids), but
-    // not the tooth's core, whose field is more than `refinement_core` above the chosen level
-    std::vector<std::size_t> band;
-    typedef std::pair<double, std::size_t> Entry;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-    for(Face f : mesh.faces())
-      if(label[f] == tooth)
-        for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
-        {
-          const Face g = mesh.face(mesh.opposite(h));
-          if(g != Mesh::null_face() && label[g] != tooth)
-          {
-            for(Face x : {f, g})
-              if(distance[x] > 0)
-              {
-                distance[x] = 0;
-                queue.emplace(0., std::size_t(x));
-              }
-          }
-        }
-    while(!queue.empty())
+    const Face f(static_cast<Mesh::size_type>(band[i]));
+    bool own_seed = false, other_seed = false;
+    for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
     {
-      const Entry e = queue.top();
-      queue.pop();
-      const Face f(static_cast<Mesh::size_type>(e.second));
-      if(e.first > distance[f])
+      own_seed = own_seed || seed_owner[v] == long(t);
+      other_seed = other_seed || (seed_owner[v] != -1 && seed_owner[v] != long(t));
+    }
+    if(record != nullptr)
+      record->seed_code.emplace_back(std::size_t(f), char((own_seed ? 1 : 0) | (other_seed ? 2 : 0)));
+    const double d = (face_psi(f) - chosen_level) / 0.1;
+    cost[i][1] += o.refinement_field * face_area[f] * (std::max)(0., -d);
+    cost[i][0] += o.refinement_field * face_area[f] * (std::max)(0., d);
+    if(own_seed)
+      cost[i][0] += big;
+    if(other_seed)
+      cost[i][1] += big;
+    for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+    {
+      const Face g = mesh.face(mesh.opposite(h));
+      if(g == Mesh::null_face())
         continue;
-      node[f] = band.size();
-      band.push_back(f);
-      for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+      const double wt = cut_cost[mesh.edge(h)];
+      if(w.node[g] == std::size_t(-1))
+        cost[i][label[g] == tooth ? 0 : 1] += wt; // a fixed neighbour outside the band
+      else if(w.node[g] > i)
       {
-        const Face g = mesh.face(mesh.opposite(h));
-        if(g == Mesh::null_face())
-          continue;
-        const double d = e.first + std::sqrt(CGAL::squared_distance(centroid[f], centroid[g]));
-        if(d <= o.refinement_band && d < distance[g] && face_psi(g) <= chosen_level[t] + o.refinement_core)
-        {
-          distance[g] = d;
-          queue.emplace(d, std::size_t(g));
-        }
+        graph_edges.emplace_back(i, w.node[g]);
+        graph_weights.push_back(wt);
       }
     }
-    if(band.empty())
-      continue;
-    cost.assign(band.size(), std::array<double, 2>{{0., 0.}});
-    graph_edges.clear();
-    graph_weights.clear();
-    const double big = 1e9;
-    for(std::size_t i = 0; i < band.size(); ++i)
+  }
+  const std::vector<char> graph_label = minimum_cut(band.size(), graph_edges, graph_weights, cost);
+  // faces won by the tooth, and faces it lost, which take the label of a neighbour outside it
+  std::vector<std::pair<std::size_t, int> > before;
+  const auto set_label = [&](Face f, int l) {
+    if(label[f] == l)
+      return;
+    before.emplace_back(std::size_t(f), label[f]);
+    if(label[f] >= 0)
+      --faces_of[std::size_t(label[f])];
+    label[f] = l;
+    if(l >= 0)
+      ++faces_of[std::size_t(l)];
+  };
+  std::vector<Face> lost;
+  for(std::size_t i = 0; i < band.size(); ++i)
+  {
+    const Face f(static_cast<Mesh::size_type>(band[i]));
+    if(graph_label[i] == 1)
+      set_label(f, tooth);
+    else if(label[f] == tooth)
     {
-      const Face f(static_cast<Mesh::size_type>(band[i]));
-      bool own_seed = false, other_seed = false;
-      for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-      {
-        own_seed = own_seed || seed_owner[v] == long(t);
-        other_seed = other_seed || (seed_owner[v] != -1 && seed_owner[v] != long(t));
-      }
-      const double d = (face_psi(f) - chosen_level[t]) / 0.1;
-      cost[i][1] += o.refinement_field * face_area[f] * (std::max)(0., -d);
-      cost[i][0] += o.refinement_field * face_area[f] * (std::max)(0., d);
-      if(own_seed)
-        cost[i][0] += big;
-      if(other_seed)
-        cost[i][1] += big;
-      for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
-      {
-        const Face g = mesh.face(mesh.opposite(h));
-        if(g == Mesh::null_face())
-          continue;
-        const double w = cut_cost[mesh.edge(h)];
-        if(node[g] == std::size_t(-1))
-          cost[i][label[g] == tooth ? 0 : 1] += w; // a fixed neighbour outside the band
-        else if(node[g] > i)
-        {
-          graph_edges.emplace_back(i, node[g]);
-          graph_weights.push_back(w);
-        }
-      }
+      set_label(f, -1);
+      lost.push_back(f);
     }
-    const std::vector<char> graph_label = minimum_cut(band.size(), graph_edges, graph_weights, cost);
-    // faces won by the tooth, and faces it lost, which take the label of a neighbour outside it
-    std::vector<Face> lost;
-    for(std::size_t i = 0; i < band.size(); ++i)
-    {
-      const Face f(static_cast<Mesh::size_type>(band[i]));
-      if(graph_label[i] == 1)
-        label[f] = tooth;
-      else if(label[f] == tooth)
-      {
-        label[f] = -1;
-        lost.push_back(f);
-      }
-    }
-    for(std::size_t pass = 0; !lost.empty() && pass < band.size(); ++pass)
-    {
-      std::vector<Face> left;
-      std::vector<std::pair<Face, int> > taken;
-      for(Face f : lost)
-      {
-        int l = -1;
-        for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
-        {
-          const Face g = mesh.face(mesh.opposite(h));
-          if(g != Mesh::null_face() && label[g] >= 0 && label[g] != tooth)
-          {
-            l = label[g];
-            break;
-          }
-        }
-        if(l < 0)
-          left.push_back(f);
-        else
-          taken.emplace_back(f, l);
-      }
-      for(const auto& x : taken)
-        label[x.first] = x.second;
-      if(taken.empty())
-        break;
-      lost.swap(left);
-    }
+  }
+  for(std::size_t pass = 0; !lost.empty() && pass < band.size(); ++pass)
+  {
+    std::vector<Face> left;
+    std::vector<std::pair<Face, int> > taken;
     for(Face f : lost)
-      label[f] = 0;
-    for(std::size_t f : band)
     {
-      distance[f] = std::numeric_limits<double>::infinity();
-      node[f] = std::size_t(-1);
+      int l = -1;
+      for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+      {
+        const Face g = mesh.face(mesh.opposite(h));
+        if(g != Mesh::null_face() && label[g] >= 0 && label[g] != tooth)
+        {
+          l = label[g];
+          break;
+        }
+      }
+      if(l < 0)
+        left.push_back(f);
+      else
+        taken.emplace_back(f, l);
     }
+    for(const auto& x : taken)
+      set_label(x.first, x.second);
+    if(taken.empty())
+      break;
+    lost.swap(left);
+  }
+  for(Face f : lost)
+    set_label(f, 0);
+  for(std::size_t f : band)
+  {
+    w.distance[f] = std::numeric_limits<double>::infinity();
+    w.node[f] = std::size_t(-1);
+  }
+  if(record != nullptr)
+  {
+    // each face once, with its label before the step
+    std::stable_sort(before.begin(), before.end(),
+                     [](const std::pair<std::size_t, int>& a, const std::pair<std::size_t, int>& b) { return a.first < b.first; });
+    for(std::size_t i = 0; i < before.size(); ++i)
+      if((i == 0 || before[i].first != before[i - 1].first) && label[before[i].first] != before[i].second)
+        record->writes.emplace_back(before[i].first, coded_label(label[before[i].first]));
   }
 }
 
@@ -368,10 +384,278 @@ inline std::vector<std::vector<Epick::Point_3> > label_loops(const Mesh& mesh, c
 
 } // namespace boundaries
 
+namespace boundaries {
+
+// how many of the (increasing) levels are below x
+inline int bucket_of(const std::vector<double>& level, double x)
+{
+  return int(std::lower_bound(level.begin(), level.end(), x) - level.begin());
+}
+
+// |grad field| on face f, as compute_face_gradients() gives it
+inline double face_gradient_length(const Mesh& mesh, const std::vector<double>& field, Face f)
+{
+  const auto h = mesh.halfedge(f);
+  const Vertex a = mesh.source(h), b = mesh.target(h), c = mesh.target(mesh.next(h));
+  const Epick::Point_3 &pa = mesh.point(a), &pb = mesh.point(b), &pc = mesh.point(c);
+  const Epick::Vector_3 n = CGAL::cross_product(pb - pa, pc - pa);
+  const double n2 = n.squared_length();
+  if(!(n2 > 0.))
+    return 0.;
+  const Epick::Vector_3 g = field[a] * CGAL::cross_product(n, pc - pb) + field[b] * CGAL::cross_product(n, pa - pc) +
+                            field[c] * CGAL::cross_product(n, pb - pa);
+  return std::sqrt((g / n2).squared_length());
+}
+
+struct Flood_workspace
+{
+  std::vector<std::size_t> mark, face_mark, local;
+  std::size_t stamp = 0;
+  std::vector<std::size_t> popped;
+  std::vector<double> water;
+};
+
+// 0: not a seed, 1: a seed of tooth t only, 2: a seed of another tooth
+inline char seed_code_of(const std::vector<long>& seed_owner, std::size_t v, std::size_t t)
+{
+  return seed_owner[v] == -1 ? 0 : (seed_owner[v] == long(t) ? 1 : 2);
+}
+
+// Tooth t's isoloop family, by a priority flood from its seeds over the side value psi (highest
+// first): when a vertex v is taken, the lowest psi taken so far is the highest level c for which
+// v is not in t's region yet, so the regions are the prefixes of the taken sequence, and the
+// first seed of another tooth taken ends every level below (they are invalid). Levels and
+// choice as in the global sweep this replaced; the invalid levels' figures are 0.
+inline void compute_family(const Mesh& mesh, const std::vector<double>& field, std::size_t t,
+                           const std::vector<std::size_t>& seeds, int side, const std::vector<long>& seed_owner,
+                           const std::vector<double>& level, const std::vector<double>& vertex_area,
+                           const Boundary_options& o, Flood_workspace& w, Boundary_cache::Family& fam)
+{
+  const std::size_t nv = mesh.number_of_vertices(), K = level.size();
+  if(w.mark.size() != nv || w.face_mark.size() != mesh.number_of_faces())
+  {
+    w.mark.assign(nv, 0);
+    w.local.assign(nv, 0);
+    w.face_mark.assign(mesh.number_of_faces(), 0);
+    w.stamp = 0;
+  }
+  ++w.stamp;
+  fam.seeds = seeds;
+  fam.side = side;
+  fam.zone.clear();
+  fam.zone_bucket.clear();
+  fam.zone_seed.clear();
+  fam.region.clear();
+  Tooth_boundary& b = fam.boundary;
+  b = Tooth_boundary();
+  b.levels.resize(K);
+  const auto psi = [&](std::size_t v) { return side_value(field[v], side); };
+  typedef std::pair<double, std::size_t> Entry;
+  std::priority_queue<Entry> heap;
+  const auto explore = [&](std::size_t v) {
+    if(w.mark[v] == w.stamp)
+      return;
+    w.mark[v] = w.stamp;
+    const double x = psi(v);
+    fam.zone.push_back(v);
+    fam.zone_bucket.push_back(bucket_of(level, x));
+    fam.zone_seed.push_back(seed_code_of(seed_owner, v, t));
+    if(x > level[0])
+      heap.emplace(x, v);
+  };
+  double max_seed = -1.;
+  for(std::size_t v : seeds)
+  {
+    explore(v);
+    max_seed = (std::max)(max_seed, psi(v));
+  }
+  std::vector<std::size_t>& P = w.popped;
+  std::vector<double>& B = w.water;
+  P.clear();
+  B.clear();
+  double water = 2., stop = -1.;
+  while(!heap.empty())
+  {
+    const Entry e = heap.top();
+    heap.pop();
+    water = (std::min)(water, e.first);
+    if(seed_owner[e.second] != -1 && seed_owner[e.second] != long(t))
+    {
+      stop = water; // every level below is invalid
+      break;
+    }
+    w.local[e.second] = P.size();
+    P.push_back(e.second);
+    B.push_back(water);
+    for(Vertex u : CGAL::vertices_around_target(mesh.halfedge(Vertex(static_cast<Mesh::size_type>(e.second))), mesh))
+      explore(std::size_t(u));
+  }
+  // in the region at level c: taken, with a water above c
+  const auto in_region = [&](std::size_t v, double c) {
+    return w.mark[v] == w.stamp && w.local[v] < P.size() && P[w.local[v]] == v && B[w.local[v]] > c;
+  };
+  std::vector<char> valid(K, 0);
+  for(std::size_t k = 0; k < K; ++k)
+  {
+    valid[k] = level[k] >= stop && max_seed > level[k];
+    b.levels[k].level = level[k];
+    b.levels[k].valid = valid[k] != 0;
+  }
+  // areas: prefix sums of the taken sequence
+  {
+    double area = 0;
+    std::size_t i = 0;
+    for(std::size_t kk = K; kk-- > 0;)
+    {
+      while(i < P.size() && B[i] > level[kk])
+        area += vertex_area[P[i++]];
+      if(valid[kk])
+        b.levels[kk].area = area;
+    }
+  }
+  // parts: a union-find over the taken vertices in decreasing psi
+  {
+    std::vector<std::size_t> order(P.size());
+    for(std::size_t i = 0; i < P.size(); ++i)
+      order[i] = i;
+    std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t c) {
+      const double pa = psi(P[a]), pc = psi(P[c]);
+      return pa > pc || (pa == pc && P[a] < P[c]);
+    });
+    std::vector<std::size_t> rank(P.size(), 0), parent(P.size(), 0);
+    std::vector<char> added(P.size(), 0);
+    boost::disjoint_sets<std::size_t*, std::size_t*> sets(rank.data(), parent.data());
+    std::vector<std::size_t> seed_local, roots;
+    for(std::size_t v : seeds)
+      if(w.mark[v] == w.stamp && w.local[v] < P.size() && P[w.local[v]] == v)
+        seed_local.push_back(w.local[v]);
+    std::size_t next = 0;
+    for(std::size_t kk = K; kk-- > 0;)
+    {
+      const double c = level[kk];
+      while(next < order.size() && psi(P[order[next]]) > c)
+      {
+        const std::size_t i = order[next++];
+        sets.make_set(i);
+        added[i] = 1;
+        for(Vertex u : CGAL::vertices_around_target(mesh.halfedge(Vertex(static_cast<Mesh::size_type>(P[i]))), mesh))
+        {
+          const std::size_t j = w.local[u];
+          if(w.mark[u] != w.stamp || j >= P.size() || P[j] != std::size_t(u) || !added[j])
+            continue;
+          const std::size_t ri = sets.find_set(i), rj = sets.find_set(j);
+          if(ri != rj)
+            sets.link(ri, rj);
+        }
+      }
+      if(!valid[kk])
+        continue;
+      roots.clear();
+      for(std::size_t i : seed_local)
+        if(added[i])
+          roots.push_back(sets.find_set(i));
+      std::sort(roots.begin(), roots.end());
+      b.levels[kk].parts = std::size_t(std::unique(roots.begin(), roots.end()) - roots.begin());
+    }
+  }
+  // loop lengths and gradients: the faces around the taken vertices, at the levels they cross
+  {
+    std::vector<double> gradient_length(K, 0.);
+    for(std::size_t v : P)
+      for(Face f : CGAL::faces_around_target(mesh.halfedge(Vertex(static_cast<Mesh::size_type>(v))), mesh))
+      {
+        if(f == Mesh::null_face() || w.face_mark[f] == w.stamp)
+          continue;
+        w.face_mark[f] = w.stamp;
+        double lo = 2., hi = -1.;
+        for(Vertex u : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+        {
+          lo = (std::min)(lo, psi(u));
+          hi = (std::max)(hi, psi(u));
+        }
+        double g = -1.;
+        for(std::size_t k = std::size_t(bucket_of(level, lo)); k < K && level[k] < hi; ++k)
+        {
+          if(!valid[k])
+            continue;
+          const double c = level[k];
+          Epick::Point_3 p[2];
+          int n = 0;
+          std::size_t above = nv;
+          for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+          {
+            const Vertex a = mesh.source(h), bb = mesh.target(h);
+            const double xa = psi(a), xb = psi(bb);
+            if(xa > c)
+              above = a;
+            if((xa > c) != (xb > c) && n < 2)
+              p[n++] = mesh.point(a) + ((c - xa) / (xb - xa)) * (mesh.point(bb) - mesh.point(a));
+          }
+          if(n != 2 || above == nv || !in_region(above, c))
+            continue;
+          if(g < 0)
+            g = face_gradient_length(mesh, field, f);
+          const double length = std::sqrt(CGAL::squared_distance(p[0], p[1]));
+          b.levels[k].length += length;
+          gradient_length[k] += length * g;
+        }
+      }
+    for(std::size_t k = 0; k < K; ++k)
+      b.levels[k].mean_gradient = b.levels[k].length > 0 ? gradient_length[k] / b.levels[k].length : 0.;
+  }
+  // the choice: the valid level nearest to boundary_level
+  double best = 2.;
+  for(std::size_t k = 0; k < K; ++k)
+  {
+    const Isoloop_level& l = b.levels[k];
+    if(l.valid && l.level >= o.minimum_level && std::abs(l.level - o.boundary_level) < best)
+    {
+      best = std::abs(l.level - o.boundary_level);
+      b.chosen = int(k);
+    }
+  }
+  if(b.chosen < 0)
+  {
+    b.method = "seeds";
+    fam.region = seeds;
+    return;
+  }
+  b.method = "isoloop";
+  b.level = b.levels[std::size_t(b.chosen)].level;
+  for(std::size_t i = 0; i < P.size() && B[i] > b.level; ++i)
+    fam.region.push_back(P[i]);
+  const double a0 = b.levels[std::size_t(b.chosen)].area;
+  double change = 0;
+  for(const Isoloop_level& l : b.levels)
+    if(l.valid && std::abs(l.level - b.level) <= 0.1 + 1e-12 && a0 > 0)
+      change = (std::max)(change, std::abs(l.area - a0) / a0);
+  b.stability = (std::max)(0., 1. - 2. * change);
+}
+
+// whether tooth t's family of the last call holds for this field: same seeds and side, and the
+// same level buckets and seed codes at every vertex its flood explored
+inline bool family_holds(const Boundary_cache::Family& fam, std::size_t t, const std::vector<std::size_t>& seeds,
+                         int side, const std::vector<double>& field, const std::vector<long>& seed_owner,
+                         const std::vector<double>& level)
+{
+  if(fam.side != side || fam.seeds != seeds)
+    return false;
+  for(std::size_t i = 0; i < fam.zone.size(); ++i)
+  {
+    const std::size_t v = fam.zone[i];
+    if(bucket_of(level, side_value(field[v], side)) != fam.zone_bucket[i] ||
+       seed_code_of(seed_owner, v, t) != fam.zone_seed[i])
+      return false;
+  }
+  return true;
+}
+
+} // namespace boundaries
+
 CGAL_DENTAL_SEGMENTATION_DECL std::vector<int>
 extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double>& field,
                          const std::vector<std::vector<std::size_t> >& seeds, const std::vector<double>& values,
-                         const Boundary_options& o, std::vector<Tooth_boundary>& boundaries)
+                         const Boundary_options& o, std::vector<Tooth_boundary>& boundaries, Boundary_cache* cache)
 {
   using namespace boundaries;
   const std::size_t nv = mesh.number_of_vertices(), nf = mesh.number_of_faces(), T = seeds.size();
@@ -387,195 +671,92 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
     throw Parameter_error("refinement_curvature must be positive (1/mm)");
   if(!(o.refinement_field >= 0 && o.refinement_field <= 1e6))
     throw Parameter_error("refinement_field_weight must be non-negative");
+  for(const auto& st : seeds)
+    for(std::size_t v : st)
+      if(v >= nv)
+        throw Parameter_error("extract_tooth_boundaries(): a seed is not a vertex of the mesh");
+  Boundary_cache local_cache;
+  Boundary_cache& C = cache != nullptr ? *cache : local_cache;
+  const bool same_options = C.options.isoline_count == o.isoline_count && C.options.boundary_level == o.boundary_level &&
+                            C.options.minimum_level == o.minimum_level &&
+                            C.options.refinement_band == o.refinement_band &&
+                            C.options.refinement_curvature == o.refinement_curvature &&
+                            C.options.refinement_field == o.refinement_field &&
+                            C.options.refinement_core == o.refinement_core;
+  if(C.mesh != static_cast<const void*>(&mesh) || C.vertices != nv || C.faces != nf || !same_options)
+  {
+    // a new mesh (or new options): its areas and centroids, and nothing kept from a last call
+    const double tolerance = C.refinement_tolerance;
+    C = Boundary_cache();
+    C.refinement_tolerance = tolerance;
+    C.mesh = &mesh;
+    C.vertices = nv;
+    C.faces = nf;
+    C.options = o;
+    C.vertex_area.assign(nv, 0.);
+    C.face_area.assign(nf, 0.);
+    C.centroid.resize(nf);
+    for(Face f : mesh.faces())
+    {
+      C.face_area[f] = CGAL::Polygon_mesh_processing::face_area(f, mesh);
+      for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+        C.vertex_area[v] += C.face_area[f] / 3.;
+      const auto h = mesh.halfedge(f);
+      C.centroid[f] = CGAL::centroid(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
+                                     mesh.point(mesh.target(mesh.next(h))));
+    }
+  }
   const int K = o.isoline_count;
   std::vector<double> level(static_cast<std::size_t>(K));
   for(int k = 0; k < K; ++k)
     level[std::size_t(k)] = 0.5 + 0.5 * double(k + 1) / double(K + 1);
-
-  // which side of 0.5 each vertex is on, and its value on that side
-  std::vector<int> side(nv);
-  std::vector<double> psi(nv);
-  for(std::size_t v = 0; v < nv; ++v)
-  {
-    side[v] = field[v] >= 0.5 ? 1 : 0;
-    psi[v] = side_value(field[v], side[v]);
-  }
-  std::vector<double> vertex_area(nv, 0.), face_area(nf, 0.), gradient(nf, 0.);
-  {
-    std::vector<Epick::Vector_3> g(nf);
-    compute_face_gradients(mesh, CGAL::make_property_map(field), CGAL::make_property_map(g));
-    for(Face f : mesh.faces())
-    {
-      gradient[f] = std::sqrt(g[f].squared_length());
-      face_area[f] = CGAL::Polygon_mesh_processing::face_area(f, mesh);
-      for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-        vertex_area[v] += face_area[f] / 3.;
-    }
-  }
-  // the levels each face crosses, per side (code 2f + side): the k with lo <= level[k] < hi,
-  // from the first k whose level can reach lo (level[k] = 0.5 + (k + 1) / (2 (K + 1)))
-  std::vector<std::vector<std::size_t> > crossed(static_cast<std::size_t>(K));
-  for(Face f : mesh.faces())
-    for(int s = 0; s < 2; ++s)
-    {
-      double lo = 2., hi = -1.;
-      for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-      {
-        const double x = side_value(field[v], s);
-        lo = (std::min)(lo, x);
-        hi = (std::max)(hi, x);
-      }
-      const double first = std::floor((lo - 0.5) * 2. * double(K + 1)) - 2.;
-      for(int k = first > 0. ? int(first) : 0; k < K && level[std::size_t(k)] < hi; ++k)
-        if(lo <= level[std::size_t(k)])
-          crossed[std::size_t(k)].push_back(2 * std::size_t(f) + std::size_t(s));
-    }
-
-  // sweep the levels downwards, adding vertices in decreasing order of psi to a union-find whose
-  // sets are the connected parts of {psi > c} on one side
-  std::vector<std::size_t> order(nv);
-  for(std::size_t i = 0; i < nv; ++i)
-    order[i] = i;
-  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) {
-    return psi[a] > psi[b] || (psi[a] == psi[b] && a < b);
-  });
-  std::vector<std::size_t> rank(nv, 0), parent(nv, 0);
-  boost::disjoint_sets<std::size_t*, std::size_t*> sets(rank.data(), parent.data());
-  std::vector<double> set_area(nv, 0.);
-  std::vector<char> added(nv, 0);
-  boundaries.assign(T, Tooth_boundary());
+  // the owner of each seed vertex (-1 none, -2 several)
+  std::vector<long> seed_owner(nv, -1);
   for(std::size_t t = 0; t < T; ++t)
-    boundaries[t].levels.resize(std::size_t(K));
-  std::size_t next = 0;
-  for(int k = K - 1; k >= 0; --k)
+    for(std::size_t v : seeds[t])
+      seed_owner[v] = seed_owner[v] == -1 || seed_owner[v] == long(t) ? long(t) : -2;
+  std::vector<int> side(T);
+  for(std::size_t t = 0; t < T; ++t)
+    side[t] = values[t] > 0.5 ? 1 : 0;
+  // the teeth of the last call that are these teeth (same seeds and side): old index -> new
+  std::vector<long> old_of(T, -1), new_of(C.families.size(), -1);
   {
-    const double c = level[std::size_t(k)];
-    while(next < nv && psi[order[next]] > c)
-    {
-      const std::size_t v = order[next++];
-      sets.make_set(v);
-      added[v] = 1;
-      set_area[v] = vertex_area[v];
-      for(Vertex w : CGAL::vertices_around_target(mesh.halfedge(Vertex(static_cast<Mesh::size_type>(v))), mesh))
-      {
-        const std::size_t u = w;
-        if(!added[u] || side[u] != side[v])
-          continue;
-        const std::size_t ru = sets.find_set(u), rv = sets.find_set(v);
-        if(ru == rv)
-          continue;
-        const double a = set_area[ru] + set_area[rv];
-        sets.link(ru, rv);
-        set_area[sets.find_set(v)] = a;
-      }
-    }
-    // boundary length and gradient per set: each crossed face adds its segment to the set of its
-    // vertices above the level (they are adjacent, so in one set)
-    std::unordered_map<std::size_t, std::pair<double, double> > loop;
-    for(std::size_t code : crossed[std::size_t(k)])
-    {
-      const Face f(static_cast<Mesh::size_type>(code / 2));
-      const int s = int(code % 2);
-      Epick::Point_3 p[2];
-      int n = 0;
-      std::size_t above = nv;
-      for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
-      {
-        const Vertex a = mesh.source(h), b = mesh.target(h);
-        const double xa = side_value(field[a], s), xb = side_value(field[b], s);
-        if(xa > c && side[a] == s)
-          above = a;
-        if((xa > c) != (xb > c) && n < 2)
-          p[n++] = mesh.point(a) + ((c - xa) / (xb - xa)) * (mesh.point(b) - mesh.point(a));
-      }
-      if(n != 2 || above == nv || !added[above])
-        continue;
-      const double length = std::sqrt(CGAL::squared_distance(p[0], p[1]));
-      auto& e = loop[sets.find_set(above)];
-      e.first += length;
-      e.second += length * gradient[f];
-    }
-    // the sets holding each tooth's seeds, and whether another tooth's seeds share them
-    std::unordered_map<std::size_t, long> owner;
-    std::vector<std::vector<std::size_t> > roots(T);
+    std::map<std::vector<std::size_t>, std::size_t> by_seeds;
+    for(std::size_t i = 0; i < C.families.size(); ++i)
+      by_seeds.emplace(C.families[i].seeds, i);
     for(std::size_t t = 0; t < T; ++t)
     {
-      const int s = values[t] > 0.5 ? 1 : 0;
-      for(std::size_t v : seeds[t])
-        if(added[v] && side[v] == s)
-          roots[t].push_back(sets.find_set(v));
-      std::sort(roots[t].begin(), roots[t].end());
-      roots[t].erase(std::unique(roots[t].begin(), roots[t].end()), roots[t].end());
-      for(std::size_t r : roots[t])
+      auto it = by_seeds.find(seeds[t]);
+      if(it != by_seeds.end() && C.families[it->second].side == side[t] && new_of[it->second] < 0)
       {
-        auto it = owner.find(r);
-        if(it == owner.end())
-          owner.emplace(r, long(t));
-        else if(it->second != long(t))
-          it->second = -1;
+        old_of[t] = long(it->second);
+        new_of[it->second] = long(t);
       }
-    }
-    for(std::size_t t = 0; t < T; ++t)
-    {
-      Isoloop_level& l = boundaries[t].levels[std::size_t(k)];
-      l.level = c;
-      l.parts = roots[t].size();
-      l.valid = !roots[t].empty();
-      double gradient_length = 0;
-      for(std::size_t r : roots[t])
-      {
-        l.valid = l.valid && owner[r] == long(t);
-        l.area += set_area[r];
-        auto it = loop.find(r);
-        if(it != loop.end())
-        {
-          l.length += it->second.first;
-          gradient_length += it->second.second;
-        }
-      }
-      l.mean_gradient = l.length > 0 ? gradient_length / l.length : 0.;
     }
   }
 
-  // the choice: the valid level nearest to boundary_level
+  // each tooth's family: kept when it holds, else computed
+  std::vector<Boundary_cache::Family> families(T);
+  Flood_workspace flood;
+  C.computed_families = 0;
+  for(std::size_t t = 0; t < T; ++t)
+  {
+    if(old_of[t] >= 0 &&
+       family_holds(C.families[std::size_t(old_of[t])], t, seeds[t], side[t], field, seed_owner, level))
+      families[t] = std::move(C.families[std::size_t(old_of[t])]);
+    else
+    {
+      compute_family(mesh, field, t, seeds[t], side[t], seed_owner, level, C.vertex_area, o, flood, families[t]);
+      ++C.computed_families;
+    }
+  }
+  boundaries.assign(T, Tooth_boundary());
   std::vector<int> vertex_label(nv, 0);
   for(std::size_t t = 0; t < T; ++t)
   {
-    Tooth_boundary& b = boundaries[t];
-    double best = 2.;
-    for(int k = 0; k < K; ++k)
-    {
-      const Isoloop_level& l = b.levels[std::size_t(k)];
-      if(l.valid && l.level >= o.minimum_level && std::abs(l.level - o.boundary_level) < best)
-      {
-        best = std::abs(l.level - o.boundary_level);
-        b.chosen = k;
-      }
-    }
-    const int s = values[t] > 0.5 ? 1 : 0;
-    std::vector<char> in;
-    if(b.chosen < 0)
-    {
-      b.method = "seeds";
-      in.assign(nv, 0);
-      for(std::size_t v : seeds[t])
-        in[v] = 1;
-    }
-    else
-    {
-      b.method = "isoloop";
-      b.level = b.levels[std::size_t(b.chosen)].level;
-      in = region_at(mesh, field, seeds[t], s, b.level);
-      // stability of the region's area around the chosen level
-      const double a0 = b.levels[std::size_t(b.chosen)].area;
-      double change = 0;
-      for(const Isoloop_level& l : b.levels)
-        if(l.valid && std::abs(l.level - b.level) <= 0.1 + 1e-12 && a0 > 0)
-          change = (std::max)(change, std::abs(l.area - a0) / a0);
-      b.stability = (std::max)(0., 1. - 2. * change);
-    }
-    for(std::size_t v = 0; v < nv; ++v)
-      if(in[v] && vertex_label[v] == 0)
+    boundaries[t] = families[t].boundary;
+    for(std::size_t v : families[t].region)
+      if(vertex_label[v] == 0)
         vertex_label[v] = int(t) + 1;
   }
   std::vector<int> face_label(nf, 0);
@@ -619,7 +800,7 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
     Tooth_boundary& b = boundaries[t];
     if(b.chosen < 0)
       continue;
-    const int s = values[t] > 0.5 ? 1 : 0;
+    const int s = side[t];
     // the level is nudged up so that the region (> level) and the traced set (>= level) agree
     const double c = std::nextafter(b.level, 2.);
     const auto value = CGAL::make_property_map(side_field[s]);
@@ -631,19 +812,89 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
       b.level_loops.push_back(level_curve_points(curve, mesh, mesh.points(), value, c));
     }
   }
-  // the refinement, then each tooth's area and the loops along its faces' boundary
-  if(o.refinement_band > 0)
-  {
-    std::vector<double> chosen_level(T, 0.);
-    for(std::size_t t = 0; t < T; ++t)
-      chosen_level[t] = boundaries[t].level;
-    refine_labels(mesh, field, seeds, values, chosen_level, face_area, o, face_label);
-  }
-  // a tooth left without a face (a seed patch of one vertex on a coarse mesh, or a region that
-  // the refinement gave away) takes the gingiva faces around its seeds, as a seed-patch fallback
   std::vector<std::size_t> faces_of(T + 1, 0);
   for(Face f : mesh.faces())
     ++faces_of[std::size_t(face_label[f])];
+  // the refinement, tooth by tooth in order: replayed when what it read is the same
+  std::vector<Boundary_cache::Refinement> refinements(T);
+  C.computed_refinements = 0;
+  if(o.refinement_band > 0)
+  {
+    if(C.cut_cost.size() != mesh.number_of_edges() || C.cut_cost_curvature != o.refinement_curvature)
+    {
+      C.cut_cost = edge_cut_costs(mesh, C.centroid, o.refinement_curvature);
+      C.cut_cost_curvature = o.refinement_curvature;
+    }
+    // a label of the last call in today's numbering (-1: that tooth is gone)
+    const auto renumbered = [&](int code) {
+      if(code == 0)
+        return 0;
+      const long t = new_of[std::size_t(-code - 1)];
+      return t < 0 ? -1 : int(t) + 1;
+    };
+    Refinement_workspace work;
+    for(std::size_t t = 0; t < T; ++t)
+    {
+      const Tooth_boundary& b = boundaries[t];
+      if(b.chosen < 0)
+        continue;
+      bool replay = C.refined && old_of[t] >= 0 && std::size_t(old_of[t]) < C.refinements.size();
+      if(replay)
+      {
+        const Boundary_cache::Refinement& r = C.refinements[std::size_t(old_of[t])];
+        replay = r.level == b.level && r.side == side[t] && r.seeds == seeds[t] &&
+                 r.own_faces == faces_of[t + 1] && !r.labels.empty();
+        for(std::size_t i = 0; replay && i < r.labels.size(); ++i)
+          replay = face_label[r.labels[i].first] == renumbered(r.labels[i].second);
+        for(std::size_t i = 0; replay && i < r.field.size(); ++i)
+          replay = std::abs(field[r.field[i].first] - r.field[i].second) <= C.refinement_tolerance;
+        for(std::size_t i = 0; replay && i < r.seed_code.size(); ++i)
+        {
+          char code = 0;
+          for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(Face(static_cast<Mesh::size_type>(r.seed_code[i].first))), mesh))
+          {
+            const char c = seed_code_of(seed_owner, v, t);
+            code = char(code | (c == 1 ? 1 : c == 2 ? 2 : 0));
+          }
+          replay = code == r.seed_code[i].second;
+        }
+        for(std::size_t i = 0; replay && i < r.writes.size(); ++i)
+          replay = renumbered(r.writes[i].second) >= 0;
+      }
+      if(replay)
+      {
+        Boundary_cache::Refinement& r = C.refinements[std::size_t(old_of[t])];
+        for(const auto& x : r.writes)
+        {
+          const int l = renumbered(x.second);
+          --faces_of[std::size_t(face_label[x.first])];
+          face_label[x.first] = l;
+          ++faces_of[std::size_t(l)];
+        }
+        // the record, in today's numbering (the field it holds stays that of its computation)
+        for(auto& x : r.labels)
+          x.second = coded_label(renumbered(x.second));
+        for(auto& x : r.writes)
+          x.second = coded_label(renumbered(x.second));
+        refinements[t] = std::move(r);
+      }
+      else
+      {
+        Boundary_cache::Refinement& r = refinements[t];
+        r.seeds = seeds[t];
+        r.side = side[t];
+        r.level = b.level;
+        refine_tooth(mesh, field, t, seed_owner, side[t], b.level, C.centroid, C.cut_cost, C.face_area, o, face_label,
+                     faces_of, work, &r);
+        ++C.computed_refinements;
+      }
+    }
+  }
+  C.families = std::move(families);
+  C.refinements = std::move(refinements);
+  C.refined = o.refinement_band > 0;
+  // a tooth left without a face (a seed patch of one vertex on a coarse mesh, or a region that
+  // the refinement gave away) takes the gingiva faces around its seeds, as a seed-patch fallback
   for(std::size_t t = 0; t < T; ++t)
     if(faces_of[t + 1] == 0)
     {
@@ -652,13 +903,13 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
       b.chosen = -1;
       b.level_loops.clear();
       for(std::size_t v : seeds[t])
-        for(Face f : CGAL::faces_around_target(mesh.halfedge(Vertex(v)), mesh))
+        for(Face f : CGAL::faces_around_target(mesh.halfedge(Vertex(static_cast<Mesh::size_type>(v))), mesh))
           if(f != Mesh::null_face() && face_label[f] == 0)
             face_label[f] = int(t) + 1;
     }
   for(Face f : mesh.faces())
     if(face_label[f] > 0)
-      boundaries[std::size_t(face_label[f] - 1)].area += face_area[f];
+      boundaries[std::size_t(face_label[f] - 1)].area += C.face_area[f];
   for(std::size_t t = 0; t < T; ++t)
     boundaries[t].loops = o.refinement_band > 0 ? label_loops(mesh, face_label, int(t) + 1) : boundaries[t].level_loops;
   return face_label;
