@@ -363,7 +363,9 @@ TEST(RealScans, CorrectionsGiveTheLabelsOfAFreshExtraction)
     // on the 100k-face scan a correction reaches a few teeth (a removal's field reaches farther
     // on the small scans, where the whole extraction takes 10-20 ms anyway)
     if(f.filename() == "Example_01.ply")
+    {
       EXPECT_LT(double(refined - refined_before), 0.5 * double(teeth - teeth_before));
+    }
   }
   ASSERT_GT(corrections, 40u);
   std::cout << corrections << " corrections on " << files.size() << " scans: " << refined << " of " << teeth

@@ -456,6 +456,7 @@ private:
     internal::Boundary_options options;
     // what the last extraction of the boundaries read, so that a correction redoes only what it changes
     internal::Boundary_cache boundary_cache;
+    std::vector<double> input_face_area; // by face of the scan, in the order of faces(mesh)
     Times times;
     bool constraints_changed = false; // by a correction, since the field's constraints were set
     bool verbose = false;
@@ -577,13 +578,15 @@ private:
     st.face_labels = st.cut.labels_on_input_faces(kept_labels);
     st.teeth.assign(st.records.size(), Segmented_tooth());
     std::vector<double> area(st.records.size() + 1, 0.);
-    std::size_t i = 0;
-    for(face_descriptor f : faces(m_mesh))
+    if(st.input_face_area.size() != st.face_labels.size())
     {
-      const int l = st.face_labels[i++];
-      if(l > 0)
-        area[std::size_t(l)] += CGAL::Polygon_mesh_processing::face_area(f, m_mesh);
+      st.input_face_area.clear();
+      for(face_descriptor f : faces(m_mesh))
+        st.input_face_area.push_back(CGAL::Polygon_mesh_processing::face_area(f, m_mesh));
     }
+    for(std::size_t i = 0; i < st.face_labels.size(); ++i)
+      if(st.face_labels[i] > 0)
+        area[std::size_t(st.face_labels[i])] += st.input_face_area[i];
     for(std::size_t t = 0; t < st.records.size(); ++t)
     {
       Segmented_tooth& s = st.teeth[t];

@@ -25,7 +25,7 @@
 #  pragma GCC diagnostic push
 #  pragma GCC diagnostic ignored "-Wmaybe-uninitialized"
 #endif
-#include <boost/graph/adjacency_list.hpp>
+#include <boost/graph/compressed_sparse_row_graph.hpp>
 #include <boost/graph/boykov_kolmogorov_max_flow.hpp>
 #if defined(__GNUC__) && !defined(__clang__)
 #  pragma GCC diagnostic pop
@@ -70,26 +70,25 @@ inline double face_side_value(const Mesh& mesh, const std::vector<double>& field
 inline std::vector<char> minimum_cut(std::size_t n, const std::vector<std::pair<std::size_t, std::size_t> >& edges,
                                      const std::vector<double>& weights, const std::vector<std::array<double, 2> >& cost)
 {
-  typedef boost::adjacency_list_traits<boost::vecS, boost::vecS, boost::directedS> Traits;
-  typedef boost::adjacency_list<
-      boost::vecS, boost::vecS, boost::directedS,
-      boost::property<boost::vertex_color_t, boost::default_color_type,
-                      boost::property<boost::vertex_distance_t, long,
-                                      boost::property<boost::vertex_predecessor_t, Traits::edge_descriptor> > >,
-      boost::property<boost::edge_capacity_t, double,
-                      boost::property<boost::edge_residual_capacity_t, double,
-                                      boost::property<boost::edge_reverse_t, Traits::edge_descriptor> > > >
-      Graph;
-  Graph g(n + 2);
+  // the graph in compressed sparse rows (one allocation; the arcs of a node keep the order they
+  // are added in), each arc with the index of its reverse (arcs 2k and 2k + 1)
+  struct Arc
+  {
+    double capacity;
+    std::size_t id;
+  };
+  typedef boost::compressed_sparse_row_graph<boost::directedS, boost::no_property, Arc> Graph;
+  typedef boost::graph_traits<Graph>::edge_descriptor Edge;
+  std::vector<std::pair<std::size_t, std::size_t> > arcs;
+  std::vector<Arc> props;
+  arcs.reserve(2 * (edges.size() + n));
+  props.reserve(2 * (edges.size() + n));
   const std::size_t source = n, sink = n + 1;
-  auto capacity = get(boost::edge_capacity, g);
-  auto reverse = get(boost::edge_reverse, g);
   const auto arc = [&](std::size_t a, std::size_t b, double ab, double ba) {
-    const auto e = boost::add_edge(a, b, g).first, r = boost::add_edge(b, a, g).first;
-    put(capacity, e, ab);
-    put(capacity, r, ba);
-    put(reverse, e, r);
-    put(reverse, r, e);
+    arcs.emplace_back(a, b);
+    props.push_back(Arc{ab, props.size()});
+    arcs.emplace_back(b, a);
+    props.push_back(Arc{ba, props.size()});
   };
   for(std::size_t i = 0; i < n; ++i)
   {
@@ -102,11 +101,34 @@ inline std::vector<char> minimum_cut(std::size_t n, const std::vector<std::pair<
   }
   for(std::size_t k = 0; k < edges.size(); ++k)
     arc(edges[k].first, edges[k].second, weights[k], weights[k]);
-  boost::boykov_kolmogorov_max_flow(g, source, sink);
-  auto color = get(boost::vertex_color, g);
+  const Graph g(boost::edges_are_unsorted_multi_pass, arcs.begin(), arcs.end(), props.begin(), n + 2);
+  const std::size_t E = boost::num_edges(g);
+  const auto edge_index = get(boost::edge_index, g);
+  std::vector<Edge> by_id(E);
+  for(const Edge e : CGAL::make_range(boost::edges(g)))
+    by_id[g[e].id] = e;
+  std::vector<double> capacity(E), residual(E);
+  std::vector<Edge> reverse(E);
+  for(const Edge e : CGAL::make_range(boost::edges(g)))
+  {
+    const std::size_t k = get(edge_index, e);
+    capacity[k] = g[e].capacity;
+    reverse[k] = by_id[g[e].id ^ std::size_t(1)];
+  }
+  const auto vertex_index = get(boost::vertex_index, g);
+  std::vector<Edge> predecessor(n + 2);
+  std::vector<boost::default_color_type> color(n + 2);
+  std::vector<long> distance(n + 2);
+  boost::boykov_kolmogorov_max_flow(
+      g, boost::make_iterator_property_map(capacity.begin(), edge_index),
+      boost::make_iterator_property_map(residual.begin(), edge_index),
+      boost::make_iterator_property_map(reverse.begin(), edge_index),
+      boost::make_iterator_property_map(predecessor.begin(), vertex_index),
+      boost::make_iterator_property_map(color.begin(), vertex_index),
+      boost::make_iterator_property_map(distance.begin(), vertex_index), vertex_index, source, sink);
   std::vector<char> side(n);
   for(std::size_t i = 0; i < n; ++i)
-    side[i] = get(color, i) == boost::black_color ? 1 : 0;
+    side[i] = color[i] == boost::black_color ? 1 : 0;
   return side;
 }
 
@@ -147,7 +169,7 @@ struct Refinement_workspace
 {
   std::vector<double> distance;
   std::vector<std::size_t> node;
-  std::vector<std::size_t> face_stamp, vertex_stamp;
+  std::vector<std::size_t> face_stamp, vertex_stamp, member_stamp;
   std::size_t stamp = 0;
 };
 
@@ -158,8 +180,8 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
                          const std::vector<long>& seed_owner, int side, double chosen_level,
                          const std::vector<Epick::Point_3>& centroid, const std::vector<double>& cut_cost,
                          const std::vector<double>& face_area, const Boundary_options& o, std::vector<int>& label,
-                         std::vector<std::size_t>& faces_of, Refinement_workspace& w,
-                         Boundary_cache::Refinement* record)
+                         std::vector<std::size_t>& faces_of, std::vector<std::vector<std::size_t> >& members,
+                         Refinement_workspace& w, Boundary_cache::Refinement* record)
 {
   const std::size_t nf = mesh.number_of_faces();
   if(w.distance.size() != nf)
@@ -168,6 +190,7 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
     w.node.assign(nf, std::size_t(-1));
     w.face_stamp.assign(nf, 0);
     w.vertex_stamp.assign(mesh.number_of_vertices(), 0);
+    w.member_stamp.assign(nf, 0);
     w.stamp = 0;
   }
   ++w.stamp;
@@ -192,9 +215,13 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
   std::vector<std::size_t> band;
   typedef std::pair<double, std::size_t> Entry;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-  for(Face f : mesh.faces())
-    if(label[f] == tooth)
+  // the tooth's faces: those of `members[tooth]` (which holds every face given to the tooth, and
+  // maybe some it lost since) that are still its own
+  for(std::size_t fi : members[std::size_t(tooth)])
+    if(label[fi] == tooth && w.member_stamp[fi] != w.stamp)
     {
+      w.member_stamp[fi] = w.stamp;
+      const Face f(static_cast<Mesh::size_type>(fi));
       read_face(f);
       for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
       {
@@ -285,6 +312,8 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
     label[f] = l;
     if(l >= 0)
       ++faces_of[std::size_t(l)];
+    if(l > 0)
+      members[std::size_t(l)].push_back(std::size_t(f));
   };
   std::vector<Face> lost;
   for(std::size_t i = 0; i < band.size(); ++i)
@@ -345,7 +374,8 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
 
 // The closed polylines along the mesh edges between the faces labelled `tooth` and the others
 // (or the border), each once, first point not repeated.
-inline std::vector<std::vector<Epick::Point_3> > label_loops(const Mesh& mesh, const std::vector<int>& label, int tooth)
+inline std::vector<std::vector<Epick::Point_3> > label_loops(const Mesh& mesh, const std::vector<int>& label, int tooth,
+                                                              const std::vector<std::size_t>& faces_of_tooth)
 {
   std::vector<std::vector<Epick::Point_3> > loops;
   std::vector<char> used(mesh.number_of_halfedges(), 0);
@@ -353,8 +383,9 @@ inline std::vector<std::vector<Epick::Point_3> > label_loops(const Mesh& mesh, c
     const Face g = mesh.face(mesh.opposite(h));
     return label[mesh.face(h)] == tooth && (g == Mesh::null_face() || label[g] != tooth);
   };
-  for(Face f : mesh.faces())
+  for(std::size_t fi : faces_of_tooth)
   {
+    const Face f(static_cast<Mesh::size_type>(fi));
     if(label[f] != tooth)
       continue;
     for(auto h0 : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
@@ -813,8 +844,13 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
     }
   }
   std::vector<std::size_t> faces_of(T + 1, 0);
+  std::vector<std::vector<std::size_t> > members(T + 1);
   for(Face f : mesh.faces())
+  {
     ++faces_of[std::size_t(face_label[f])];
+    if(face_label[f] > 0)
+      members[std::size_t(face_label[f])].push_back(std::size_t(f));
+  }
   // the refinement, tooth by tooth in order: replayed when what it read is the same
   std::vector<Boundary_cache::Refinement> refinements(T);
   C.computed_refinements = 0;
@@ -870,6 +906,8 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
           --faces_of[std::size_t(face_label[x.first])];
           face_label[x.first] = l;
           ++faces_of[std::size_t(l)];
+          if(l > 0)
+            members[std::size_t(l)].push_back(x.first);
         }
         // the record, in today's numbering (the field it holds stays that of its computation)
         for(auto& x : r.labels)
@@ -885,7 +923,7 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
         r.side = side[t];
         r.level = b.level;
         refine_tooth(mesh, field, t, seed_owner, side[t], b.level, C.centroid, C.cut_cost, C.face_area, o, face_label,
-                     faces_of, work, &r);
+                     faces_of, members, work, &r);
         ++C.computed_refinements;
       }
     }
@@ -907,11 +945,17 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
           if(f != Mesh::null_face() && face_label[f] == 0)
             face_label[f] = int(t) + 1;
     }
+  for(auto& m : members)
+    m.clear();
   for(Face f : mesh.faces())
     if(face_label[f] > 0)
+    {
       boundaries[std::size_t(face_label[f] - 1)].area += C.face_area[f];
+      members[std::size_t(face_label[f])].push_back(std::size_t(f));
+    }
   for(std::size_t t = 0; t < T; ++t)
-    boundaries[t].loops = o.refinement_band > 0 ? label_loops(mesh, face_label, int(t) + 1) : boundaries[t].level_loops;
+    boundaries[t].loops = o.refinement_band > 0 ? label_loops(mesh, face_label, int(t) + 1, members[t + 1])
+                                                : boundaries[t].level_loops;
   return face_label;
 }
 
