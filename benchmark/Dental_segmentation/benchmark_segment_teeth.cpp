@@ -164,7 +164,8 @@ Run run_generated(std::size_t faces)
   return r;
 }
 
-void print(const std::string& name, const std::vector<Run>& runs, const std::vector<double>& correction)
+void print(const std::string& name, const std::vector<Run>& runs, const std::vector<double>& correction,
+           double prepare = 0)
 {
   auto med = [&](double Run::*field) {
     std::vector<double> x;
@@ -181,9 +182,10 @@ void print(const std::string& name, const std::vector<Run>& runs, const std::vec
               1e3 * med(&Run::labels), 1e3 * med(&Run::write), 1e3 * whole, whole / floor, 1e3 * method, method / floor,
               1e3 * floor);
   if(!correction.empty())
-    std::printf(" | %5.1f %5.1f", 1e3 * median(correction), 1e3 * *std::max_element(correction.begin(), correction.end()));
+    std::printf(" | %5.0f %5.1f %5.1f", 1e3 * prepare, 1e3 * median(correction),
+                1e3 * *std::max_element(correction.begin(), correction.end()));
   else
-    std::printf(" |     -     -");
+    std::printf(" |     -     -     -");
   std::printf(" %7.0f\n", peak_mb());
 }
 
@@ -261,11 +263,11 @@ int main(int argc, char** argv)
   }
   if(files.empty() && faces.empty())
     faces = {10000, 100000};
-  std::printf("%-28s %8s %5s | %6s %6s %6s | %6s %6s %6s %6s %6s %6s | %6s %6s | %6s %5s %6s %5s %6s | %5s %5s %7s\n",
+  std::printf("%-28s %8s %5s | %6s %6s %6s | %6s %6s %6s %6s %6s %6s | %6s %6s | %6s %5s %6s %5s %6s | %5s %5s %5s %7s\n",
               "mesh", "faces", "teeth", "read", "repair", "mesh", "detect", "cut", "factor", "bounds", "solve", "method",
-              "labels", "write", "whole", "/flr", "method", "/flr", "floor", "corr", "worst", "peak_MB");
-  std::printf("%-28s %8s %5s | %6s %6s %6s | %6s %6s %6s %6s %6s %6s | %6s %6s | %6s %5s %6s %5s %6s | %5s %5s %7s\n", "",
-              "", "", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "", "ms", "", "ms", "med", "ms", "");
+              "labels", "write", "whole", "/flr", "method", "/flr", "floor", "prep", "corr", "worst", "peak_MB");
+  std::printf("%-28s %8s %5s | %6s %6s %6s | %6s %6s %6s %6s %6s %6s | %6s %6s | %6s %5s %6s %5s %6s | %5s %5s %5s %7s\n", "",
+              "", "", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "", "ms", "", "ms", "ms", "med", "ms", "");
   try
   {
     const fs::path out = fs::temp_directory_path() / "benchmark_segment_teeth";
@@ -276,14 +278,18 @@ int main(int argc, char** argv)
       for(int k = 0; k < repeat; ++k)
         runs.push_back(run_file(f, out));
       std::vector<double> correction;
+      double prepare = 0;
       if(correction_count > 0)
       {
         DS::IO::Scan<Mesh> scan;
         DS::IO::read_scan(f, scan);
         DS::Segmentation<Mesh> s(scan.mesh);
+        const double t0 = benchmark_floor::now();
+        s.prepare_corrections();
+        prepare = benchmark_floor::now() - t0;
         correction = corrections(s, scan.mesh, correction_count);
       }
-      print(fs::path(f).filename().string(), runs, correction);
+      print(fs::path(f).filename().string(), runs, correction, prepare);
     }
     for(std::size_t n : faces)
     {
@@ -300,7 +306,8 @@ int main(int argc, char** argv)
   }
   std::printf("floor: a plain read of the file into arrays (binary PLY; 0 for other formats and generated jaws) + one\n"
               "SimplicialLDLT analyse, factorise and solve of the plain cotangent Laplacian; whole: read, repair, mesh,\n"
-              "method, labels and the two files of `segment_teeth SCAN -o OUT.ply --json OUT.json`; corr: median and worst\n"
-              "of the corrections (gingiva seed, tooth seed, new tooth, removal; each with update()).\n");
+              "method, labels and the two files of `segment_teeth SCAN -o OUT.ply --json OUT.json`; prep:\n"
+              "Segmentation::prepare_corrections() (the factor that corrections modify); corr: median and worst of the\n"
+              "corrections (gingiva seed, tooth seed, new tooth, removal; each with update()).\n");
   return 0;
 }

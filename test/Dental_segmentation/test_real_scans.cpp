@@ -7,6 +7,7 @@
 #include <CGAL/Dental_segmentation/segment_teeth.h>
 #include <CGAL/Dental_segmentation/tooth_seeds.h>
 
+#include "test_helpers.h"
 #include "tooth_positions.h"
 
 #include <gtest/gtest.h>
@@ -371,4 +372,48 @@ TEST(RealScans, CorrectionsGiveTheLabelsOfAFreshExtraction)
   std::cout << corrections << " corrections on " << files.size() << " scans: " << refined << " of " << teeth
             << " teeth refined again\n";
   EXPECT_LT(double(refined), 0.7 * double(teeth));
+}
+
+// the same answer at every resolution: the 100k-face scan subdivided twice at its edges'
+// midpoints (1.6M faces, the same surface), its labels carried back to the scan's faces (the
+// label of most of each face's 16 descendants), scores within 0.005 of TSA_binary of the scan
+// itself and a boundary error of 0.25 mm at most (with the concavity test counting in edges:
+// 0.927 and 0.67 mm)
+TEST(RealScans, SameLabelsAtSixteenTimesTheFaces)
+{
+  fs::path file;
+  for(const auto& f : eval_files())
+    if(f.filename() == "Example_01.ply")
+      file = f;
+  if(file.empty())
+    GTEST_SKIP() << "no Example_01.ply among the real scans (DENTAL_SEGMENTATION_EVAL_DIR); skipped";
+  DS::IO::Scan<Mesh> scan;
+  DS::IO::read_scan(file.string(), scan);
+  const Mesh fine = test_helpers::midpoint_subdivision(test_helpers::midpoint_subdivision(scan.mesh));
+  ASSERT_EQ(fine.number_of_faces(), 16 * scan.mesh.number_of_faces());
+  const DS::Segmentation<Mesh> coarse(scan.mesh), subdivided(fine);
+  std::vector<int> carried(scan.mesh.number_of_faces(), 0);
+  for(std::size_t i = 0; i < carried.size(); ++i)
+  {
+    std::map<int, int> count;
+    for(std::size_t k = 0; k < 16; ++k)
+      ++count[subdivided.face_labels()[16 * i + k]];
+    int best = 0;
+    for(const auto& c : count)
+      if(c.second > best)
+      {
+        best = c.second;
+        carried[i] = c.first;
+      }
+  }
+  const auto score = [&](const std::vector<int>& on_mesh) {
+    return DS::evaluate_segmentation(scan.input, scan.input.face_labels,
+                                     scan.labels_on_input_faces(CGAL::make_property_map(on_mesh)));
+  };
+  const DS::Segmentation_scores a = score(coarse.face_labels()), b = score(carried);
+  std::cout << "100k faces: TSA " << a.tsa_binary << ", boundary " << a.boundary_error << " mm; 1.6M faces: TSA "
+            << b.tsa_binary << ", boundary " << b.boundary_error << " mm\n";
+  EXPECT_EQ(subdivided.teeth().size(), coarse.teeth().size());
+  EXPECT_GE(b.tsa_binary, a.tsa_binary - 0.005);
+  EXPECT_LE(b.boundary_error, 0.25);
 }

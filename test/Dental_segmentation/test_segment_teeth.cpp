@@ -8,6 +8,7 @@
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
 #include <gtest/gtest.h>
 
@@ -297,13 +298,9 @@ TEST(SegmentTeeth, CorrectionsWithUpdate)
   s.remove_seeds(v, radius + 0.01);
   s.update();
   EXPECT_EQ(s.teeth().size(), K - 1);
-#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
-  // the default solver modifies the factor in place: no new factorisation
-  EXPECT_EQ(s.harmonic_field().number_of_factorizations(), factorizations);
-  EXPECT_GT(s.harmonic_field().number_of_updates(), 0u);
-#else
-  EXPECT_GT(s.harmonic_field().number_of_factorizations(), factorizations);
-#endif
+  // the first change of the constrained set factors again (with CHOLMOD: the factor that the
+  // next changes modify in place)
+  EXPECT_EQ(s.harmonic_field().number_of_factorizations(), factorizations + 1);
   // the faces of the removed tooth are now mostly gingiva or its neighbours'
   for(const auto& t : s.teeth())
     EXPECT_LT(iou(g.mesh, s.face_labels(), t.label, before, t4.label), 0.5);
@@ -316,6 +313,11 @@ TEST(SegmentTeeth, CorrectionsWithUpdate)
   EXPECT_EQ(s.teeth().back().fdi, 0);
   EXPECT_EQ(s.teeth().back().value, t4.value);
   EXPECT_GE(iou(g.mesh, s.face_labels(), added, before, t4.label), 0.6);
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+  // the second change modified the factor in place
+  EXPECT_EQ(s.harmonic_field().number_of_factorizations(), factorizations + 1);
+  EXPECT_GT(s.harmonic_field().number_of_updates(), 0u);
+#endif
 
   // bad corrections
   EXPECT_THROW(s.add_seed(v, int(K) + 2), DS::Parameter_error);
@@ -367,9 +369,49 @@ TEST(SegmentTeeth, CorrectionsInPlaceMatchFactoringAgain)
     EXPECT_EQ(incremental, s.face_labels()) << "after correction " << step;
   }
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
-  EXPECT_EQ(s.harmonic_field().number_of_factorizations(), 1u);
+  // SimplicialLDLT's first, then CHOLMOD's, changed in place by the corrections
+  EXPECT_EQ(s.harmonic_field().number_of_factorizations(), 2u);
+  EXPECT_TRUE(s.harmonic_field().updates_prepared());
 #endif
   EXPECT_GE(f.harmonic_field().number_of_factorizations(), 3u);
+}
+
+
+// the same jaw at 16 times the faces (a midpoint subdivision twice: the same surface) gets the
+// same teeth and, on the original faces (the label of most of each face's children), the same
+// labels but for a thin band along the boundaries (the generated jaws' creases are sharp enough
+// for the per-edge concavity test too; RealScans.SameLabelsAtSixteenTimesTheFaces is the test of
+// its millimetre form)
+TEST(SegmentTeeth, SameLabelsAtSixteenTimesTheFaces)
+{
+  const DS::Synthetic_jaw g = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 413, {}, 0., 20000);
+  const Mesh fine = test_helpers::midpoint_subdivision(test_helpers::midpoint_subdivision(g.mesh));
+  ASSERT_EQ(fine.number_of_faces(), 16 * g.mesh.number_of_faces());
+  const DS::Segmentation<Mesh> coarse_s(g.mesh), fine_s(fine);
+  ASSERT_EQ(fine_s.teeth().size(), coarse_s.teeth().size());
+  // each original face: the label of most of its 16 descendants (children 4i..4i+3, their
+  // children 4(4i+k)..)
+  double agree = 0, total = 0;
+  std::size_t i = 0;
+  for(auto f : g.mesh.faces())
+  {
+    std::map<int, int> count;
+    for(std::size_t k = 0; k < 16; ++k)
+      ++count[fine_s.face_labels()[16 * i + k]];
+    int best = 0, label = 0;
+    for(const auto& c : count)
+      if(c.second > best)
+      {
+        best = c.second;
+        label = c.first;
+      }
+    const double a = CGAL::Polygon_mesh_processing::face_area(f, g.mesh);
+    total += a;
+    agree += label == coarse_s.face_labels()[i] ? a : 0.;
+    ++i;
+  }
+  std::cout << "labels agreeing at 16 times the faces: " << agree / total << " of the area\n";
+  EXPECT_GE(agree / total, 0.97);
 }
 
 // what is not a dental arch, and bad parameters

@@ -21,7 +21,10 @@
 #include <CGAL/Kernel/global_functions.h>
 #include <CGAL/boost/graph/iterator.h>
 
+#include <algorithm>
 #include <cmath>
+#include <limits>
+#include <utility>
 #include <vector>
 
 namespace CGAL {
@@ -37,20 +40,35 @@ namespace Dental_segmentation {
   normalised sums of the area-weighted normals of the vertex's faces; they must point out of the
   solid (a consistently oriented mesh).
 
+  The test compares normals one edge apart: on a finer mesh of the same surface the normals of
+  neighbours differ less, it flags fewer vertices, and the field would see the creases less the
+  finer the scan (the 100k-face real scan subdivided into 1.6M faces: TSA 0.927, boundary error
+  0.67 mm). Below a `resolution` (in mm; 0.3, about the median edge length of a 100k-face arch,
+  the finest the defaults were measured on), the test is therefore made per millimetre: on a mesh
+  whose median edge length h is below it, the threshold is `threshold` times h / `resolution`,
+  the same difference of normals per mm of a crease. Meshes at `resolution` or coarser are tested
+  as before (the 62 real scans' labels are the same).
+
   \cgalModels `EdgeConcavityTest`
 */
 class Normal_difference_concavity
 {
 public:
   /// `threshold` in [0, 2]: larger flags fewer edges (default 0.1; 0.001 flags about 38 % of the
-  /// edges of a real scan).
-  explicit Normal_difference_concavity(double threshold = 0.1) : m_threshold(threshold)
+  /// edges of a real scan); `resolution` in mm, >= 0 (0: the test counts in edges at every
+  /// resolution).
+  explicit Normal_difference_concavity(double threshold = 0.1, double resolution = 0.3)
+    : m_threshold(threshold), m_resolution(resolution)
   {
     if(!(threshold >= 0. && threshold <= 2.))
       throw Parameter_error("Normal_difference_concavity: the threshold must be in [0, 2]");
+    if(!(resolution >= 0. && resolution <= 100.))
+      throw Parameter_error("Normal_difference_concavity: the resolution must be in [0, 100] mm");
   }
   /// the threshold.
   double threshold() const { return m_threshold; }
+  /// the resolution (mm) below which the test is made in millimetres.
+  double resolution() const { return m_resolution; }
 
   /// for each edge of `mesh`, in the order of `edges(mesh)`, whether it is concave.
   template <typename TriangleMesh, typename VertexPointMap>
@@ -66,10 +84,26 @@ public:
     auto concave = get(CGAL::dynamic_vertex_property_t<bool>(), mesh);
     for(vertex_descriptor v : vertices(mesh))
       put(concave, v, false);
+    // the mesh's resolution: its median edge length
+    double h = 0;
+    if(m_resolution > 0)
+    {
+      std::vector<double> lengths;
+      for(auto e : edges(mesh))
+        lengths.push_back(std::sqrt(CGAL::to_double(
+            CGAL::squared_distance(get(vpm, source(halfedge(e, mesh), mesh)), get(vpm, target(halfedge(e, mesh), mesh))))));
+      if(!lengths.empty())
+      {
+        std::nth_element(lengths.begin(), lengths.begin() + std::ptrdiff_t(lengths.size() / 2), lengths.end());
+        h = lengths[lengths.size() / 2];
+      }
+    }
+    const bool finer = m_resolution > 0 && h > 0 && h < m_resolution;
+    const double threshold = finer ? m_threshold * h / m_resolution : m_threshold;
     for(auto e : edges(mesh))
     {
-      const auto h = halfedge(e, mesh);
-      const vertex_descriptor i = source(h, mesh), j = target(h, mesh);
+      const auto hd = halfedge(e, mesh);
+      const vertex_descriptor i = source(hd, mesh), j = target(hd, mesh);
       const Vector d = get(vpm, i) - get(vpm, j);
       const double len = std::sqrt(CGAL::to_double(d.squared_length()));
       if(!(len > 0.))
@@ -77,7 +111,7 @@ public:
       const Vector dn_ij = get(normals, j) - get(normals, i);
       // the test is symmetric in i and j: <(p_j - p_i), n_i - n_j> is the same number
       const double s = CGAL::to_double(d * dn_ij) / len;
-      if(s > m_threshold)
+      if(s > threshold)
       {
         put(concave, i, true);
         put(concave, j, true);
@@ -88,6 +122,7 @@ public:
 
 private:
   double m_threshold;
+  double m_resolution;
 };
 
 /*!

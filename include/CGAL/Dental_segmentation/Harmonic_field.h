@@ -87,8 +87,11 @@ typedef CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<CGAL::Eigen_sparse
 /// constrained vertices changes (row deletion and addition, rank-2 updates) instead of factored
 /// again: a new or removed constraint costs about a tenth of a millisecond more than a solve. For
 /// the `HARD` constraint form (with the others it factors as `Simplicial_LDLT_field_solver`
-/// does); after `Harmonic_field::maximum_updates` modifications the system is factored again.
-/// Available with CHOLMOD, as `Cholmod_field_solver`; `Segmentation`'s default then.
+/// does). The first factorisation is `SimplicialLDLT`'s (faster, and enough when nothing is
+/// corrected); the first change of the constrained set, or `Harmonic_field::prepare_updates()`,
+/// builds CHOLMOD's factor, which later changes modify; after `Harmonic_field::maximum_updates`
+/// modifications it is factored again. Available with CHOLMOD, as `Cholmod_field_solver`;
+/// `Segmentation`'s default then.
 struct Cholmod_updatable_field_solver
 {
 };
@@ -298,7 +301,9 @@ public:
         ++m_number_of_unconstrained;
 
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
-    if(updatable())
+    // the updatable factor from the second factorisation on (the first is SimplicialLDLT's, faster
+    // when no correction follows)
+    if(updatable() && (m_factorizations > 0 || m_prepare_updates))
     {
       // every vertex of a constrained component, the constrained ones with identity rows
       m_active.assign(n, -1);
@@ -385,7 +390,7 @@ public:
   void update(VertexFieldMap field)
   {
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
-    if(updatable())
+    if(updatable() && (m_updatable || (m_factored && m_set_changed)))
     {
       update_updatable(field);
       return;
@@ -441,6 +446,28 @@ public:
   Constraint_form constraint_form() const { return m_form; }
   /// how many times the system was factored.
   std::size_t number_of_factorizations() const { return m_factorizations; }
+  /// with `Cholmod_updatable_field_solver`: factors the system now as the changes of the
+  /// constrained set will modify it (CHOLMOD's factor), instead of at the first such change (the
+  /// first factorisation is `SimplicialLDLT`'s, about a third faster); nothing with another solver.
+  void prepare_updates()
+  {
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+    if(updatable() && !m_updatable && !m_constraints.empty())
+    {
+      m_prepare_updates = true;
+      precompute();
+    }
+#endif
+  }
+  /// `true` when the factor that changes of the constrained set modify in place is built.
+  bool updates_prepared() const
+  {
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+    return m_updatable != nullptr;
+#else
+    return false;
+#endif
+  }
   /// with `Cholmod_updatable_field_solver`: how many vertices became constrained or free in the
   /// factored system without a new factorisation (since the last one); 0 otherwise.
   std::size_t number_of_updates() const { return m_updates_since_factor; }
@@ -540,6 +567,7 @@ private:
   std::vector<std::size_t> m_active_vertices;
 #endif
   std::size_t m_updates_since_factor = 0;
+  bool m_prepare_updates = false;
   bool m_set_changed = true;
   bool m_factored = false;
   std::size_t m_factorizations = 0;

@@ -415,6 +415,12 @@ public:
     m_state->times.total = total.time();
   }
 
+  /// builds now what makes every later correction cheap (with the default solver and CHOLMOD, the
+  /// factor that changes of the seeds modify in place; about as long as the first factorisation),
+  /// instead of at the first correction: for an application that lets a user correct the result,
+  /// while it shows it.
+  void prepare_corrections() { m_state->field->prepare_updates(); }
+
   /// as `update()`, but every tooth's isoloops and refinement are computed again, as a fresh
   /// `Segmentation` with these seeds computes them.
   void update_all()
