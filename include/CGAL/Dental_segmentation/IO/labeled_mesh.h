@@ -82,18 +82,6 @@ inline std::vector<std::size_t> weld_by_position(const std::vector<std::array<do
 inline std::vector<std::size_t> non_manifold_points(std::size_t n, const std::vector<std::vector<std::size_t> >& polygons)
 {
   std::vector<char> bad(n, 0);
-  std::vector<std::uint64_t> directed;
-  directed.reserve(3 * polygons.size());
-  for(const auto& t : polygons)
-    for(std::size_t k = 0; k < 3; ++k)
-      directed.push_back(std::uint64_t(t[k]) * std::uint64_t(n) + std::uint64_t(t[(k + 1) % 3]));
-  std::sort(directed.begin(), directed.end());
-  for(std::size_t i = 1; i < directed.size(); ++i)
-    if(directed[i] == directed[i - 1])
-    {
-      bad[std::size_t(directed[i] / n)] = 1;
-      bad[std::size_t(directed[i] % n)] = 1;
-    }
   // the corners around each point (CSR), then each point's link: a -> b for a triangle (p, a, b)
   std::vector<std::size_t> first(n + 1, 0);
   for(const auto& t : polygons)
@@ -101,10 +89,29 @@ inline std::vector<std::size_t> non_manifold_points(std::size_t n, const std::ve
       ++first[v + 1];
   for(std::size_t i = 0; i < n; ++i)
     first[i + 1] += first[i];
-  std::vector<std::size_t> fill(first.begin(), first.end() - 1), corner(3 * polygons.size());
-  for(std::size_t f = 0; f < polygons.size(); ++f)
-    for(std::size_t k = 0; k < 3; ++k)
-      corner[fill[polygons[f][k]]++] = 3 * f + k;
+  // per corner of p, in p's rows: the triangle's next and previous points (a, b)
+  std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+  std::vector<std::array<std::size_t, 2> > link(3 * polygons.size());
+  for(const auto& t : polygons)
+  {
+    link[fill[t[0]]++] = {{t[1], t[2]}};
+    link[fill[t[1]]++] = {{t[2], t[0]}};
+    link[fill[t[2]]++] = {{t[0], t[1]}};
+  }
+  // a directed edge p -> a in two triangles: a repeats among the corners of p (a point has a few
+  // corners, so this is a short scan per point, not a sort of every edge)
+  std::vector<std::size_t> seen(n, std::size_t(-1));
+  for(std::size_t p = 0; p < n; ++p)
+    for(std::size_t c = first[p]; c < first[p + 1]; ++c)
+    {
+      const std::size_t a = link[c][0];
+      if(seen[a] == p)
+      {
+        bad[p] = 1;
+        bad[a] = 1;
+      }
+      seen[a] = p;
+    }
   std::vector<std::size_t> next(n), stamp(n, std::size_t(-1)), has_in(n, std::size_t(-1));
   for(std::size_t p = 0; p < n; ++p)
   {
@@ -113,9 +120,7 @@ inline std::vector<std::size_t> non_manifold_points(std::size_t n, const std::ve
       continue;
     for(std::size_t c = first[p]; c < first[p + 1]; ++c)
     {
-      const auto& t = polygons[corner[c] / 3];
-      const std::size_t i = corner[c] % 3;
-      const std::size_t a = t[(i + 1) % 3], b = t[(i + 2) % 3];
+      const std::size_t a = link[c][0], b = link[c][1];
       next[a] = b;
       stamp[a] = p;
       has_in[b] = p;
@@ -125,8 +130,7 @@ inline std::vector<std::size_t> non_manifold_points(std::size_t n, const std::ve
     std::size_t starts = 0, start = std::size_t(-1);
     for(std::size_t c = first[p]; c < first[p + 1]; ++c)
     {
-      const auto& t = polygons[corner[c] / 3];
-      const std::size_t a = t[(corner[c] % 3 + 1) % 3];
+      const std::size_t a = link[c][0];
       if(has_in[a] != p)
       {
         ++starts;
@@ -134,10 +138,7 @@ inline std::vector<std::size_t> non_manifold_points(std::size_t n, const std::ve
       }
     }
     if(start == std::size_t(-1))
-    {
-      const auto& t = polygons[corner[first[p]] / 3];
-      start = t[(corner[first[p]] % 3 + 1) % 3];
-    }
+      start = link[first[p]][0];
     std::size_t steps = 0;
     for(std::size_t x = start; starts <= 1 && stamp[x] == p && steps <= k; x = next[x])
     {
