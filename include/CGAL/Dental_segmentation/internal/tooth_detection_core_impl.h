@@ -504,8 +504,6 @@ CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arr
       throw Input_error("tooth detection: the scan is " + std::to_string(size) +
                         " mm across, too large for a dental arch (40-120 mm): if it is in micrometres, scale it by 0.001");
   }
-  std::vector<std::pair<std::size_t, std::size_t> > edges;
-  edges.reserve(3 * s.tri.size());
   s.face_area.resize(s.tri.size());
   s.face_normal.resize(s.tri.size());
   for(std::size_t f = 0; f < s.tri.size(); ++f)
@@ -515,8 +513,6 @@ CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arr
     {
       if(t[k] >= n)
         throw Input_error("tooth detection: a face refers to a vertex that does not exist");
-      const std::size_t a = t[k], b = t[(k + 1) % 3];
-      edges.push_back({std::min(a, b), std::max(a, b)});
     }
     const V3 c = (v3(s.p[t[1]]) - v3(s.p[t[0]])).cross(v3(s.p[t[2]]) - v3(s.p[t[0]]));
     s.face_area[f] = 0.5 * c.norm();
@@ -524,28 +520,47 @@ CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arr
     const V3 u = c.norm() > 0 ? V3(c.normalized()) : V3::Zero();
     s.face_normal[f] = {{u[0], u[1], u[2]}};
   }
-  std::sort(edges.begin(), edges.end());
+  // each point's neighbours (in increasing order) and how many triangles each edge is in, from
+  // the other two corners of the point's triangles
+  std::vector<std::size_t> first(n + 1, 0);
+  for(const auto& t : s.tri)
+    for(std::size_t v : t)
+      first[v + 1] += 2;
+  for(std::size_t i = 0; i < n; ++i)
+    first[i + 1] += first[i];
+  std::vector<std::size_t> others(first[n]);
+  {
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for(const auto& t : s.tri)
+      for(int k = 0; k < 3; ++k)
+      {
+        others[fill[t[k]]++] = t[(k + 1) % 3];
+        others[fill[t[k]]++] = t[(k + 2) % 3];
+      }
+  }
   s.neighbours.assign(n, {});
   s.on_border.assign(n, 0);
-  // the border edges as a graph: its connected parts are the border's loops
+  // the border edges (in one triangle) as a graph: its connected parts are the border's loops
   std::vector<std::vector<std::size_t> > border_adjacency(n);
-  for(std::size_t i = 0; i < edges.size();)
+  for(std::size_t a = 0; a < n; ++a)
   {
-    std::size_t j = i;
-    while(j < edges.size() && edges[j] == edges[i])
-      ++j;
-    const std::size_t a = edges[i].first, b = edges[i].second;
-    const double l = (v3(s.p[a]) - v3(s.p[b])).norm();
-    s.neighbours[a].push_back(b);
-    s.neighbours[b].push_back(a);
-    if(j - i == 1)
+    std::sort(others.begin() + std::ptrdiff_t(first[a]), others.begin() + std::ptrdiff_t(first[a + 1]));
+    for(std::size_t i = first[a]; i < first[a + 1];)
     {
-      s.on_border[a] = s.on_border[b] = 1;
-      s.border_length += l;
-      border_adjacency[a].push_back(b);
-      border_adjacency[b].push_back(a);
+      std::size_t j = i;
+      while(j < first[a + 1] && others[j] == others[i])
+        ++j;
+      const std::size_t b = others[i];
+      s.neighbours[a].push_back(b);
+      if(b > a && j - i == 1)
+      {
+        s.on_border[a] = s.on_border[b] = 1;
+        s.border_length += (v3(s.p[a]) - v3(s.p[b])).norm();
+        border_adjacency[a].push_back(b);
+        border_adjacency[b].push_back(a);
+      }
+      i = j;
     }
-    i = j;
   }
   // the border's loops and their lengths: the distance below is to the long ones only (the
   // scan's rim), not to the small holes a scan has on its teeth
