@@ -314,16 +314,7 @@ public:
           m_active[i] = static_cast<long>(m_active_vertices.size());
           m_active_vertices.push_back(i);
         }
-      std::vector<Eigen::Triplet<double> > lt;
-      for(int col = 0; col < m_L.outerSize(); ++col)
-        for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, col); it; ++it)
-        {
-          const long r = m_active[std::size_t(it.row())], c = m_active[std::size_t(it.col())];
-          if(r >= 0 && c >= 0)
-            lt.emplace_back(int(r), int(c), it.value());
-        }
-      Eigen::SparseMatrix<double> La(long(m_active_vertices.size()), long(m_active_vertices.size()));
-      La.setFromTriplets(lt.begin(), lt.end());
+      const Eigen::SparseMatrix<double> La = restricted_laplacian(m_active, m_active_vertices.size());
       std::vector<char> fixed(m_active_vertices.size(), 0);
       for(const auto& c : m_constraints)
         fixed[std::size_t(m_active[c.first])] = 1;
@@ -342,19 +333,7 @@ public:
       std::vector<Eigen::Triplet<double> > t;
       const double w2 = m_w * m_w;
       // L restricted to the unknowns
-      Eigen::SparseMatrix<double> Lr;
-      {
-        std::vector<Eigen::Triplet<double> > lt;
-        for(int col = 0; col < m_L.outerSize(); ++col)
-          for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, col); it; ++it)
-          {
-            const long r = m_row[std::size_t(it.row())], c = m_row[std::size_t(it.col())];
-            if(r >= 0 && c >= 0)
-              lt.emplace_back(int(r), int(c), it.value());
-          }
-        Lr.resize(m, m);
-        Lr.setFromTriplets(lt.begin(), lt.end());
-      }
+      const Eigen::SparseMatrix<double> Lr = restricted_laplacian(m_row, std::size_t(m));
       if(m_form == Constraint_form::SOFT_LEAST_SQUARES)
         A = Lr.transpose() * Lr;
       else
@@ -477,6 +456,22 @@ public:
 
 private:
   typedef internal::Factoring_solver<SolverTraits> Solver;
+
+  // the Laplacian restricted to the vertices with an index in `row` (-1: left out), size m
+  Eigen::SparseMatrix<double> restricted_laplacian(const std::vector<long>& row, std::size_t m) const
+  {
+    std::vector<Eigen::Triplet<double> > lt;
+    for(int col = 0; col < m_L.outerSize(); ++col)
+      for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, col); it; ++it)
+      {
+        const long r = row[std::size_t(it.row())], c = row[std::size_t(it.col())];
+        if(r >= 0 && c >= 0)
+          lt.emplace_back(int(r), int(c), it.value());
+      }
+    Eigen::SparseMatrix<double> restricted(static_cast<long>(m), static_cast<long>(m));
+    restricted.setFromTriplets(lt.begin(), lt.end());
+    return restricted;
+  }
 
   // whether the factored system is modified in place (CHOLMOD's updates, HARD form)
   bool updatable() const { return internal::Is_updatable_solver<SolverTraits>::value && m_form == Constraint_form::HARD; }
