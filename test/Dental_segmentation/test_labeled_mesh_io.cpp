@@ -517,3 +517,28 @@ TEST(LabeledMeshIO, DefectsAreRepairedWhereTheyAre)
   for(std::size_t f = 0; f < 400; ++f)
     EXPECT_EQ(local.triangles[f], soup.triangles[f]);
 }
+
+// a written file is whole or absent: no ".part" is left after a write, a file that cannot be
+// written throws and leaves nothing under its name, and a failed write keeps the old file
+TEST(LabeledMeshIO, WritesAreWholeOrNothing)
+{
+  const auto soup = square_soup();
+  const std::string path = test_helpers::temp_path("whole.ply");
+  DS::IO::write_labeled_PLY(path, soup, soup.face_labels, {});
+  EXPECT_FALSE(std::ifstream(path + ".part").good());
+  EXPECT_EQ(DS::IO::read_triangle_soup(path).face_labels, soup.face_labels);
+  const std::string missing = test_helpers::temp_path("no_such_folder") + "/out.ply";
+  EXPECT_THROW(DS::IO::write_labeled_PLY(missing, soup, soup.face_labels, {}), DS::Input_error);
+  EXPECT_FALSE(std::ifstream(missing).good());
+  // the target is a folder: the rename fails, the folder stays, no ".part" is left
+  const std::string folder = test_helpers::temp_path("a_folder.ply");
+  std::filesystem::create_directories(folder);
+  EXPECT_THROW(DS::IO::write_labeled_PLY(folder, soup, soup.face_labels, {}), DS::Input_error);
+  EXPECT_TRUE(std::filesystem::is_directory(folder));
+  EXPECT_FALSE(std::ifstream(folder + ".part").good());
+  // wrong sizes write nothing
+  const std::string other = test_helpers::temp_path("never.ply");
+  std::filesystem::remove(other);
+  EXPECT_THROW(DS::IO::write_labeled_PLY(other, soup, {1}, {}), DS::Parameter_error);
+  EXPECT_FALSE(std::ifstream(other).good());
+}

@@ -28,6 +28,8 @@
 
 #include <algorithm>
 #include <array>
+#include <fstream>
+#include <cstdio>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
@@ -154,6 +156,30 @@ inline std::vector<std::size_t> non_manifold_points(std::size_t n, const std::ve
     if(bad[p])
       out.push_back(p);
   return out;
+}
+
+// writes `bytes` as the file `filename`, whole or not at all: into FILENAME.part, then renamed
+// (a failed or interrupted write leaves no half-written file under the name)
+inline void write_whole_file(const std::string& filename, const std::string& bytes)
+{
+  const std::string part = filename + ".part";
+  {
+    std::ofstream os(part, std::ios::binary);
+    if(!os)
+      throw Input_error(filename + ": cannot open the file for writing");
+    os.write(bytes.data(), static_cast<std::streamsize>(bytes.size()));
+    os.close();
+    if(!os)
+    {
+      std::remove(part.c_str());
+      throw Input_error(filename + ": writing failed");
+    }
+  }
+  if(std::rename(part.c_str(), filename.c_str()) != 0)
+  {
+    std::remove(part.c_str());
+    throw Input_error(filename + ": cannot write the file (renaming " + part + " failed)");
+  }
 }
 
 // whether a soup of triangles on `n` points is already an oriented 2-manifold, so that it needs no

@@ -104,12 +104,7 @@ inline void write_teeth3ds_json(const std::string& filename, const Teeth3DS_labe
   j["jaw"] = data.jaw;
   j["labels"] = data.labels;
   j["instances"] = data.instances;
-  std::ofstream os(filename);
-  if(!os)
-    throw Input_error(filename + ": cannot open the file for writing");
-  os << j.dump() << "\n";
-  if(!os)
-    throw Input_error(filename + ": writing failed");
+  internal::write_whole_file(filename, j.dump() + "\n");
 }
 
 /*!

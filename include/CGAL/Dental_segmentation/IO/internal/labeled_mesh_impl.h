@@ -720,7 +720,7 @@ struct Counting_orientation_visitor : public CGAL::Polygon_mesh_processing::Defa
 };
 
 template <typename T>
-void put_le(std::ostream& os, T value)
+void put_le(std::string& out, T value)
 {
   unsigned char bytes[sizeof(T)];
   std::memcpy(bytes, &value, sizeof(T));
@@ -729,7 +729,7 @@ void put_le(std::ostream& os, T value)
   std::memcpy(&first, &probe, 1);
   if(first != 1) // big-endian host
     std::reverse(bytes, bytes + sizeof(T));
-  os.write(reinterpret_cast<const char*>(bytes), sizeof(T));
+  out.append(reinterpret_cast<const char*>(bytes), sizeof(T));
 }
 
 // what PMP's soup orientation did on a part of a soup (in that part's indices); PMP copies its
@@ -1128,11 +1128,10 @@ CGAL_DENTAL_SEGMENTATION_DECL void write_labeled_PLY(const std::string& filename
   if(face_labels.size() != soup.triangles.size())
     throw Parameter_error("write_labeled_PLY(): " + std::to_string(face_labels.size()) +
                           " labels for " + std::to_string(soup.triangles.size()) + " faces");
-  std::ofstream os(filename, std::ios::binary);
-  if(!os)
-    throw Input_error(filename + ": cannot open the file for writing");
   const std::vector<int> vertex_labels =
       vertex_labels_from_face_labels(soup.points.size(), soup.triangles, face_labels);
+  // the whole file in memory, then written at once (whole or not at all)
+  std::ostringstream os;
   os << "ply\nformat binary_little_endian 1.0\n";
   for(const std::string& c : comments)
   {
@@ -1149,24 +1148,24 @@ CGAL_DENTAL_SEGMENTATION_DECL void write_labeled_PLY(const std::string& filename
      << "property list uchar int vertex_indices\n"
      << "property int label\n"
      << "end_header\n";
+  std::string bytes = os.str();
+  bytes.reserve(bytes.size() + soup.points.size() * 31 + soup.triangles.size() * 17);
   for(std::size_t i = 0; i < soup.points.size(); ++i)
   {
     for(double c : soup.points[i])
-      internal::put_le<double>(os, c);
-    internal::put_le<std::int32_t>(os, vertex_labels[i]);
+      internal::put_le<double>(bytes, c);
+    internal::put_le<std::int32_t>(bytes, vertex_labels[i]);
     const auto rgb = label_color(vertex_labels[i]);
-    os.write(reinterpret_cast<const char*>(rgb.data()), 3);
+    bytes.append(reinterpret_cast<const char*>(rgb.data()), 3);
   }
   for(std::size_t j = 0; j < soup.triangles.size(); ++j)
   {
-    const unsigned char three = 3;
-    os.write(reinterpret_cast<const char*>(&three), 1);
+    bytes.push_back(char(3));
     for(std::size_t v : soup.triangles[j])
-      internal::put_le<std::int32_t>(os, static_cast<std::int32_t>(v));
-    internal::put_le<std::int32_t>(os, face_labels[j]);
+      internal::put_le<std::int32_t>(bytes, static_cast<std::int32_t>(v));
+    internal::put_le<std::int32_t>(bytes, face_labels[j]);
   }
-  if(!os)
-    throw Input_error(filename + ": writing failed");
+  internal::write_whole_file(filename, bytes);
 }
 
 } // namespace IO
