@@ -101,6 +101,17 @@ std::vector<double> corrections(DS::Segmentation<Mesh>& s, const Mesh& mesh, int
   return times;
 }
 
+// the method's stages, as the segmentation timed them
+void take_stage_times(const DS::Segmentation<Mesh>& s, Run& r)
+{
+  const auto& t = s.times();
+  r.detection = t.detection;
+  r.cut = t.cut;
+  r.factor = t.factor;
+  r.solve = t.solve;
+  r.boundaries = t.boundaries;
+}
+
 Run run_file(const std::string& file, const fs::path& out_dir)
 {
   Run r;
@@ -113,12 +124,7 @@ Run run_file(const std::string& file, const fs::path& out_dir)
   const double t0 = benchmark_floor::now();
   DS::Segmentation<Mesh> s(scan.mesh);
   r.method = benchmark_floor::now() - t0;
-  const auto& t = s.times();
-  r.detection = t.detection;
-  r.cut = t.cut;
-  r.factor = t.factor;
-  r.solve = t.solve;
-  r.boundaries = t.boundaries;
+  take_stage_times(s, r);
   double t1 = benchmark_floor::now();
   const std::vector<int> labels = scan.labels_on_input_faces(CGAL::make_property_map(s.face_labels()));
   r.labels = benchmark_floor::now() - t1;
@@ -152,12 +158,7 @@ Run run_generated(std::size_t faces)
   const double t0 = benchmark_floor::now();
   DS::Segmentation<Mesh> s(jaw.mesh);
   r.method = r.whole = benchmark_floor::now() - t0;
-  const auto& t = s.times();
-  r.detection = t.detection;
-  r.cut = t.cut;
-  r.factor = t.factor;
-  r.solve = t.solve;
-  r.boundaries = t.boundaries;
+  take_stage_times(s, r);
   r.faces = jaw.mesh.number_of_faces();
   r.teeth = s.teeth().size();
   r.floor_ldlt = benchmark_floor::floor_time(jaw.mesh);

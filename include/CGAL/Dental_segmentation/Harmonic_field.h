@@ -99,7 +99,7 @@ struct Cholmod_updatable_field_solver
 
 /// \ingroup PkgDentalSegmentationHarmonicField
 /// The solver `Segmentation` uses by default: `Cholmod_updatable_field_solver` when the package is
-/// built with CHOLMOD (corrections without a new factorisation), else
+/// built with CHOLMOD (corrections change its factor in place, once it is built), else
 /// `Simplicial_LDLT_field_solver`.
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
 typedef Cholmod_updatable_field_solver Default_segmentation_field_solver;

@@ -425,7 +425,7 @@ public:
   /// `Segmentation` with these seeds computes them.
   void update_all()
   {
-    m_state->boundary_cache = internal::Boundary_cache();
+    m_state->boundary_cache.forget_teeth();
     update();
   }
   /// @}

@@ -76,21 +76,29 @@ inline std::vector<std::size_t> weld_by_position(const std::vector<std::array<do
   return representative;
 }
 
-// the points of a soup of triangles on `n` points around which it is not an oriented 2-manifold,
-// in increasing order: the two ends of a directed edge that is in more than one triangle (its
-// triangles disagree in orientation, or the edge has more than two), and the points whose
-// triangles do not form one fan (their link, the edges opposite them, is not one path or one
-// cycle). One sort of the directed edges and one pass over the corners.
-inline std::vector<std::size_t> non_manifold_points(std::size_t n, const std::vector<std::vector<std::size_t> >& polygons)
+// the rows of a compressed table of the polygons' corners by point: point p's corners are
+// entries first[p] to first[p + 1] - 1 (size n + 1)
+inline std::vector<std::size_t> corner_offsets(std::size_t n, const std::vector<std::vector<std::size_t> >& polygons)
 {
-  std::vector<char> bad(n, 0);
-  // the corners around each point (CSR), then each point's link: a -> b for a triangle (p, a, b)
   std::vector<std::size_t> first(n + 1, 0);
   for(const auto& t : polygons)
     for(std::size_t v : t)
       ++first[v + 1];
   for(std::size_t i = 0; i < n; ++i)
     first[i + 1] += first[i];
+  return first;
+}
+
+// the points of a soup of triangles on `n` points around which it is not an oriented 2-manifold,
+// in increasing order: the two ends of a directed edge that is in more than one triangle (its
+// triangles disagree in orientation, or the edge has more than two), and the points whose
+// triangles do not form one fan (their link, the edges opposite them, is not one path or one
+// cycle). Two passes over each point's corners.
+inline std::vector<std::size_t> non_manifold_points(std::size_t n, const std::vector<std::vector<std::size_t> >& polygons)
+{
+  std::vector<char> bad(n, 0);
+  // the corners around each point (CSR), then each point's link: a -> b for a triangle (p, a, b)
+  const std::vector<std::size_t> first = corner_offsets(n, polygons);
   // per corner of p, in p's rows: the triangle's next and previous points (a, b)
   std::vector<std::size_t> fill(first.begin(), first.end() - 1);
   std::vector<std::array<std::size_t, 2> > link(3 * polygons.size());

@@ -81,6 +81,14 @@ struct Boundary_options
   // faces whose field is this much above the chosen level stay in the tooth (measured on the 62
   // real scans: 0.3 changes nothing but time, -25 %; 0.2 costs 0.01 mm, 0.1 0.06 mm)
   double refinement_core = 0.3;
+
+  bool operator==(const Boundary_options& o) const
+  {
+    return isoline_count == o.isoline_count && boundary_level == o.boundary_level &&
+           minimum_level == o.minimum_level && refinement_band == o.refinement_band &&
+           refinement_curvature == o.refinement_curvature && refinement_field == o.refinement_field &&
+           refinement_core == o.refinement_core;
+  }
 };
 
 // What extract_tooth_boundaries() keeps from one call to the next on the same mesh, so that after
@@ -123,14 +131,22 @@ struct Boundary_cache
     int side = 1;
     double level = 0;
     std::size_t own_faces = 0;                            // faces of the tooth when it started
-    std::vector<std::pair<std::size_t, int> > labels;     // face, its label then (-1 - tooth index)
+    std::vector<std::pair<std::size_t, int> > labels;     // face, its label then (0 gingiva, t + 1 tooth t)
     std::vector<std::pair<std::size_t, double> > field;   // vertex, field then
     std::vector<std::pair<std::size_t, char> > seed_code; // band face, 1 own seed, 2 another's, 3 both
-    std::vector<std::pair<std::size_t, int> > writes;     // face, its label after (-1 - tooth index)
+    std::vector<std::pair<std::size_t, int> > writes;     // face, its label after
   };
   std::vector<Family> families;
   std::vector<Refinement> refinements;
   bool refined = false; // the refinements are of the last call
+
+  // forgets the teeth of the last call (the next one computes every tooth), not the mesh's data
+  void forget_teeth()
+  {
+    families.clear();
+    refinements.clear();
+    refined = false;
+  }
   // of the last call: how many teeth's families and refinements were computed (not replayed)
   std::size_t computed_families = 0, computed_refinements = 0;
 };

@@ -164,7 +164,7 @@ inline std::vector<double> edge_cut_costs(const Mesh& mesh, const std::vector<Ep
 // + (a term keeping it near its isoloop), within `band` mm of it, by one binary graph cut between
 // the tooth and whatever surrounds it. Seed faces keep their owner. `label` by kept face, changed
 // in place; `faces_of` counts the faces per label. When `record` is given, what the step read and
-// wrote goes there (labels as -1 - tooth index, 0 the gingiva).
+// wrote goes there (labels as in `label`: 0 the gingiva, t + 1 tooth t).
 struct Refinement_workspace
 {
   std::vector<double> distance;
@@ -173,8 +173,6 @@ struct Refinement_workspace
   std::size_t stamp = 0;
 };
 
-inline int coded_label(int l) { return l > 0 ? -l : 0; }  // label t + 1 -> -1 - t
-inline int decoded_label(int c) { return c < 0 ? -c : 0; }
 
 inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std::size_t t,
                          const std::vector<long>& seed_owner, int side, double chosen_level,
@@ -200,7 +198,7 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
     if(record == nullptr || w.face_stamp[f] == w.stamp)
       return;
     w.face_stamp[f] = w.stamp;
-    record->labels.emplace_back(std::size_t(f), coded_label(label[f]));
+    record->labels.emplace_back(std::size_t(f), label[f]);
     for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
       if(w.vertex_stamp[v] != w.stamp)
       {
@@ -368,7 +366,7 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
                      [](const std::pair<std::size_t, int>& a, const std::pair<std::size_t, int>& b) { return a.first < b.first; });
     for(std::size_t i = 0; i < before.size(); ++i)
       if((i == 0 || before[i].first != before[i - 1].first) && label[before[i].first] != before[i].second)
-        record->writes.emplace_back(before[i].first, coded_label(label[before[i].first]));
+        record->writes.emplace_back(before[i].first, label[before[i].first]);
   }
 }
 
@@ -708,13 +706,7 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
         throw Parameter_error("extract_tooth_boundaries(): a seed is not a vertex of the mesh");
   Boundary_cache local_cache;
   Boundary_cache& C = cache != nullptr ? *cache : local_cache;
-  const bool same_options = C.options.isoline_count == o.isoline_count && C.options.boundary_level == o.boundary_level &&
-                            C.options.minimum_level == o.minimum_level &&
-                            C.options.refinement_band == o.refinement_band &&
-                            C.options.refinement_curvature == o.refinement_curvature &&
-                            C.options.refinement_field == o.refinement_field &&
-                            C.options.refinement_core == o.refinement_core;
-  if(C.mesh != static_cast<const void*>(&mesh) || C.vertices != nv || C.faces != nf || !same_options)
+  if(C.mesh != static_cast<const void*>(&mesh) || C.vertices != nv || C.faces != nf || !(C.options == o))
   {
     // a new mesh (or new options): its areas and centroids, and nothing kept from a last call
     const double tolerance = C.refinement_tolerance;
@@ -862,10 +854,10 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
       C.cut_cost_curvature = o.refinement_curvature;
     }
     // a label of the last call in today's numbering (-1: that tooth is gone)
-    const auto renumbered = [&](int code) {
-      if(code == 0)
+    const auto renumbered = [&](int l) {
+      if(l == 0)
         return 0;
-      const long t = new_of[std::size_t(-code - 1)];
+      const long t = new_of[std::size_t(l - 1)];
       return t < 0 ? -1 : int(t) + 1;
     };
     Refinement_workspace work;
@@ -911,9 +903,9 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
         }
         // the record, in today's numbering (the field it holds stays that of its computation)
         for(auto& x : r.labels)
-          x.second = coded_label(renumbered(x.second));
+          x.second = renumbered(x.second);
         for(auto& x : r.writes)
-          x.second = coded_label(renumbered(x.second));
+          x.second = renumbered(x.second);
         refinements[t] = std::move(r);
       }
       else

@@ -762,12 +762,7 @@ bool orient_around(std::vector<Point>& points, std::vector<std::vector<std::size
                    const std::vector<std::size_t>& bad, Repair_report& report)
 {
   const std::size_t n = points.size(), m = polygons.size();
-  std::vector<std::size_t> first(n + 1, 0);
-  for(const auto& t : polygons)
-    for(std::size_t v : t)
-      ++first[v + 1];
-  for(std::size_t i = 0; i < n; ++i)
-    first[i + 1] += first[i];
+  const std::vector<std::size_t> first = corner_offsets(n, polygons);
   std::vector<std::size_t> fill(first.begin(), first.end() - 1), star(3 * m);
   for(std::size_t f = 0; f < m; ++f)
     for(std::size_t v : polygons[f])
