@@ -109,6 +109,19 @@ if(DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS OR DENT
       message(STATUS "Dental_segmentation: CHOLMOD not found (Debian: libsuitesparse-dev); building without it")
     endif()
   endif()
+  # optional: TBB for the parallel stages (CGAL::Parallel_if_available_tag); without it, or with
+  # the option off, they run in order, with the same results
+  option(DENTAL_SEGMENTATION_WITH_TBB "Run the parallel stages with TBB when TBB is found" ON)
+  if(DENTAL_SEGMENTATION_WITH_TBB)
+    find_package(TBB QUIET)
+    include(CGAL_TBB_support)
+    if(TARGET CGAL::TBB_support)
+      message(STATUS "Dental_segmentation: TBB found (${TBB_VERSION}); the parallel stages use it")
+      target_link_libraries(dental_segmentation_compiled_interface INTERFACE CGAL::TBB_support)
+    else()
+      message(STATUS "Dental_segmentation: TBB not found (Debian: libtbb-dev); the parallel stages run in order")
+    endif()
+  endif()
   find_package(nlohmann_json 3.2 QUIET)
   find_package(CLI11 QUIET)
   # One precompiled header for the examples, the benchmarks and the fuzzer: the CGAL, Eigen and

@@ -8,7 +8,7 @@
 // command is what `segment_teeth SCAN -o OUT.ply --json OUT.json` does: read, repair, build the
 // mesh, segment, map the labels back to the file's faces, write the labelled PLY and the JSON.
 //
-//   benchmark_segment_teeth [SCAN ...] [--faces 10000,100000] [--repeat 3] [--corrections 20]
+//   benchmark_segment_teeth [SCAN ...] [--faces 10000,100000] [--repeat 3] [--corrections 20] [--threads N]
 //   benchmark_segment_teeth --executable PATH/segment_teeth --folder DIR [--repeat 3]
 //       (the executable end to end on every scan of DIR, as a process: min / median / max per size)
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
@@ -27,13 +27,31 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
+#include <memory>
 #include <random>
+#include <string>
+
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
 
 namespace DS = CGAL::Dental_segmentation;
 namespace fs = std::filesystem;
 typedef DS::Synthetic_jaw::Mesh Mesh;
 
 namespace {
+
+std::string threads()
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  return "TBB, " + std::to_string(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)) +
+         " threads";
+#else
+  return "no TBB: both in order";
+#endif
+}
+
+bool labels_differ = false; // a parallel run's labels are not the sequential run's
 
 double peak_mb()
 {
@@ -58,6 +76,8 @@ struct Run
   double detection = 0, cut = 0, factor = 0, solve = 0, boundaries = 0, method = 0;
   double labels = 0, write = 0;                            // back on the file's faces, the two files
   double whole = 0;                                        // all of the command
+  double sequential = 0;                                   // the method with CGAL::Sequential_tag
+  bool same_labels = true;                                 // its labels are the parallel run's
   std::size_t faces = 0, teeth = 0;
 };
 
@@ -125,6 +145,13 @@ Run run_file(const std::string& file, const fs::path& out_dir)
   DS::Segmentation<Mesh> s(scan.mesh);
   r.method = benchmark_floor::now() - t0;
   take_stage_times(s, r);
+  {
+    // the method again in order (CGAL::Sequential_tag): its time, and the labels must be the same
+    const double q0 = benchmark_floor::now();
+    DS::Segmentation<Mesh> q(scan.mesh, DS::parameters::concurrency_tag(CGAL::Sequential_tag()));
+    r.sequential = benchmark_floor::now() - q0;
+    r.same_labels = q.face_labels() == s.face_labels();
+  }
   double t1 = benchmark_floor::now();
   const std::vector<int> labels = scan.labels_on_input_faces(CGAL::make_property_map(s.face_labels()));
   r.labels = benchmark_floor::now() - t1;
@@ -137,7 +164,7 @@ Run run_file(const std::string& file, const fs::path& out_dir)
                               DS::IO::teeth3ds_labels_from_face_labels(scan.input.points.size(), scan.input.triangles,
                                                                        labels, fdi, "", DS::to_string(s.detection().arch.jaw)));
   r.write = benchmark_floor::now() - t1;
-  r.whole = benchmark_floor::now() - t_start;
+  r.whole = benchmark_floor::now() - t_start - r.sequential;
   r.faces = scan.input.triangles.size();
   r.teeth = s.teeth().size();
   // the floor, last: it does not warm the caches for the command
@@ -159,6 +186,12 @@ Run run_generated(std::size_t faces)
   DS::Segmentation<Mesh> s(jaw.mesh);
   r.method = r.whole = benchmark_floor::now() - t0;
   take_stage_times(s, r);
+  {
+    const double q0 = benchmark_floor::now();
+    DS::Segmentation<Mesh> q(jaw.mesh, DS::parameters::concurrency_tag(CGAL::Sequential_tag()));
+    r.sequential = benchmark_floor::now() - q0;
+    r.same_labels = q.face_labels() == s.face_labels();
+  }
   r.faces = jaw.mesh.number_of_faces();
   r.teeth = s.teeth().size();
   r.floor_ldlt = benchmark_floor::floor_time(jaw.mesh);
@@ -187,7 +220,13 @@ void print(const std::string& name, const std::vector<Run>& runs, const std::vec
                 1e3 * *std::max_element(correction.begin(), correction.end()));
   else
     std::printf(" |     -     -     -");
-  std::printf(" %7.0f\n", peak_mb());
+  bool same = true;
+  for(const Run& r : runs)
+    same = same && r.same_labels;
+  if(!same)
+    labels_differ = true;
+  std::printf(" %7.0f | %6.0f %5.2f%s\n", peak_mb(), 1e3 * med(&Run::sequential), method / med(&Run::sequential),
+              same ? "" : "  LABELS DIFFER from the sequential run's");
 }
 
 // --folder: the executable on every scan of a folder, as a user runs it, grouped by face count
@@ -252,7 +291,15 @@ int main(int argc, char** argv)
   app.add_option("--corrections", correction_count, "corrections timed per scan (first run only)")->check(CLI::Range(0, 1000));
   app.add_option("--executable", executable, "with --folder: the segment_teeth executable");
   app.add_option("--folder", folder, "run the executable on every scan of this folder instead");
+  int thread_count = 0;
+  app.add_option("--threads", thread_count, "threads of the parallel stages (TBB; 0: all of the machine's)")
+      ->check(CLI::Range(0, 1024));
   CLI11_PARSE(app, argc, argv);
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::global_control> limit;
+  if(thread_count > 0)
+    limit.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, std::size_t(thread_count)));
+#endif
   if(!folder.empty())
   {
     if(executable.empty())
@@ -264,11 +311,11 @@ int main(int argc, char** argv)
   }
   if(files.empty() && faces.empty())
     faces = {10000, 100000};
-  std::printf("%-28s %8s %5s | %6s %6s %6s | %6s %6s %6s %6s %6s %6s | %6s %6s | %6s %5s %6s %5s %6s | %5s %5s %5s %7s\n",
+  std::printf("%-28s %8s %5s | %6s %6s %6s | %6s %6s %6s %6s %6s %6s | %6s %6s | %6s %5s %6s %5s %6s | %5s %5s %5s %7s | %6s %5s\n",
               "mesh", "faces", "teeth", "read", "repair", "mesh", "detect", "cut", "factor", "bounds", "solve", "method",
-              "labels", "write", "whole", "/flr", "method", "/flr", "floor", "prep", "corr", "worst", "peak_MB");
-  std::printf("%-28s %8s %5s | %6s %6s %6s | %6s %6s %6s %6s %6s %6s | %6s %6s | %6s %5s %6s %5s %6s | %5s %5s %5s %7s\n", "",
-              "", "", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "", "ms", "", "ms", "ms", "med", "ms", "");
+              "labels", "write", "whole", "/flr", "method", "/flr", "floor", "prep", "corr", "worst", "peak_MB", "seq", "/seq");
+  std::printf("%-28s %8s %5s | %6s %6s %6s | %6s %6s %6s %6s %6s %6s | %6s %6s | %6s %5s %6s %5s %6s | %5s %5s %5s %7s | %6s %5s\n", "",
+              "", "", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "ms", "", "ms", "", "ms", "ms", "med", "ms", "", "ms", "");
   try
   {
     const fs::path out = fs::temp_directory_path() / "benchmark_segment_teeth";
@@ -309,6 +356,13 @@ int main(int argc, char** argv)
               "SimplicialLDLT analyse, factorise and solve of the plain cotangent Laplacian; whole: read, repair, mesh,\n"
               "method, labels and the two files of `segment_teeth SCAN -o OUT.ply --json OUT.json`; prep:\n"
               "Segmentation::prepare_corrections() (the factor that corrections modify); corr: median and worst of the\n"
-              "corrections (gingiva seed, tooth seed, new tooth, removal; each with update()).\n");
+              "corrections (gingiva seed, tooth seed, new tooth, removal; each with update()); seq: the method with\n"
+              "CGAL::Sequential_tag, /seq: the method's time over it (%s).\n",
+              threads().c_str());
+  if(labels_differ)
+  {
+    std::cerr << "benchmark_segment_teeth: the parallel labels differ from the sequential ones\n";
+    return 3;
+  }
   return 0;
 }

@@ -12,6 +12,10 @@
 
 #include <gtest/gtest.h>
 
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
+
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -372,6 +376,35 @@ TEST(RealScans, CorrectionsGiveTheLabelsOfAFreshExtraction)
   std::cout << corrections << " corrections on " << files.size() << " scans: " << refined << " of " << teeth
             << " teeth refined again\n";
   EXPECT_LT(double(refined), 0.7 * double(teeth));
+}
+
+// with TBB, the labels of every fourth real scan and of the 100k-face one are those of the
+// sequential run (CGAL::Sequential_tag) and of a run on one thread
+TEST(RealScans, ParallelGivesTheSequentialLabels)
+{
+  const auto all = eval_files();
+  if(all.empty())
+    GTEST_SKIP() << "no real scans (DENTAL_SEGMENTATION_EVAL_DIR); skipped";
+  if(!DS::internal::tbb_available)
+    GTEST_SKIP() << "built without TBB: every run is sequential";
+  std::size_t scans = 0;
+  for(std::size_t i = 0; i < all.size(); ++i)
+  {
+    if(i % 4 != 0 && all[i].filename() != "Example_01.ply")
+      continue;
+    DS::IO::Scan<Mesh> scan;
+    DS::IO::read_scan(all[i].string(), scan);
+    const DS::Segmentation<Mesh> sequential(scan.mesh, DS::parameters::concurrency_tag(CGAL::Sequential_tag()));
+    const DS::Segmentation<Mesh> parallel(scan.mesh);
+    EXPECT_EQ(parallel.face_labels(), sequential.face_labels()) << all[i];
+#ifdef CGAL_LINKED_WITH_TBB
+    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const DS::Segmentation<Mesh> one_thread(scan.mesh);
+    EXPECT_EQ(one_thread.face_labels(), sequential.face_labels()) << all[i];
+#endif
+    ++scans;
+  }
+  std::cout << scans << " scans: the parallel labels are the sequential ones\n";
 }
 
 // the same answer at every resolution: the 100k-face scan subdivided twice at its edges'

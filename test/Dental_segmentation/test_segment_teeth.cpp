@@ -13,6 +13,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <iostream>
 #include <map>
 #include <set>
@@ -412,6 +413,46 @@ TEST(SegmentTeeth, SameLabelsAtSixteenTimesTheFaces)
   }
   std::cout << "labels agreeing at 16 times the faces: " << agree / total << " of the area\n";
   EXPECT_GE(agree / total, 0.97);
+}
+
+// the parallel stages (TBB: steps 1-2 beside the gingiva cut, the cut's sweep, the per-tooth
+// families and loops) give exactly the sequential result, with any number of threads, and so do
+// the corrections after them; without TBB both runs are sequential and the test checks the tag
+TEST(SegmentTeeth, ParallelGivesTheSequentialLabels)
+{
+  std::cout << (DS::internal::tbb_available ? "TBB linked: the default run is parallel\n"
+                                            : "no TBB: the default run is sequential too\n");
+  for(int seed : {5, 29})
+  {
+    const DS::Synthetic_jaw g = posed_jaw(seed == 5 ? DS::Jaw::LOWER : DS::Jaw::UPPER, DS::Scan_style::INTRAORAL,
+                                          std::uint64_t(seed), {}, 0., 20000);
+    DS::Segmentation<Mesh> sequential(g.mesh, DS::parameters::concurrency_tag(CGAL::Sequential_tag()));
+    DS::Segmentation<Mesh> parallel(g.mesh);
+    ASSERT_FALSE(sequential.teeth().empty());
+    EXPECT_EQ(parallel.face_labels(), sequential.face_labels());
+    ASSERT_EQ(parallel.teeth().size(), sequential.teeth().size());
+    for(std::size_t t = 0; t < parallel.teeth().size(); ++t)
+    {
+      EXPECT_EQ(parallel.teeth()[t].fdi, sequential.teeth()[t].fdi);
+      EXPECT_EQ(parallel.teeth()[t].isoloops.level, sequential.teeth()[t].isoloops.level);
+      EXPECT_EQ(parallel.teeth()[t].isoloops.loops, sequential.teeth()[t].isoloops.loops);
+    }
+    EXPECT_EQ(parallel.gingiva_cut().chosen_plane, sequential.gingiva_cut().chosen_plane);
+    ASSERT_EQ(parallel.gingiva_cut().planes.size(), sequential.gingiva_cut().planes.size());
+    for(std::size_t k = 0; k < parallel.gingiva_cut().planes.size(); ++k)
+    {
+      const double a = parallel.gingiva_cut().planes[k].energy, b = sequential.gingiva_cut().planes[k].energy;
+      EXPECT_TRUE(a == b || (std::isnan(a) && std::isnan(b))) << "plane " << k << ": " << a << " and " << b;
+    }
+    // a correction on both: the same labels again
+    const auto& tooth = sequential.teeth().front();
+    const auto v = sequential.nearest_vertex(tooth.seed_points.front());
+    sequential.add_seed(v, 0);
+    sequential.update();
+    parallel.add_seed(v, 0);
+    parallel.update();
+    EXPECT_EQ(parallel.face_labels(), sequential.face_labels());
+  }
 }
 
 // what is not a dental arch, and bad parameters

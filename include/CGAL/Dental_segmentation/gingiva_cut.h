@@ -14,6 +14,7 @@
 /// Step 3: the plane sweep that cuts most of the gingiva away and gives the 0.5 constraints.
 
 #include <CGAL/Dental_segmentation/internal/gingiva_cut_core.h>
+#include <CGAL/Dental_segmentation/internal/parallel.h>
 #include <CGAL/Dental_segmentation/named_parameters.h>
 #include <CGAL/Dental_segmentation/Error.h>
 
@@ -21,6 +22,7 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -102,6 +104,13 @@ namespace Dental_segmentation {
       \cgalParamType{`double`}
       \cgalParamDefault{10.0}
     \cgalParamNEnd
+    \cgalParamNBegin{concurrency_tag}
+      \cgalParamDescription{whether the sweep's planes and curvatures run in parallel: `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
+      `CGAL::Parallel_if_available_tag` (with TBB when the program links with it, through
+      `CGAL::TBB_support`); the results are the same}
+      \cgalParamType{a tag type}
+      \cgalParamDefault{`CGAL::Parallel_if_available_tag`}
+    \cgalParamNEnd
     \cgalParamNBegin{verbose}
       \cgalParamDescription{print the sweep's outcome on `std::cerr`}
       \cgalParamType{`bool`}
@@ -127,12 +136,33 @@ Gingiva_cut cut_gingiva(const TriangleMesh& mesh, const Occlusal_frame& frame,
   o.curvature_rings = choose_parameter(get_parameter(np, internal_np::curvature_rings), o.curvature_rings);
   o.minimum_loop_length = choose_parameter(get_parameter(np, internal_np::minimum_loop_length), o.minimum_loop_length);
   o.verbose = choose_parameter(get_parameter(np, internal_np::verbose), false);
+  o.parallel = internal::use_parallelism(np);
   const auto vpm = choose_parameter(get_parameter(np, CGAL::internal_np::vertex_point),
                                     get_const_property_map(CGAL::vertex_point, mesh));
   if(!CGAL::is_triangle_mesh(mesh))
     throw Input_error("cut_gingiva: the mesh has a face that is not a triangle");
   Gingiva_cut cut;
-  // the copy, and for each of its faces the index of its input face (in the order of faces(mesh))
+  // a Surface_mesh of the cut's type with its own points and no removed elements: copied as it is
+  // (the same indices, so that face i of the copy is the input's face i)
+  if constexpr(std::is_same<TriangleMesh, Gingiva_cut::Mesh>::value &&
+               parameters::is_default_parameter<NamedParameters, CGAL::internal_np::vertex_point_t>::value)
+  {
+    if(!mesh.has_garbage())
+    {
+      cut.mesh = mesh;
+      cut.number_of_input_faces = mesh.number_of_faces();
+      cut.input_face.resize(mesh.number_of_faces());
+      for(std::size_t k = 0; k < cut.input_face.size(); ++k)
+        cut.input_face[k] = k;
+      cut.input_vertex.resize(mesh.number_of_vertices());
+      for(std::size_t k = 0; k < cut.input_vertex.size(); ++k)
+        cut.input_vertex[k] = k;
+      internal::cut_gingiva_core(cut, frame, o);
+      return cut;
+    }
+  }
+  // any other mesh: the copy, and for each of its faces the index of its input face (in the
+  // order of faces(mesh))
   std::unordered_map<typename GT::face_descriptor, Gingiva_cut::Mesh::Face_index> to_copy;
   std::unordered_map<typename GT::vertex_descriptor, Gingiva_cut::Mesh::Vertex_index> vertex_to_copy;
   CGAL::copy_face_graph(mesh, cut.mesh, CGAL::parameters::vertex_point_map(vpm)

@@ -29,6 +29,7 @@
 #include <functional>
 #include <algorithm>
 #include <cstdio>
+#include <exception>
 #include <iostream>
 #include <limits>
 #include <memory>
@@ -165,14 +166,45 @@ public:
     CGAL::Real_timer total, timer;
     total.start();
     timer.start();
-    m_state->detection = detect_teeth(mesh, np);
+    // steps 1-2 and the gingiva cut, which needs only the occlusal frame, at the same time when
+    // parallel (each stage's time is then its own, and the two overlap); one after the other when
+    // verbose, so that their messages do not interleave
+    const bool parallel = internal::use_parallelism(np);
+    m_state->parallel = parallel;
+    m_state->options.parallel = parallel;
+    const bool overlap = parallel && !m_state->verbose;
+    // (the detection's errors come first, as in the sequential order)
+    // The field's Laplacian needs only the cut's mesh: built on the same branch, it counts in the
+    // factorisation's time.
+    double cut_seconds = 0, laplacian_seconds = 0;
+    std::exception_ptr cut_error;
+    m_state->detection = internal::detect_teeth_and(mesh, np, overlap, [&](const Occlusal_frame& frame) {
+      CGAL::Real_timer t;
+      t.start();
+      try
+      {
+        m_state->cut = cut_gingiva(mesh, frame, np);
+        cut_seconds = t.time();
+        t.reset();
+        m_state->field.reset(
+            new Field(m_state->cut.mesh, internal::Segmentation_weights<WeightTraits, NamedParameters>::get(np)));
+        laplacian_seconds = t.time();
+      }
+      catch(...)
+      {
+        cut_error = std::current_exception();
+      }
+    });
+    {
+      const auto& d = m_state->detection;
+      m_state->times.detection = d.time_prepare + d.time_frame + d.time_features + d.time_arch + d.time_seeds;
+    }
     if(m_state->detection.teeth.empty())
       throw Input_error("segment_teeth(): no tooth found");
-    m_state->times.detection = timer.time();
+    if(cut_error)
+      std::rethrow_exception(cut_error);
     report("detection", m_state->times.detection);
-    timer.reset();
-    m_state->cut = cut_gingiva(mesh, m_state->detection.frame, np);
-    m_state->times.cut = timer.time();
+    m_state->times.cut = cut_seconds;
     report("gingiva cut", m_state->times.cut);
     timer.reset();
     // the input's vertex indices, and the kept vertex of each input vertex
@@ -187,7 +219,6 @@ public:
     for(auto v : m_state->cut.mesh.vertices())
       if(m_state->cut.input_vertex[v] != Gingiva_cut::no_input_vertex)
         m_state->kept_of_input[m_state->cut.input_vertex[v]] = std::size_t(v);
-    m_state->field.reset(new Field(m_state->cut.mesh, internal::Segmentation_weights<WeightTraits, NamedParameters>::get(np)));
     for(const auto& t : m_state->detection.teeth)
     {
       Tooth_record r;
@@ -213,7 +244,7 @@ public:
       m_state->gingiva_seeds.push_back(std::size_t(v));
     apply_constraints();
     m_state->field->precompute();
-    m_state->times.factor = timer.time();
+    m_state->times.factor = laplacian_seconds + timer.time();
     report("field factorisation", m_state->times.factor);
     solve_and_extract();
     // a detected tooth left without a face (its seeds inside another tooth's region: one tooth
@@ -466,6 +497,7 @@ private:
     Times times;
     bool constraints_changed = false; // by a correction, since the field's constraints were set
     bool verbose = false;
+    bool parallel = false; // TBB asked for and linked
     std::function<void(const std::string&, double)> progress;
   };
 
@@ -699,6 +731,13 @@ private:
       \cgalParamDescription{a hint: `Jaw::UPPER` or `Jaw::LOWER`}
       \cgalParamType{`CGAL::Dental_segmentation::Jaw`}
       \cgalParamDefault{found from the scan}
+    \cgalParamNEnd
+    \cgalParamNBegin{concurrency_tag}
+      \cgalParamDescription{whether the stages run in parallel: steps 1-2 beside the gingiva cut (one after the other with `verbose`), the cut's sweep, and the per-tooth isoloop families and loops: `CGAL::Sequential_tag`, `CGAL::Parallel_tag` (needs TBB) or
+      `CGAL::Parallel_if_available_tag` (with TBB when the program links with it, through
+      `CGAL::TBB_support`); the results are the same}
+      \cgalParamType{a tag type}
+      \cgalParamDefault{`CGAL::Parallel_if_available_tag`}
     \cgalParamNEnd
     \cgalParamNBegin{progress_callback}
       \cgalParamDescription{called after each stage with its name and its seconds}

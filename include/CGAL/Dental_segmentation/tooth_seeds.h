@@ -17,6 +17,7 @@
 #include <CGAL/Dental_segmentation/dental_arch.h>
 #include <CGAL/Dental_segmentation/occlusal_frame.h>
 #include <CGAL/Dental_segmentation/tooth_features.h>
+#include <CGAL/Dental_segmentation/internal/parallel.h>
 
 #include <CGAL/Real_timer.h>
 
@@ -98,6 +99,49 @@ struct Teeth_detection
   double time_seeds = 0;    ///< seconds of `compute_tooth_seeds()`
 };
 
+namespace internal {
+
+// detect_teeth(), and `alongside(frame)` as soon as the occlusal frame is known: at the same time
+// as the rest of the detection (features, arch, seeds) when `parallel`, after it otherwise.
+// `alongside` must not touch the detection's result. When both throw, the detection's error is
+// the one thrown.
+template <typename TriangleMesh, typename NamedParameters, typename Alongside>
+Teeth_detection<TriangleMesh> detect_teeth_and(const TriangleMesh& mesh, const NamedParameters& np,
+                                               bool parallel, const Alongside& alongside)
+{
+  Teeth_detection<TriangleMesh> r;
+  CGAL::Real_timer timer;
+  timer.start();
+  const auto m = internal::mesh_arrays(mesh, np);
+  const Detection_options o = internal::detection_options(np);
+  const Prepared_surface s = internal::prepare_surface(m.arrays);
+  r.time_prepare = timer.time();
+  timer.reset();
+  r.frame = internal::compute_occlusal_frame(s, o);
+  r.time_frame = timer.time();
+  const Occlusal_frame frame = r.frame;
+  internal::parallel_invoke(
+      parallel,
+      [&] {
+        CGAL::Real_timer t;
+        t.start();
+        const auto features = internal::detect_tooth_features(s, r.frame, o);
+        r.features = internal::to_descriptors(features, m.vertex_of);
+        r.time_features = t.time();
+        t.reset();
+        r.arch = internal::fit_dental_arch(s, r.frame, features, o);
+        r.time_arch = t.time();
+        t.reset();
+        for(const auto& tooth : internal::compute_tooth_seeds(s, r.frame, features, r.arch, o))
+          r.teeth.push_back(internal::to_descriptor(tooth, m.vertex_of));
+        r.time_seeds = t.time();
+      },
+      [&] { alongside(frame); });
+  return r;
+}
+
+} // namespace internal
+
 /*!
   \ingroup PkgDentalSegmentationTeeth
   \brief runs steps 1 and 2 on a scan: `compute_occlusal_frame()`, `detect_tooth_features()`,
@@ -111,28 +155,7 @@ template <typename TriangleMesh, typename NamedParameters = parameters::Default_
 Teeth_detection<TriangleMesh> detect_teeth(const TriangleMesh& mesh,
                                            const NamedParameters& np = parameters::default_values())
 {
-  Teeth_detection<TriangleMesh> r;
-  CGAL::Real_timer timer;
-  timer.start();
-  const auto m = internal::mesh_arrays(mesh, np);
-  const internal::Detection_options o = internal::detection_options(np);
-  const internal::Prepared_surface s = internal::prepare_surface(m.arrays);
-  r.time_prepare = timer.time();
-  timer.reset();
-  r.frame = internal::compute_occlusal_frame(s, o);
-  r.time_frame = timer.time();
-  timer.reset();
-  const auto features = internal::detect_tooth_features(s, r.frame, o);
-  r.features = internal::to_descriptors(features, m.vertex_of);
-  r.time_features = timer.time();
-  timer.reset();
-  r.arch = internal::fit_dental_arch(s, r.frame, features, o);
-  r.time_arch = timer.time();
-  timer.reset();
-  for(const auto& t : internal::compute_tooth_seeds(s, r.frame, features, r.arch, o))
-    r.teeth.push_back(internal::to_descriptor(t, m.vertex_of));
-  r.time_seeds = timer.time();
-  return r;
+  return internal::detect_teeth_and(mesh, np, false, [](const Occlusal_frame&) {});
 }
 
 } // namespace Dental_segmentation

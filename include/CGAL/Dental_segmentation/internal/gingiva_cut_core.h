@@ -113,6 +113,7 @@ struct Gingiva_cut_options
   double minimum_rim_length = 30.;  // border loops at least this long are the scan's rim, mm
   int curvature_rings = 2;
   bool verbose = false;
+  bool parallel = false; // the sweep's planes and curvatures with TBB (the same result)
 };
 
 // `cut.mesh` holds a copy of the input, `cut.input_face` and `cut.input_vertex` the input face

@@ -13,6 +13,7 @@
 #include <CGAL/Dental_segmentation/internal/gingiva_cut_core.h>
 #include <CGAL/Dental_segmentation/internal/curvature.h>
 #include <CGAL/Dental_segmentation/internal/level_sets.h>
+#include <CGAL/Dental_segmentation/internal/parallel.h>
 #include <CGAL/Dental_segmentation/Error.h>
 
 #include <CGAL/Polygon_mesh_processing/connected_components.h>
@@ -167,37 +168,27 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
   for(face_descriptor f : m.faces())
     area_vector = area_vector + face_area_vector(f, m);
   const double orientation = area_vector * up >= 0 ? 1. : -1.;
-  auto mark = m.add_property_map<vertex_descriptor, int>("v:ds_curvature_mark", -1).first;
-  std::vector<double> kmin(m.number_of_vertices(), std::numeric_limits<double>::quiet_NaN());
-  int stamp = 0;
-  double curvature_seconds = 0;
-  auto curvature = [&](vertex_descriptor v) {
-    if(std::isnan(kmin[v]))
-    {
-      CGAL::Real_timer t;
-      t.start();
-      Epick::Vector_3 n(0, 0, 0);
-      for(face_descriptor f : CGAL::faces_around_target(m.halfedge(v), m))
-        if(f != Mesh::null_face())
-          n = n + face_area_vector(f, m);
-      kmin[v] = minimum_curvature_at(v, m, m.points(), o.curvature_rings, orientation * n, mark, ++stamp);
-      curvature_seconds += t.time();
-    }
-    return kmin[v];
-  };
-
-  // the sweep
-  std::vector<face_descriptor> candidates;
-  for(std::size_t k = 0; k < levels; ++k)
+  // the sweep, in three passes whose results do not depend on their order (each plane, and each
+  // vertex, on its own; in parallel when asked): (1) each plane's section curves, and where the
+  // energy samples the curvature; (2) the curvature at each vertex those samples need, once; (3)
+  // each plane's energy, its samples summed in order
+  struct Sample
   {
+    vertex_descriptor a, b;
+    double t;
+  };
+  cut.planes.assign(levels, Sweep_plane());
+  std::vector<std::vector<Sample> > samples(levels);
+  parallel_for_index(levels, o.parallel, [&](std::size_t k) {
     const double c = -double(k) * o.step;
     std::sort(crossing[k].begin(), crossing[k].end());
-    candidates.clear();
+    std::vector<face_descriptor> candidates;
+    candidates.reserve(crossing[k].size());
     for(const auto& lf : crossing[k])
       candidates.push_back(lf.second);
     std::vector<std::pair<double, face_descriptor> >().swap(crossing[k]);
     const auto curves = trace_level_set(m, height, c, candidates);
-    Sweep_plane plane;
+    Sweep_plane& plane = cut.planes[k];
     plane.height = c;
     std::vector<std::size_t> kept;
     std::vector<std::vector<Epick::Point_3> > kept_points; // the points of each kept curve
@@ -217,36 +208,74 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
     }
     plane.admissible = (plane.closed_loops == 1 && plane.open_curves == 0) ||
                        (plane.closed_loops == 0 && plane.open_curves > 0);
-    if(plane.admissible)
+    if(!plane.admissible)
+      return;
+    // the section's points, one every `sample_spacing` mm of arc length (the energy then does not
+    // depend on the mesh's resolution, and costs a few jet fits per mm of section)
+    for(std::size_t q = 0; q < kept.size(); ++q)
     {
-      // the section's points, one every `sample_spacing` mm of arc length (the energy then does not
-      // depend on the mesh's resolution, and costs a few jet fits per mm of section)
-      double s1 = 0, s2 = 0, n = 0;
-      for(std::size_t k = 0; k < kept.size(); ++k)
+      const auto& crossings = curves[kept[q]].crossings;
+      const auto& points = kept_points[q];
+      double since = o.sample_spacing;
+      for(std::size_t j = 0; j < crossings.size(); ++j)
       {
-        const auto& crossings = curves[kept[k]].crossings;
-        const auto& points = kept_points[k];
-        double since = o.sample_spacing;
-        for(std::size_t j = 0; j < crossings.size(); ++j)
-        {
-          if(j > 0)
-            since += std::sqrt(CGAL::squared_distance(points[j], points[j - 1]));
-          if(since < o.sample_spacing)
-            continue;
-          since = 0;
-          const halfedge_descriptor hd = crossings[j];
-          const double t = crossing_parameter(hd, m, height, c);
-          const double kv = (1 - t) * curvature(m.source(hd)) + t * curvature(m.target(hd));
-          s1 += kv;
-          s2 += kv * kv;
-          n += 1;
-        }
+        if(j > 0)
+          since += std::sqrt(CGAL::squared_distance(points[j], points[j - 1]));
+        if(since < o.sample_spacing)
+          continue;
+        since = 0;
+        const halfedge_descriptor hd = crossings[j];
+        samples[k].push_back({m.source(hd), m.target(hd), crossing_parameter(hd, m, height, c)});
       }
-      plane.energy = n > 1 ? std::max(0., (s2 - s1 * s1 / n) / (n - 1)) : 0.;
     }
-    cut.planes.push_back(plane);
+  });
+  // the vertices whose curvature the samples need, each once
+  std::vector<char> needed(m.number_of_vertices(), 0);
+  std::vector<vertex_descriptor> needed_vertices;
+  for(const auto& plane_samples : samples)
+    for(const Sample& x : plane_samples)
+      for(vertex_descriptor v : {x.a, x.b})
+        if(!needed[v])
+        {
+          needed[v] = 1;
+          needed_vertices.push_back(v);
+        }
+  CGAL::Real_timer curvature_timer;
+  curvature_timer.start();
+  struct Ring_marks
+  {
+    std::vector<int> mark;
+    int stamp = 0;
+  };
+  std::vector<double> kmin(m.number_of_vertices(), 0.);
+  const std::size_t nv = m.number_of_vertices();
+  parallel_for_index_with<Ring_marks>(needed_vertices.size(), o.parallel, [&](std::size_t i, Ring_marks& w) {
+    if(w.mark.size() != nv)
+      w.mark.assign(nv, -1);
+    const vertex_descriptor v = needed_vertices[i];
+    Epick::Vector_3 n(0, 0, 0);
+    for(face_descriptor f : CGAL::faces_around_target(m.halfedge(v), m))
+      if(f != Mesh::null_face())
+        n = n + face_area_vector(f, m);
+    auto mark = CGAL::make_property_map(w.mark);
+    kmin[v] = minimum_curvature_at(v, m, m.points(), o.curvature_rings, orientation * n, mark, ++w.stamp);
+  });
+  const double curvature_seconds = curvature_timer.time();
+  for(std::size_t k = 0; k < levels; ++k)
+  {
+    Sweep_plane& plane = cut.planes[k];
+    if(!plane.admissible)
+      continue;
+    double s1 = 0, s2 = 0, n = 0;
+    for(const Sample& x : samples[k])
+    {
+      const double kv = (1 - x.t) * kmin[x.a] + x.t * kmin[x.b];
+      s1 += kv;
+      s2 += kv * kv;
+      n += 1;
+    }
+    plane.energy = n > 1 ? std::max(0., (s2 - s1 * s1 / n) / (n - 1)) : 0.;
   }
-  m.remove_property_map(mark);
   // normalise over the admissible planes and choose
   double emin = std::numeric_limits<double>::infinity(), emax = -emin;
   std::vector<std::size_t> admissible;

@@ -81,7 +81,11 @@ struct Boundary_options
   // faces whose field is this much above the chosen level stay in the tooth (measured on the 62
   // real scans: 0.3 changes nothing but time, -25 %; 0.2 costs 0.01 mm, 0.1 0.06 mm)
   double refinement_core = 0.3;
+  // the per-tooth work (isoloop families, level loops, final loops) in parallel with TBB; the
+  // results do not depend on it
+  bool parallel = false;
 
+  // the options that change results
   bool operator==(const Boundary_options& o) const
   {
     return isoline_count == o.isoline_count && boundary_level == o.boundary_level &&

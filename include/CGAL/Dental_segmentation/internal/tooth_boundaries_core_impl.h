@@ -12,6 +12,7 @@
 
 #include <CGAL/Dental_segmentation/internal/tooth_boundaries_core.h>
 #include <CGAL/Dental_segmentation/internal/level_sets.h>
+#include <CGAL/Dental_segmentation/internal/parallel.h>
 #include <CGAL/Dental_segmentation/Error.h>
 #include <CGAL/Dental_segmentation/Harmonic_field.h>
 
@@ -759,20 +760,20 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
   }
 
   // each tooth's family: kept when it holds, else computed
+  // (each tooth's family from the field, its seeds and the mesh alone: in parallel when asked)
   std::vector<Boundary_cache::Family> families(T);
-  Flood_workspace flood;
-  C.computed_families = 0;
-  for(std::size_t t = 0; t < T; ++t)
-  {
+  std::vector<char> computed(T, 0);
+  parallel_for_index_with<Flood_workspace>(T, o.parallel, [&](std::size_t t, Flood_workspace& flood) {
     if(old_of[t] >= 0 &&
        family_holds(C.families[std::size_t(old_of[t])], t, seeds[t], side[t], field, seed_owner, level))
       families[t] = std::move(C.families[std::size_t(old_of[t])]);
     else
     {
       compute_family(mesh, field, t, seeds[t], side[t], seed_owner, level, C.vertex_area, o, flood, families[t]);
-      ++C.computed_families;
+      computed[t] = 1;
     }
-  }
+  });
+  C.computed_families = std::size_t(std::count(computed.begin(), computed.end(), char(1)));
   boundaries.assign(T, Tooth_boundary());
   std::vector<int> vertex_label(nv, 0);
   for(std::size_t t = 0; t < T; ++t)
@@ -818,11 +819,10 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
     for(std::size_t v = 0; v < nv; ++v)
       side_field[s][v] = side_value(field[v], s);
   }
-  for(std::size_t t = 0; t < T; ++t)
-  {
+  parallel_for_index(T, o.parallel, [&](std::size_t t) {
     Tooth_boundary& b = boundaries[t];
     if(b.chosen < 0)
-      continue;
+      return;
     const int s = side[t];
     // the level is nudged up so that the region (> level) and the traced set (>= level) agree
     const double c = std::nextafter(b.level, 2.);
@@ -834,7 +834,7 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
         continue;
       b.level_loops.push_back(level_curve_points(curve, mesh, mesh.points(), value, c));
     }
-  }
+  });
   std::vector<std::size_t> faces_of(T + 1, 0);
   std::vector<std::vector<std::size_t> > members(T + 1);
   for(Face f : mesh.faces())
@@ -945,9 +945,10 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
       boundaries[std::size_t(face_label[f] - 1)].area += C.face_area[f];
       members[std::size_t(face_label[f])].push_back(std::size_t(f));
     }
-  for(std::size_t t = 0; t < T; ++t)
+  parallel_for_index(T, o.parallel, [&](std::size_t t) {
     boundaries[t].loops = o.refinement_band > 0 ? label_loops(mesh, face_label, int(t) + 1, members[t + 1])
                                                 : boundaries[t].level_loops;
+  });
   return face_label;
 }
 
