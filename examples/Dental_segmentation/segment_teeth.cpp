@@ -24,6 +24,9 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CLI/CLI.hpp>
+#ifdef CGAL_LINKED_WITH_TBB
+#include <tbb/global_control.h>
+#endif
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
@@ -32,6 +35,7 @@
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <memory>
 
 namespace DS = CGAL::Dental_segmentation;
 typedef CGAL::Surface_mesh<CGAL::Epick::Point_3> Mesh;
@@ -171,6 +175,11 @@ int main(int argc, char** argv)
       ->check(CLI::Range(0., 1000.))
       ->capture_default_str();
   app.add_flag("--quiet", quiet, "print nothing but errors");
+  int thread_count = 0;
+  app.add_option("--threads", thread_count,
+                 "threads of the parallel stages (TBB; 0: all of the machine's, 1: one; the labels are the same)")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
   std::vector<std::string> settings;
   app.add_option("--set", settings, "a term of the arch model, model.TERM=VALUE (internal/arch_model.h), or "
                                     "seed_radius=MM, seed_depth=MM: for experiments such as scripts/fold_out.py; repeatable");
@@ -182,6 +191,11 @@ int main(int argc, char** argv)
   {
     return app.exit(e) == 0 ? OK : COMMAND_LINE;
   }
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::global_control> thread_limit;
+  if(thread_count > 0)
+    thread_limit.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, std::size_t(thread_count)));
+#endif
   DS::internal::Arch_model_options model;
   DS::internal::Detection_options detection; // its seed_radius and seed_depth
   for(const std::string& kv : settings)

@@ -182,6 +182,48 @@ TEST(GingivaCut, FaceMapRoundTrip)
   EXPECT_THROW(cut.labels_on_input_faces(std::vector<int>(3, 1)), DS::Parameter_error);
 }
 
+// a Surface_mesh is copied as it is (connectivity and points, no other property map), and any
+// other one, or one with an isolated vertex, through copy_face_graph(): both keep the input's
+// vertices and faces (a property the input already has under a name the cut uses does not leak
+// in), and the two give the same planes and the same cut
+TEST(GingivaCut, CopiesOnlyTheSurface)
+{
+  const DS::Synthetic_jaw jaw = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 35);
+  const DS::Occlusal_frame frame = DS::compute_occlusal_frame(jaw.mesh);
+  Mesh with_properties = jaw.mesh;
+  with_properties.add_property_map<Mesh::Vertex_index, std::size_t>("v:ds_input_vertex", 0);
+  with_properties.add_property_map<Mesh::Vertex_index, int>("v:user_colour", 7);
+  Mesh with_isolated = jaw.mesh;
+  with_isolated.add_vertex(Point(1000, 1000, 1000)); // far away: it would move the sweep's floor
+  for(const Mesh* input : {&with_properties, &with_isolated})
+  {
+    const DS::Gingiva_cut cut = DS::cut_gingiva(*input, frame);
+    ASSERT_TRUE(cut.clipped);
+    const bool has_colour = cut.mesh.property_map<Mesh::Vertex_index, int>("v:user_colour").second;
+    EXPECT_FALSE(has_colour);
+    std::size_t created = 0;
+    for(auto v : cut.mesh.vertices())
+    {
+      const std::size_t i = cut.input_vertex[v];
+      if(i == DS::Gingiva_cut::no_input_vertex)
+      {
+        ++created;
+        EXPECT_NEAR(frame.height(cut.mesh.point(v)), cut.cut_height, 1e-6);
+        continue;
+      }
+      ASSERT_LT(i, jaw.mesh.number_of_vertices());
+      EXPECT_EQ(cut.mesh.point(v), jaw.mesh.point(Mesh::Vertex_index(static_cast<Mesh::size_type>(i))));
+    }
+    EXPECT_GT(created, 0u);
+    for(auto f : cut.mesh.faces())
+      ASSERT_LT(cut.input_face[f], jaw.mesh.number_of_faces());
+  }
+  const DS::Gingiva_cut a = DS::cut_gingiva(with_properties, frame), b = DS::cut_gingiva(with_isolated, frame);
+  EXPECT_EQ(a.cut_height, b.cut_height);
+  ASSERT_EQ(a.planes.size(), b.planes.size());
+  EXPECT_EQ(a.mesh.number_of_faces(), b.mesh.number_of_faces());
+}
+
 // seeds from the detection on the input, moved to the kept mesh, plus the cut loop at 0.5: the
 // field is 0.5 on the loop and keeps the seeds' values
 TEST(GingivaCut, LoopVerticesCarryOneHalfInTheField)

@@ -142,14 +142,25 @@ Gingiva_cut cut_gingiva(const TriangleMesh& mesh, const Occlusal_frame& frame,
   if(!CGAL::is_triangle_mesh(mesh))
     throw Input_error("cut_gingiva: the mesh has a face that is not a triangle");
   Gingiva_cut cut;
-  // a Surface_mesh of the cut's type with its own points and no removed elements: copied as it is
-  // (the same indices, so that face i of the copy is the input's face i)
+  // a Surface_mesh of the cut's type with its own points, no removed elements and no isolated
+  // vertex: its connectivity and points copied as they are (no other property map), with the same
+  // indices, so that face i and vertex v of the copy are the input's
+  // (copy_face_graph() below numbers the vertices in the order it meets them, and drops isolated
+  // ones: the same surface, but sums over the vertices may round differently)
   if constexpr(std::is_same<TriangleMesh, Gingiva_cut::Mesh>::value &&
                parameters::is_default_parameter<NamedParameters, CGAL::internal_np::vertex_point_t>::value)
   {
-    if(!mesh.has_garbage())
+    bool as_it_is = !mesh.has_garbage();
+    for(auto v : mesh.vertices())
+      if(!as_it_is || mesh.is_isolated(v))
+      {
+        as_it_is = false;
+        break;
+      }
+    if(as_it_is)
     {
       cut.mesh = mesh;
+      cut.mesh.remove_all_property_maps(); // (CGAL 5.5's Surface_mesh::assign() does not compile)
       cut.number_of_input_faces = mesh.number_of_faces();
       cut.input_face.resize(mesh.number_of_faces());
       for(std::size_t k = 0; k < cut.input_face.size(); ++k)

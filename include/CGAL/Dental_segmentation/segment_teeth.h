@@ -177,7 +177,7 @@ public:
     // The field's Laplacian needs only the cut's mesh: built on the same branch, it counts in the
     // factorisation's time.
     double cut_seconds = 0, laplacian_seconds = 0;
-    std::exception_ptr cut_error;
+    std::exception_ptr cut_error, field_error;
     m_state->detection = internal::detect_teeth_and(mesh, np, overlap, [&](const Occlusal_frame& frame) {
       CGAL::Real_timer t;
       t.start();
@@ -185,14 +185,22 @@ public:
       {
         m_state->cut = cut_gingiva(mesh, frame, np);
         cut_seconds = t.time();
-        t.reset();
+      }
+      catch(...)
+      {
+        cut_error = std::current_exception();
+        return;
+      }
+      t.reset();
+      try
+      {
         m_state->field.reset(
             new Field(m_state->cut.mesh, internal::Segmentation_weights<WeightTraits, NamedParameters>::get(np)));
         laplacian_seconds = t.time();
       }
       catch(...)
       {
-        cut_error = std::current_exception();
+        field_error = std::current_exception(); // thrown where the field was built before
       }
     });
     {
@@ -239,6 +247,8 @@ public:
     }
     if(m_state->records.empty())
       throw Input_error("segment_teeth(): no tooth is left above the gingiva cut");
+    if(field_error)
+      std::rethrow_exception(field_error);
     alternate_values(m_state->records); // again, when a tooth was left out
     for(auto v : m_state->cut.constraint_vertices())
       m_state->gingiva_seeds.push_back(std::size_t(v));

@@ -102,9 +102,9 @@ struct Teeth_detection
 namespace internal {
 
 // detect_teeth(), and `alongside(frame)` as soon as the occlusal frame is known: at the same time
-// as the rest of the detection (features, arch, seeds) when `parallel`, after it otherwise.
-// `alongside` must not touch the detection's result. When both throw, the detection's error is
-// the one thrown.
+// as the rest of the detection (features, arch, seeds) when `parallel`; after it otherwise, and
+// then only when a tooth was found. `alongside` must not touch the detection's result. When both
+// throw, the detection's error is the one thrown.
 template <typename TriangleMesh, typename NamedParameters, typename Alongside>
 Teeth_detection<TriangleMesh> detect_teeth_and(const TriangleMesh& mesh, const NamedParameters& np,
                                                bool parallel, const Alongside& alongside)
@@ -136,7 +136,12 @@ Teeth_detection<TriangleMesh> detect_teeth_and(const TriangleMesh& mesh, const N
           r.teeth.push_back(internal::to_descriptor(tooth, m.vertex_of));
         r.time_seeds = t.time();
       },
-      [&] { alongside(frame); });
+      [&] {
+        if(parallel)
+          alongside(frame);
+      });
+  if(!parallel && !r.teeth.empty())
+    alongside(frame);
   return r;
 }
 
