@@ -114,7 +114,7 @@ Teeth_detection<TriangleMesh> detect_teeth_and(const TriangleMesh& mesh, const N
   timer.start();
   const auto m = internal::mesh_arrays(mesh, np);
   const Detection_options o = internal::detection_options(np);
-  const Prepared_surface s = internal::prepare_surface(m.arrays);
+  const Prepared_surface s = internal::prepare_surface(m.arrays, internal::use_parallelism(np));
   r.time_prepare = timer.time();
   timer.reset();
   r.frame = internal::compute_occlusal_frame(s, o);

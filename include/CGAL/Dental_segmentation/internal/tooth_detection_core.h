@@ -239,7 +239,8 @@ struct Prepared_surface
   double border_length = 0;
 };
 
-CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arrays& s);
+// (`parallel`: the per-face and per-point work with TBB, when linked; the same result)
+CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arrays& s, bool parallel = false);
 
 CGAL_DENTAL_SEGMENTATION_DECL Occlusal_frame compute_occlusal_frame(const Prepared_surface& s,
                                                                     const Detection_options& o);

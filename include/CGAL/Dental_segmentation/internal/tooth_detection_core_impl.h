@@ -12,6 +12,7 @@
 
 #include <CGAL/Dental_segmentation/internal/tooth_detection_core.h>
 #include <CGAL/Dental_segmentation/internal/height_bumps.h>
+#include <CGAL/Dental_segmentation/internal/parallel.h>
 
 #include <Eigen/Dense>
 
@@ -469,7 +470,7 @@ inline std::vector<Tooth_interval> tooth_intervals(const Dental_arch& arch)
 
 } // namespace detection
 
-CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arrays& in)
+CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arrays& in, bool parallel)
 {
   using namespace detection;
   Prepared_surface s;
@@ -504,22 +505,22 @@ CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arr
       throw Input_error("tooth detection: the scan is " + std::to_string(size) +
                         " mm across, too large for a dental arch (40-120 mm): if it is in micrometres, scale it by 0.001");
   }
-  s.face_area.resize(s.tri.size());
-  s.face_normal.resize(s.tri.size());
-  for(std::size_t f = 0; f < s.tri.size(); ++f)
-  {
-    const auto& t = s.tri[f];
+  for(const auto& t : s.tri)
     for(int k = 0; k < 3; ++k)
-    {
       if(t[k] >= n)
         throw Input_error("tooth detection: a face refers to a vertex that does not exist");
-    }
+  // (each face's area and normal on its own, in parallel when asked; the total summed in order)
+  s.face_area.resize(s.tri.size());
+  s.face_normal.resize(s.tri.size());
+  parallel_for_index(s.tri.size(), parallel, [&](std::size_t f) {
+    const auto& t = s.tri[f];
     const V3 c = (v3(s.p[t[1]]) - v3(s.p[t[0]])).cross(v3(s.p[t[2]]) - v3(s.p[t[0]]));
     s.face_area[f] = 0.5 * c.norm();
-    s.total_area += s.face_area[f];
     const V3 u = c.norm() > 0 ? V3(c.normalized()) : V3::Zero();
     s.face_normal[f] = {{u[0], u[1], u[2]}};
-  }
+  }, 1024);
+  for(std::size_t f = 0; f < s.tri.size(); ++f)
+    s.total_area += s.face_area[f];
   // each point's neighbours (in increasing order) and how many triangles each edge is in, from
   // the other two corners of the point's triangles
   std::vector<std::size_t> first(n + 1, 0);
@@ -540,18 +541,23 @@ CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arr
   }
   s.neighbours.assign(n, {});
   s.on_border.assign(n, 0);
+  // each point's other corners sorted and its neighbours, on its own (in parallel when asked)
+  parallel_for_index(n, parallel, [&](std::size_t a) {
+    std::sort(others.begin() + std::ptrdiff_t(first[a]), others.begin() + std::ptrdiff_t(first[a + 1]));
+    for(std::size_t i = first[a]; i < first[a + 1]; ++i)
+      if(i == first[a] || others[i] != others[i - 1])
+        s.neighbours[a].push_back(others[i]);
+  }, 256);
   // the border edges (in one triangle) as a graph: its connected parts are the border's loops
   std::vector<std::vector<std::size_t> > border_adjacency(n);
   for(std::size_t a = 0; a < n; ++a)
   {
-    std::sort(others.begin() + std::ptrdiff_t(first[a]), others.begin() + std::ptrdiff_t(first[a + 1]));
     for(std::size_t i = first[a]; i < first[a + 1];)
     {
       std::size_t j = i;
       while(j < first[a + 1] && others[j] == others[i])
         ++j;
       const std::size_t b = others[i];
-      s.neighbours[a].push_back(b);
       if(b > a && j - i == 1)
       {
         s.on_border[a] = s.on_border[b] = 1;
