@@ -27,13 +27,9 @@
 #include <filesystem>
 #include <iostream>
 #include <map>
-#include <memory>
 #include <random>
 #include <string>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/global_control.h>
-#endif
 
 namespace DS = CGAL::Dental_segmentation;
 namespace fs = std::filesystem;
@@ -43,12 +39,8 @@ namespace {
 
 std::string threads()
 {
-#ifdef CGAL_LINKED_WITH_TBB
-  return "TBB, " + std::to_string(tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism)) +
-         " threads";
-#else
-  return "no TBB: both in order";
-#endif
+  return DS::internal::tbb_available ? "TBB, " + std::to_string(DS::internal::Thread_limit::threads()) + " threads"
+                                     : "no TBB: both in order";
 }
 
 bool labels_differ = false; // a parallel run's labels are not the sequential run's
@@ -121,6 +113,16 @@ std::vector<double> corrections(DS::Segmentation<Mesh>& s, const Mesh& mesh, int
   return times;
 }
 
+// the method again in order (CGAL::Sequential_tag), after `s` is timed: its time, and whether its
+// labels are the same
+void take_sequential_run(const Mesh& mesh, const DS::Segmentation<Mesh>& s, Run& r)
+{
+  const double t0 = benchmark_floor::now();
+  DS::Segmentation<Mesh> q(mesh, DS::parameters::concurrency_tag(CGAL::Sequential_tag()));
+  r.sequential = benchmark_floor::now() - t0;
+  r.same_labels = q.face_labels() == s.face_labels();
+}
+
 // the method's stages, as the segmentation timed them
 void take_stage_times(const DS::Segmentation<Mesh>& s, Run& r)
 {
@@ -145,13 +147,6 @@ Run run_file(const std::string& file, const fs::path& out_dir)
   DS::Segmentation<Mesh> s(scan.mesh);
   r.method = benchmark_floor::now() - t0;
   take_stage_times(s, r);
-  {
-    // the method again in order (CGAL::Sequential_tag): its time, and the labels must be the same
-    const double q0 = benchmark_floor::now();
-    DS::Segmentation<Mesh> q(scan.mesh, DS::parameters::concurrency_tag(CGAL::Sequential_tag()));
-    r.sequential = benchmark_floor::now() - q0;
-    r.same_labels = q.face_labels() == s.face_labels();
-  }
   double t1 = benchmark_floor::now();
   const std::vector<int> labels = scan.labels_on_input_faces(CGAL::make_property_map(s.face_labels()));
   r.labels = benchmark_floor::now() - t1;
@@ -164,9 +159,10 @@ Run run_file(const std::string& file, const fs::path& out_dir)
                               DS::IO::teeth3ds_labels_from_face_labels(scan.input.points.size(), scan.input.triangles,
                                                                        labels, fdi, "", DS::to_string(s.detection().arch.jaw)));
   r.write = benchmark_floor::now() - t1;
-  r.whole = benchmark_floor::now() - t_start - r.sequential;
+  r.whole = benchmark_floor::now() - t_start;
   r.faces = scan.input.triangles.size();
   r.teeth = s.teeth().size();
+  take_sequential_run(scan.mesh, s, r);
   // the floor, last: it does not warm the caches for the command
   const double p0 = benchmark_floor::now();
   const bool plain = benchmark_floor::plain_read(file);
@@ -186,12 +182,7 @@ Run run_generated(std::size_t faces)
   DS::Segmentation<Mesh> s(jaw.mesh);
   r.method = r.whole = benchmark_floor::now() - t0;
   take_stage_times(s, r);
-  {
-    const double q0 = benchmark_floor::now();
-    DS::Segmentation<Mesh> q(jaw.mesh, DS::parameters::concurrency_tag(CGAL::Sequential_tag()));
-    r.sequential = benchmark_floor::now() - q0;
-    r.same_labels = q.face_labels() == s.face_labels();
-  }
+  take_sequential_run(jaw.mesh, s, r);
   r.faces = jaw.mesh.number_of_faces();
   r.teeth = s.teeth().size();
   r.floor_ldlt = benchmark_floor::floor_time(jaw.mesh);
@@ -295,11 +286,7 @@ int main(int argc, char** argv)
   app.add_option("--threads", thread_count, "threads of the parallel stages (TBB; 0: all of the machine's)")
       ->check(CLI::Range(0, 1024));
   CLI11_PARSE(app, argc, argv);
-#ifdef CGAL_LINKED_WITH_TBB
-  std::unique_ptr<tbb::global_control> limit;
-  if(thread_count > 0)
-    limit.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, std::size_t(thread_count)));
-#endif
+  const DS::internal::Thread_limit limit{std::size_t(thread_count)};
   if(!folder.empty())
   {
     if(executable.empty())

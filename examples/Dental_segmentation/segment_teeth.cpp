@@ -24,9 +24,6 @@
 #include <CGAL/Surface_mesh.h>
 
 #include <CLI/CLI.hpp>
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/global_control.h>
-#endif
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
@@ -191,11 +188,7 @@ int main(int argc, char** argv)
   {
     return app.exit(e) == 0 ? OK : COMMAND_LINE;
   }
-#ifdef CGAL_LINKED_WITH_TBB
-  std::unique_ptr<tbb::global_control> thread_limit;
-  if(thread_count > 0)
-    thread_limit.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, std::size_t(thread_count)));
-#endif
+  const DS::internal::Thread_limit thread_limit{std::size_t(thread_count)};
   DS::internal::Arch_model_options model;
   DS::internal::Detection_options detection; // its seed_radius and seed_depth
   for(const std::string& kv : settings)

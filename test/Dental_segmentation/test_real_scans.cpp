@@ -12,10 +12,6 @@
 
 #include <gtest/gtest.h>
 
-#ifdef CGAL_LINKED_WITH_TBB
-#include <tbb/global_control.h>
-#endif
-
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
@@ -397,11 +393,9 @@ TEST(RealScans, ParallelGivesTheSequentialLabels)
     const DS::Segmentation<Mesh> sequential(scan.mesh, DS::parameters::concurrency_tag(CGAL::Sequential_tag()));
     const DS::Segmentation<Mesh> parallel(scan.mesh);
     EXPECT_EQ(parallel.face_labels(), sequential.face_labels()) << all[i];
-#ifdef CGAL_LINKED_WITH_TBB
-    tbb::global_control one(tbb::global_control::max_allowed_parallelism, 1);
+    const DS::internal::Thread_limit one(1);
     const DS::Segmentation<Mesh> one_thread(scan.mesh);
     EXPECT_EQ(one_thread.face_labels(), sequential.face_labels()) << all[i];
-#endif
     ++scans;
   }
   std::cout << scans << " scans: the parallel labels are the sequential ones\n";

@@ -22,6 +22,8 @@
 #include <CGAL/boost/graph/named_params_helper.h>
 #include <CGAL/boost/graph/helpers.h>
 
+#include <algorithm>
+#include <numeric>
 #include <type_traits>
 #include <unordered_map>
 #include <vector>
@@ -147,53 +149,48 @@ Gingiva_cut cut_gingiva(const TriangleMesh& mesh, const Occlusal_frame& frame,
   // indices, so that face i and vertex v of the copy are the input's
   // (copy_face_graph() below numbers the vertices in the order it meets them, and drops isolated
   // ones: the same surface, but sums over the vertices may round differently)
+  bool copied = false;
   if constexpr(std::is_same<TriangleMesh, Gingiva_cut::Mesh>::value &&
                parameters::is_default_parameter<NamedParameters, CGAL::internal_np::vertex_point_t>::value)
   {
-    bool as_it_is = !mesh.has_garbage();
-    for(auto v : mesh.vertices())
-      if(!as_it_is || mesh.is_isolated(v))
-      {
-        as_it_is = false;
-        break;
-      }
-    if(as_it_is)
+    if(!mesh.has_garbage() &&
+       std::none_of(mesh.vertices().begin(), mesh.vertices().end(), [&](auto v) { return mesh.is_isolated(v); }))
     {
       cut.mesh = mesh;
       cut.mesh.remove_all_property_maps(); // (CGAL 5.5's Surface_mesh::assign() does not compile)
       cut.number_of_input_faces = mesh.number_of_faces();
       cut.input_face.resize(mesh.number_of_faces());
-      for(std::size_t k = 0; k < cut.input_face.size(); ++k)
-        cut.input_face[k] = k;
+      std::iota(cut.input_face.begin(), cut.input_face.end(), std::size_t(0));
       cut.input_vertex.resize(mesh.number_of_vertices());
-      for(std::size_t k = 0; k < cut.input_vertex.size(); ++k)
-        cut.input_vertex[k] = k;
-      internal::cut_gingiva_core(cut, frame, o);
-      return cut;
+      std::iota(cut.input_vertex.begin(), cut.input_vertex.end(), std::size_t(0));
+      copied = true;
     }
   }
-  // any other mesh: the copy, and for each of its faces the index of its input face (in the
-  // order of faces(mesh))
-  std::unordered_map<typename GT::face_descriptor, Gingiva_cut::Mesh::Face_index> to_copy;
-  std::unordered_map<typename GT::vertex_descriptor, Gingiva_cut::Mesh::Vertex_index> vertex_to_copy;
-  CGAL::copy_face_graph(mesh, cut.mesh, CGAL::parameters::vertex_point_map(vpm)
-                                            .face_to_face_output_iterator(std::inserter(to_copy, to_copy.end()))
-                                            .vertex_to_vertex_output_iterator(
-                                                std::inserter(vertex_to_copy, vertex_to_copy.end())));
-  cut.input_face.assign(cut.mesh.number_of_faces(), 0);
-  std::size_t i = 0;
-  for(auto f : faces(mesh))
-    cut.input_face[to_copy.at(f)] = i++;
-  cut.input_vertex.assign(cut.mesh.number_of_vertices(), Gingiva_cut::no_input_vertex);
-  std::size_t j = 0;
-  for(auto v : vertices(mesh))
+  if(!copied)
   {
-    const auto it = vertex_to_copy.find(v);
-    if(it != vertex_to_copy.end())
-      cut.input_vertex[it->second] = j;
-    ++j;
+    // any other mesh: the copy, and for each of its faces the index of its input face (in the
+    // order of faces(mesh))
+    std::unordered_map<typename GT::face_descriptor, Gingiva_cut::Mesh::Face_index> to_copy;
+    std::unordered_map<typename GT::vertex_descriptor, Gingiva_cut::Mesh::Vertex_index> vertex_to_copy;
+    CGAL::copy_face_graph(mesh, cut.mesh, CGAL::parameters::vertex_point_map(vpm)
+                                              .face_to_face_output_iterator(std::inserter(to_copy, to_copy.end()))
+                                              .vertex_to_vertex_output_iterator(
+                                                  std::inserter(vertex_to_copy, vertex_to_copy.end())));
+    cut.input_face.assign(cut.mesh.number_of_faces(), 0);
+    std::size_t i = 0;
+    for(auto f : faces(mesh))
+      cut.input_face[to_copy.at(f)] = i++;
+    cut.input_vertex.assign(cut.mesh.number_of_vertices(), Gingiva_cut::no_input_vertex);
+    std::size_t j = 0;
+    for(auto v : vertices(mesh))
+    {
+      const auto it = vertex_to_copy.find(v);
+      if(it != vertex_to_copy.end())
+        cut.input_vertex[it->second] = j;
+      ++j;
+    }
+    cut.number_of_input_faces = i;
   }
-  cut.number_of_input_faces = i;
   internal::cut_gingiva_core(cut, frame, o);
   return cut;
 }

@@ -170,7 +170,6 @@ public:
     // parallel (each stage's time is then its own, and the two overlap); one after the other when
     // verbose, so that their messages do not interleave
     const bool parallel = internal::use_parallelism(np);
-    m_state->parallel = parallel;
     m_state->options.parallel = parallel;
     const bool overlap = parallel && !m_state->verbose;
     // (the detection's errors come first, as in the sequential order)
@@ -507,7 +506,6 @@ private:
     Times times;
     bool constraints_changed = false; // by a correction, since the field's constraints were set
     bool verbose = false;
-    bool parallel = false; // TBB asked for and linked
     std::function<void(const std::string&, double)> progress;
   };
 

@@ -119,29 +119,29 @@ Teeth_detection<TriangleMesh> detect_teeth_and(const TriangleMesh& mesh, const N
   timer.reset();
   r.frame = internal::compute_occlusal_frame(s, o);
   r.time_frame = timer.time();
+  const auto rest = [&] {
+    CGAL::Real_timer t;
+    t.start();
+    const auto features = internal::detect_tooth_features(s, r.frame, o);
+    r.features = internal::to_descriptors(features, m.vertex_of);
+    r.time_features = t.time();
+    t.reset();
+    r.arch = internal::fit_dental_arch(s, r.frame, features, o);
+    r.time_arch = t.time();
+    t.reset();
+    for(const auto& tooth : internal::compute_tooth_seeds(s, r.frame, features, r.arch, o))
+      r.teeth.push_back(internal::to_descriptor(tooth, m.vertex_of));
+    r.time_seeds = t.time();
+  };
   const Occlusal_frame frame = r.frame;
-  internal::parallel_invoke(
-      parallel,
-      [&] {
-        CGAL::Real_timer t;
-        t.start();
-        const auto features = internal::detect_tooth_features(s, r.frame, o);
-        r.features = internal::to_descriptors(features, m.vertex_of);
-        r.time_features = t.time();
-        t.reset();
-        r.arch = internal::fit_dental_arch(s, r.frame, features, o);
-        r.time_arch = t.time();
-        t.reset();
-        for(const auto& tooth : internal::compute_tooth_seeds(s, r.frame, features, r.arch, o))
-          r.teeth.push_back(internal::to_descriptor(tooth, m.vertex_of));
-        r.time_seeds = t.time();
-      },
-      [&] {
-        if(parallel)
-          alongside(frame);
-      });
-  if(!parallel && !r.teeth.empty())
-    alongside(frame);
+  if(parallel)
+    internal::parallel_invoke(true, rest, [&] { alongside(frame); });
+  else
+  {
+    rest();
+    if(!r.teeth.empty())
+      alongside(frame);
+  }
   return r;
 }
 

@@ -247,8 +247,8 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
     std::vector<int> mark;
     int stamp = 0;
   };
-  std::vector<double> kmin(m.number_of_vertices(), 0.);
   const std::size_t nv = m.number_of_vertices();
+  std::vector<double> kmin(nv, 0.);
   parallel_for_index_with<Ring_marks>(needed_vertices.size(), o.parallel, [&](std::size_t i, Ring_marks& w) {
     if(w.mark.size() != nv)
       w.mark.assign(nv, -1);

@@ -20,11 +20,13 @@
 
 #include <cstddef>
 #include <exception>
+#include <memory>
 #include <type_traits>
 
 #ifdef CGAL_LINKED_WITH_TBB
 #include <tbb/blocked_range.h>
 #include <tbb/enumerable_thread_specific.h>
+#include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
 #include <tbb/task_group.h>
 #endif
@@ -151,6 +153,35 @@ void parallel_invoke(bool parallel, const F& first, const G& second)
   first();
   second();
 }
+
+// at most `n` threads for the parallel stages while it lives (0: no limit); nothing without TBB
+class Thread_limit
+{
+public:
+  explicit Thread_limit(std::size_t n)
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(n > 0)
+      m_control.reset(new tbb::global_control(tbb::global_control::max_allowed_parallelism, n));
+#else
+    (void)n;
+#endif
+  }
+  // the threads the parallel stages may use now (1 without TBB)
+  static std::size_t threads()
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    return tbb::global_control::active_value(tbb::global_control::max_allowed_parallelism);
+#else
+    return 1;
+#endif
+  }
+
+private:
+#ifdef CGAL_LINKED_WITH_TBB
+  std::unique_ptr<tbb::global_control> m_control;
+#endif
+};
 
 } // namespace internal
 } // namespace Dental_segmentation
