@@ -179,7 +179,7 @@ int main(int argc, char** argv)
       ->capture_default_str();
   std::vector<std::string> settings;
   app.add_option("--set", settings, "a term of the arch model, model.TERM=VALUE (internal/arch_model.h), or "
-                                    "seed_radius=MM, seed_depth=MM: for experiments such as scripts/fold_out.py; repeatable");
+                                    "seed_radius=MM, seed_depth=MM, gingiva_distance=MM: for experiments such as scripts/fold_out.py; repeatable");
   try
   {
     app.parse(argc, argv);
@@ -191,6 +191,7 @@ int main(int argc, char** argv)
   const DS::internal::Thread_limit thread_limit{std::size_t(thread_count)};
   DS::internal::Arch_model_options model;
   DS::internal::Detection_options detection; // its seed_radius and seed_depth
+  double gingiva_distance = 14.;
   for(const std::string& kv : settings)
   {
     const auto eq = kv.find('=');
@@ -198,13 +199,14 @@ int main(int argc, char** argv)
     double* term = eq == std::string::npos ? nullptr
                    : name.rfind("model.", 0) == 0 ? DS::internal::arch_model_term(model, name.substr(6))
                    : name == "seed_radius" ? &detection.seed_radius
-                   : name == "seed_depth" ? &detection.seed_depth : nullptr;
+                   : name == "seed_depth" ? &detection.seed_depth
+                   : name == "gingiva_distance" ? &gingiva_distance : nullptr;
     char* end = nullptr;
     const double value = term ? std::strtod(kv.c_str() + eq + 1, &end) : 0.;
     if(!term || end == kv.c_str() + eq + 1 || *end != '\0')
     {
       std::cerr << "segment_teeth: --set " << kv << ": expected model.TERM=VALUE with TERM a term of the arch model, "
-                   "seed_radius=VALUE or seed_depth=VALUE\n";
+                   "seed_radius=VALUE, seed_depth=VALUE or gingiva_distance=VALUE\n";
       return COMMAND_LINE;
     }
     *term = value;
@@ -239,8 +241,8 @@ int main(int argc, char** argv)
     std::unique_ptr<Segmentation> s;
     try
     {
-      const auto np = P::refinement_band(refinement_band, P::progress_callback(progress, P::arch_model_options(model,
-                                         P::seed_radius(detection.seed_radius, P::seed_depth(detection.seed_depth)))));
+      const auto np = P::gingiva_distance(gingiva_distance, P::refinement_band(refinement_band, P::progress_callback(progress, P::arch_model_options(model,
+                                         P::seed_radius(detection.seed_radius, P::seed_depth(detection.seed_depth))))));
       // the hints, when given
       if(!jaw.empty() && up.size() == 3)
         s.reset(new Segmentation(scan.mesh, P::jaw(jaw == "upper" ? DS::Jaw::UPPER : DS::Jaw::LOWER,

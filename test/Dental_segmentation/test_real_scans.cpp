@@ -243,7 +243,8 @@ TEST(RealScans, SegmentationAccuracyFloors)
   const double n = double(files.size());
   std::cout << "segment_teeth on " << files.size() << " scans: TSA_binary " << tsa / n << ", found " << found << " of "
             << teeth << ", mean IoU " << iou / n << ", boundary " << boundary / double(with_boundary) << " mm\n";
-  // measured 0.970, 831 of 854, 0.931 and 0.184 mm (0.954, 815, 0.909, 0.229 before the arch
+  // measured 0.973, 833 of 854, 0.935 and 0.175 mm (0.970, 831, 0.931, 0.184 without the gum far
+  // from the teeth at 0.5; 0.954, 815, 0.909, 0.229 before the arch
   // model and the per-cusp caps of the seed patches)
   EXPECT_GE(tsa / n, 0.96);
   EXPECT_GE(double(found), 0.96 * double(teeth));

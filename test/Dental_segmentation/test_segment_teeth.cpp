@@ -15,6 +15,7 @@
 #include <algorithm>
 #include <cmath>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <set>
 
@@ -324,6 +325,42 @@ TEST(SegmentTeeth, CorrectionsWithUpdate)
   EXPECT_THROW(s.add_seed(v, int(K) + 2), DS::Parameter_error);
   EXPECT_THROW(s.add_seed(v, -1), DS::Parameter_error);
   EXPECT_THROW(s.remove_seeds(v, -1.), DS::Parameter_error);
+}
+
+// the gum farther than gingiva_distance from every tooth's seeds is at 0.5: on a generated upper
+// jaw the palate is (most of it; none with gingiva_distance(0)), the teeth are the same, and a
+// field value there is exactly 0.5
+TEST(SegmentTeeth, GumFarFromTheTeethIsGingiva)
+{
+  const DS::Synthetic_jaw g = posed_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 5, {}, 0., 20000);
+  DS::Segmentation<Mesh> with(g.mesh), without(g.mesh, DS::parameters::gingiva_distance(0.));
+  ASSERT_EQ(with.teeth().size(), 14u);
+  ASSERT_EQ(without.teeth().size(), 14u);
+  const std::size_t extra = with.harmonic_field().number_of_constraints() - without.harmonic_field().number_of_constraints();
+  EXPECT_GT(extra, g.mesh.number_of_vertices() / 20) << "the palate is farther than 14 mm from the seeds";
+  EXPECT_LT(extra, g.mesh.number_of_vertices() / 2);
+  // the vertices at exactly 0.5 that are not on the cut or the rim: far from every seed point
+  std::vector<Point> seeds;
+  for(const auto& t : with.teeth())
+    seeds.insert(seeds.end(), t.seed_points.begin(), t.seed_points.end());
+  std::size_t at_half = 0;
+  for(auto v : g.mesh.vertices())
+  {
+    const double phi = with.field_at(v);
+    if(std::isnan(phi) || phi != 0.5 || CGAL::is_border(v, g.mesh))
+      continue;
+    double nearest = std::numeric_limits<double>::infinity();
+    for(const Point& p : seeds)
+      nearest = (std::min)(nearest, CGAL::squared_distance(p, g.mesh.point(v)));
+    if(std::sqrt(nearest) < 5.)
+      continue; // the cut loop may pass near a seed
+    ++at_half;
+  }
+  EXPECT_GT(at_half, extra / 2);
+  const double a = scores(g, with.face_labels()).tsa_binary, b = scores(g, without.face_labels()).tsa_binary;
+  EXPECT_GT(a, 0.98);
+  EXPECT_GE(a, b - 0.002);
+  EXPECT_THROW(DS::Segmentation<Mesh>(g.mesh, DS::parameters::gingiva_distance(-1.)), DS::Parameter_error);
 }
 
 // a correction gives the labels a segmentation that factors its system again gives: the same

@@ -27,6 +27,8 @@
 #include <CGAL/boost/graph/iterator.h>
 
 #include <functional>
+#include <cmath>
+#include <queue>
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -163,6 +165,10 @@ public:
         parameters::choose_parameter(parameters::get_parameter(np, internal_np::refinement_curvature), 0.8);
     m_state->options.refinement_field =
         parameters::choose_parameter(parameters::get_parameter(np, internal_np::refinement_field_weight), 0.2);
+    m_state->gingiva_distance =
+        parameters::choose_parameter(parameters::get_parameter(np, internal_np::gingiva_distance), 14.);
+    if(!(m_state->gingiva_distance >= 0.))
+      throw Parameter_error("segment_teeth(): gingiva_distance must be >= 0 (0: none)");
     CGAL::Real_timer total, timer;
     total.start();
     timer.start();
@@ -251,6 +257,7 @@ public:
     alternate_values(m_state->records); // again, when a tooth was left out
     for(auto v : m_state->cut.constraint_vertices())
       m_state->gingiva_seeds.push_back(std::size_t(v));
+    find_distant_gingiva();
     apply_constraints();
     m_state->field->precompute();
     m_state->times.factor = laplacian_seconds + timer.time();
@@ -275,6 +282,7 @@ public:
       alternate_values(kept);
       m_state->records = std::move(kept);
       timer.reset();
+      find_distant_gingiva();
       apply_constraints();
       m_state->field->precompute();
       m_state->times.factor += timer.time();
@@ -366,8 +374,10 @@ public:
   /*!
     constrains the scan's vertex `v` and its neighbours (one ring on the kept mesh) to belong to
     tooth `label` (1 to the number of teeth), to the gingiva (`label` 0, the value 0.5), or to a
-    new tooth (`label` = the number of teeth + 1, valued opposite to the nearest tooth). Takes
-    effect at `update()`.
+    new tooth (`label` = the number of teeth + 1, valued opposite to the nearest tooth). A tooth
+    seed also frees the gingiva taken as far from every tooth (`gingiva_distance`) within that
+    distance of it, so that a tooth the detection missed gets its whole crown. Takes effect at
+    `update()`.
     \throws Parameter_error when `label` is out of range or the gingiva cut removed `v`.
   */
   void add_seed(vertex_descriptor v, int label)
@@ -390,6 +400,14 @@ public:
       m_state->gingiva_seeds.insert(m_state->gingiva_seeds.end(), patch.begin(), patch.end());
     else
     {
+      // the gingiva taken as far from every tooth is not, within gingiva_distance of this seed
+      if(!m_state->distant_gingiva.empty())
+      {
+        const std::vector<double> d = distances_from(patch, m_state->gingiva_distance);
+        auto& g = m_state->distant_gingiva;
+        g.erase(std::remove_if(g.begin(), g.end(), [&](std::size_t s) { return d[s] <= m_state->gingiva_distance; }),
+                g.end());
+      }
       if(label == K + 1)
         m_state->records.push_back(new_tooth(k));
       auto& s = m_state->records[std::size_t(label - 1)].seeds;
@@ -397,8 +415,9 @@ public:
     }
   }
 
-  /// removes the tooth and gingiva constraints of the kept vertices within `radius` mm of the
-  /// scan's vertex `v` (the cut loop and rim stay at 0.5); a tooth left without seeds is dropped.
+  /// removes the tooth and gingiva constraints (the user's gingiva seeds and the gingiva far from
+  /// every tooth, see `gingiva_distance`) of the kept vertices within `radius` mm of the scan's
+  /// vertex `v` (the cut loop and rim stay at 0.5); a tooth left without seeds is dropped.
   /// Takes effect at `update()`.
   /// \throws Parameter_error when the gingiva cut removed `v` or `radius` is negative.
   void remove_seeds(vertex_descriptor v, double radius)
@@ -421,6 +440,8 @@ public:
     m_state->gingiva_seeds.erase(std::remove_if(m_state->gingiva_seeds.begin(), m_state->gingiva_seeds.end(),
                                                 [&](std::size_t s) { return !cut_set[s] && near(s); }),
                                  m_state->gingiva_seeds.end());
+    auto& g = m_state->distant_gingiva;
+    g.erase(std::remove_if(g.begin(), g.end(), near), g.end());
     m_state->records.erase(std::remove_if(m_state->records.begin(), m_state->records.end(),
                                           [](const Tooth_record& r) { return r.seeds.empty(); }),
                            m_state->records.end());
@@ -495,6 +516,9 @@ private:
     std::unique_ptr<Field> field;
     std::vector<Tooth_record> records;
     std::vector<std::size_t> gingiva_seeds; // the 0.5 set and the user's gingiva seeds
+    // the kept vertices farther than gingiva_distance from every tooth's seeds, also at 0.5
+    std::vector<std::size_t> distant_gingiva;
+    double gingiva_distance = 14.;
     std::vector<double> phi;
     std::vector<Segmented_tooth> teeth;
     std::vector<int> face_labels;
@@ -582,12 +606,70 @@ private:
     return r;
   }
 
+  // the distance (mm, along the kept mesh's edges) from the nearest of `sources`, up to `limit`:
+  // farther vertices keep infinity
+  std::vector<double> distances_from(const std::vector<std::size_t>& sources, double limit) const
+  {
+    const Kept_mesh& km = m_state->cut.mesh;
+    std::vector<double> d(km.number_of_vertices(), std::numeric_limits<double>::infinity());
+    typedef std::pair<double, std::size_t> Entry;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+    for(std::size_t s : sources)
+      if(d[s] > 0.)
+      {
+        d[s] = 0.;
+        queue.push(Entry(0., s));
+      }
+    while(!queue.empty())
+    {
+      const Entry e = queue.top();
+      queue.pop();
+      if(e.first > d[e.second])
+        continue;
+      const auto v = kept_index(e.second);
+      if(km.halfedge(v) == Kept_mesh::null_halfedge())
+        continue;
+      for(auto u : CGAL::vertices_around_target(km.halfedge(v), km))
+      {
+        const double du = e.first + std::sqrt(CGAL::squared_distance(km.point(u), km.point(v)));
+        if(du <= limit && du < d[std::size_t(u)])
+        {
+          d[std::size_t(u)] = du;
+          queue.push(Entry(du, std::size_t(u)));
+        }
+      }
+    }
+    return d;
+  }
+
+  // the gingiva far from the teeth: the kept vertices farther than gingiva_distance from every
+  // tooth's seeds (none when it is 0)
+  void find_distant_gingiva()
+  {
+    State& st = *m_state;
+    st.distant_gingiva.clear();
+    if(st.gingiva_distance == 0.)
+      return;
+    std::vector<std::size_t> sources;
+    for(const auto& r : st.records)
+      sources.insert(sources.end(), r.seeds.begin(), r.seeds.end());
+    const std::vector<double> d = distances_from(sources, st.gingiva_distance);
+    for(std::size_t v = 0; v < d.size(); ++v)
+      if(d[v] > st.gingiva_distance)
+        st.distant_gingiva.push_back(v);
+    if(st.verbose)
+      std::cerr << "segment_teeth: " << st.distant_gingiva.size() << " of " << d.size()
+                << " kept vertices farther than " << st.gingiva_distance << " mm from every tooth's seeds: at 0.5\n";
+  }
+
   void apply_constraints()
   {
     m_state->constraints_changed = false;
     Field& f = *m_state->field;
     f.clear_constraints();
     for(std::size_t s : m_state->gingiva_seeds)
+      f.add_constraint(kept_index(s), 0.5);
+    for(std::size_t s : m_state->distant_gingiva)
       f.add_constraint(kept_index(s), 0.5);
     for(const auto& r : m_state->records)
       for(std::size_t s : r.seeds)
@@ -663,7 +745,8 @@ private:
 
   The method is Liao et al. 2015: the occlusal frame and the teeth's seed patches
   (`detect_teeth()`), the gingiva cut (`cut_gingiva()`), one harmonic field on the kept part with
-  the seeds alternately at 1 and 0 and the cut loop at 0.5 (`Harmonic_field`), and per tooth the
+  the seeds alternately at 1 and 0 and the cut loop, the rim and the gum farther than
+  `gingiva_distance` from every seed at 0.5 (`Harmonic_field`), and per tooth the
   isoloop around its seeds: the region above a level c (below 1 - c for teeth at 0) that holds its
   seeds and no other tooth's, at the valid level nearest to `boundary_level` among `isoline_count`
   levels in (0.5, 1). A tooth whose seeds share every region with another tooth's is its seed
@@ -729,6 +812,15 @@ private:
         per mm² of face and per 0.1 of field beyond the chosen level}
       \cgalParamType{`double`}
       \cgalParamDefault{0.2}
+    \cgalParamNEnd
+    \cgalParamNBegin{gingiva_distance}
+      \cgalParamDescription{the kept vertices farther than this, in mm along the mesh's edges, from
+        every tooth's seeds are constrained to the gingiva (0.5), as the cut loop and the rim are:
+        no crown reaches that far from its seeds (a crown is at most about 11 mm from its cusps or
+        incisal edge to its margin). It bounds the field on the palate and on gum that the cut
+        kept, which otherwise takes the nearest tooth's value. 0: none}
+      \cgalParamType{`double`}
+      \cgalParamDefault{14}
     \cgalParamNEnd
     \cgalParamNBegin{up_direction}
       \cgalParamDescription{a hint: the direction from the gum towards the biting surfaces}
