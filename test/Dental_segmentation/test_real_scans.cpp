@@ -20,6 +20,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
+#include <limits>
 #include <map>
 #include <random>
 #include <set>
@@ -302,6 +303,75 @@ TEST(RealScans, JawAndFdiNumbers)
   EXPECT_GE(double(right[0]), 0.97 * double(checked[0]));
   EXPECT_GE(double(right[1]), 0.97 * double(checked[1]));
   EXPECT_GT(checked[0], 500u);
+}
+
+// one click on each tooth the method misses and labels gingiva (at the crown's highest point in
+// the occlusal frame, as a new tooth) brings it back: its seeds are the crown top around the click,
+// as a detected tooth's. Measured 7 of the 17 such teeth of the 62 scans (with the click's ring
+// alone, 5); the others are third molars of under 250 faces and crowded incisors, where the new
+// region takes a neighbour's faces
+TEST(RealScans, OneClickBringsBackAMissedTooth)
+{
+  const auto files = eval_files();
+  if(files.empty())
+    GTEST_SKIP() << "no real scans: set DENTAL_SEGMENTATION_EVAL_DIR; skipped";
+  std::size_t clicks = 0, back = 0;
+  for(const auto& f : files)
+  {
+    SCOPED_TRACE(f.string());
+    DS::IO::Scan<Mesh> scan;
+    DS::IO::read_scan(f.string(), scan);
+    const DS::Segmentation<Mesh> s(scan.mesh);
+    const std::vector<int> labels = scan.labels_on_input_faces(CGAL::make_property_map(s.face_labels()));
+    const DS::Segmentation_scores sc = DS::evaluate_segmentation(scan.input, scan.input.face_labels, labels);
+    const auto& frame = s.detection().frame;
+    for(const DS::Tooth_score& t : sc.teeth)
+    {
+      if(t.found)
+        continue;
+      // the missed tooth's faces are mostly gingiva, and its highest vertex
+      std::size_t on_gingiva = 0, faces = 0;
+      double top = -std::numeric_limits<double>::infinity();
+      CGAL::Epick::Point_3 click(0, 0, 0);
+      for(std::size_t i = 0; i < scan.input.triangles.size(); ++i)
+        if(scan.input.face_labels[i] == t.ground_truth_label)
+        {
+          ++faces;
+          on_gingiva += labels[i] == 0 ? 1 : 0;
+          for(std::size_t c : scan.input.triangles[i])
+          {
+            const auto& q = scan.input.points[c];
+            const CGAL::Epick::Point_3 p(q[0], q[1], q[2]);
+            if(frame.height(p) > top)
+            {
+              top = frame.height(p);
+              click = p;
+            }
+          }
+        }
+      if(2 * on_gingiva < faces)
+        continue;
+      DS::Segmentation<Mesh> c(scan.mesh);
+      try
+      {
+        c.add_seed(c.nearest_vertex(click), int(c.teeth().size()) + 1);
+      }
+      catch(const DS::Parameter_error&)
+      {
+        continue; // cut away with the gingiva
+      }
+      c.update();
+      ++clicks;
+      const std::vector<int> after = scan.labels_on_input_faces(CGAL::make_property_map(c.face_labels()));
+      const DS::Segmentation_scores sa = DS::evaluate_segmentation(scan.input, scan.input.face_labels, after);
+      for(const DS::Tooth_score& u : sa.teeth)
+        if(u.ground_truth_label == t.ground_truth_label && u.found)
+          ++back;
+    }
+  }
+  std::cout << "one click on a missed tooth labelled gingiva: " << back << " of " << clicks << " found\n";
+  EXPECT_GE(clicks, 5u);
+  EXPECT_GE(double(back), 0.4 * double(clicks)); // 7 of 17 measured; 5 with the click's ring alone
 }
 
 // corrections on real scans (the largest, and one of each dataset): twenty of the kinds the

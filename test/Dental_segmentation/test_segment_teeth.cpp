@@ -314,7 +314,7 @@ TEST(SegmentTeeth, CorrectionsWithUpdate)
   ASSERT_EQ(s.teeth().size(), K);
   EXPECT_EQ(s.teeth().back().fdi, 0);
   EXPECT_EQ(s.teeth().back().value, t4.value);
-  EXPECT_GE(iou(g.mesh, s.face_labels(), added, before, t4.label), 0.6);
+  EXPECT_GE(iou(g.mesh, s.face_labels(), added, before, t4.label), 0.9); // 1 measured
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
   // the second change modified the factor in place
   EXPECT_EQ(s.harmonic_field().number_of_factorizations(), factorizations + 1);

@@ -169,6 +169,11 @@ public:
         parameters::choose_parameter(parameters::get_parameter(np, internal_np::gingiva_distance), 14.);
     if(!(m_state->gingiva_distance >= 0.))
       throw Parameter_error("segment_teeth(): gingiva_distance must be >= 0 (0: none)");
+    {
+      const internal::Detection_options o = internal::detection_options(np);
+      m_state->cap_radius = o.seed_radius;
+      m_state->cap_depth = o.seed_depth;
+    }
     CGAL::Real_timer total, timer;
     total.start();
     timer.start();
@@ -374,10 +379,14 @@ public:
   /*!
     constrains the scan's vertex `v` and its neighbours (one ring on the kept mesh) to belong to
     tooth `label` (1 to the number of teeth), to the gingiva (`label` 0, the value 0.5), or to a
-    new tooth (`label` = the number of teeth + 1, valued opposite to the nearest tooth). A tooth
-    seed also frees the gingiva taken as far from every tooth (`gingiva_distance`) within that
-    distance of it, so that a tooth the detection missed gets its whole crown. Takes effect at
-    `update()`.
+    new tooth (`label` = the number of teeth + 1, valued opposite to the nearest tooth). A new
+    tooth clicked where the gingiva's region is (a tooth the method missed) gets as seeds the crown
+    top around `v` as well, as a detected tooth's: the vertices connected to `v` within
+    `seed_radius` (2.5 mm, along the mesh) through vertices no lower than `seed_depth` (1.5 mm)
+    below it in the occlusal frame, in the gingiva's region (with the ring alone, the new region
+    stays near the click). A new tooth also frees the gingiva taken as far from every tooth
+    (`gingiva_distance`) within that distance of it, so that its whole crown can be its region.
+    Takes effect at `update()`.
     \throws Parameter_error when `label` is out of range or the gingiva cut removed `v`.
   */
   void add_seed(vertex_descriptor v, int label)
@@ -390,6 +399,8 @@ public:
     std::vector<std::size_t> patch(1, k);
     for(auto u : CGAL::vertices_around_target(m_state->cut.mesh.halfedge(kept_index(k)), m_state->cut.mesh))
       patch.push_back(std::size_t(u));
+    if(label == K + 1)
+      add_crown_cap(k, patch);
     // the patch leaves any other tooth's seeds
     for(auto& r : m_state->records)
       r.seeds.erase(std::remove_if(r.seeds.begin(), r.seeds.end(),
@@ -400,8 +411,10 @@ public:
       m_state->gingiva_seeds.insert(m_state->gingiva_seeds.end(), patch.begin(), patch.end());
     else
     {
-      // the gingiva taken as far from every tooth is not, within gingiva_distance of this seed
-      if(!m_state->distant_gingiva.empty())
+      // a new tooth: the gingiva taken as far from every tooth is not, within gingiva_distance of
+      // it (an existing tooth's seed leaves it, so that a seed on the palate does not free
+      // thousands of vertices)
+      if(label == K + 1 && !m_state->distant_gingiva.empty())
       {
         const std::vector<double> d = distances_from(patch, m_state->gingiva_distance);
         auto& g = m_state->distant_gingiva;
@@ -519,9 +532,12 @@ private:
     // the kept vertices farther than gingiva_distance from every tooth's seeds, also at 0.5
     std::vector<std::size_t> distant_gingiva;
     double gingiva_distance = 14.;
+    // a new tooth's seed patch, as a detected tooth's: within cap_radius and down to cap_depth
+    double cap_radius = 2.5, cap_depth = 1.5;
     std::vector<double> phi;
     std::vector<Segmented_tooth> teeth;
     std::vector<int> face_labels;
+    std::vector<int> kept_labels; // by face of the kept mesh
     std::vector<std::string> warnings;
     internal::Boundary_options options;
     // what the last extraction of the boundaries read, so that a correction redoes only what it changes
@@ -642,6 +658,74 @@ private:
     return d;
   }
 
+  // adds to `patch` the crown top around the kept vertex k, as the seed patch of a detected tooth:
+  // the vertices connected to k within cap_radius (along the mesh's edges) through vertices no
+  // lower than cap_depth below it, in the occlusal frame, and only in the region k is in (so that
+  // it takes nothing of the teeth around a tooth the detection missed)
+  void add_crown_cap(std::size_t k, std::vector<std::size_t>& patch) const
+  {
+    const Kept_mesh& km = m_state->cut.mesh;
+    const Occlusal_frame& frame = m_state->detection.frame;
+    const double floor = frame.height(km.point(kept_index(k))) - m_state->cap_depth;
+    const std::vector<int>& labels = m_state->kept_labels;
+    int region = -1; // the label of most of k's faces
+    {
+      std::vector<int> around;
+      for(auto f : CGAL::faces_around_target(km.halfedge(kept_index(k)), km))
+        if(f != Kept_mesh::null_face() && std::size_t(f) < labels.size())
+          around.push_back(labels[std::size_t(f)]);
+      std::sort(around.begin(), around.end());
+      std::size_t best = 0;
+      for(std::size_t i = 0; i < around.size();)
+      {
+        std::size_t j = i;
+        while(j < around.size() && around[j] == around[i])
+          ++j;
+        if(j - i > best)
+        {
+          best = j - i;
+          region = around[i];
+        }
+        i = j;
+      }
+    }
+    if(region != 0)
+      return; // a tooth's region: the ring alone splits it
+    const auto in_region = [&](Kept_mesh::Vertex_index u) {
+      for(auto f : CGAL::faces_around_target(km.halfedge(u), km))
+        if(f != Kept_mesh::null_face() && (std::size_t(f) >= labels.size() || labels[std::size_t(f)] != region))
+          return false;
+      return true;
+    };
+    std::vector<double> d(km.number_of_vertices(), std::numeric_limits<double>::infinity());
+    typedef std::pair<double, std::size_t> Entry;
+    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
+    d[k] = 0.;
+    queue.push(Entry(0., k));
+    while(!queue.empty())
+    {
+      const Entry e = queue.top();
+      queue.pop();
+      if(e.first > d[e.second])
+        continue;
+      if(e.second != k)
+        patch.push_back(e.second);
+      const auto v = kept_index(e.second);
+      for(auto u : CGAL::vertices_around_target(km.halfedge(v), km))
+      {
+        const double du = e.first + std::sqrt(CGAL::squared_distance(km.point(u), km.point(v)));
+        if(du <= m_state->cap_radius && du < d[std::size_t(u)] && frame.height(km.point(u)) >= floor &&
+           in_region(u))
+        {
+          d[std::size_t(u)] = du;
+          queue.push(Entry(du, std::size_t(u)));
+        }
+      }
+    }
+    std::sort(patch.begin(), patch.end());
+    patch.erase(std::unique(patch.begin(), patch.end()), patch.end());
+  }
+
   // the gingiva far from the teeth: the kept vertices farther than gingiva_distance from every
   // tooth's seeds (none when it is 0)
   void find_distant_gingiva()
@@ -700,7 +784,8 @@ private:
     std::vector<double> values;
     seeds_and_values(seeds, values);
     std::vector<Tooth_boundary> boundaries;
-    const std::vector<int> kept_labels =
+    std::vector<int>& kept_labels = st.kept_labels;
+    kept_labels =
         internal::extract_tooth_boundaries(st.cut.mesh, st.phi, seeds, values, st.options, boundaries,
                                            &st.boundary_cache);
     st.face_labels = st.cut.labels_on_input_faces(kept_labels);
