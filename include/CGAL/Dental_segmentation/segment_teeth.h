@@ -29,6 +29,8 @@
 #include <functional>
 #include <cmath>
 #include <queue>
+#include <unordered_map>
+#include <unordered_set>
 #include <algorithm>
 #include <cstdio>
 #include <exception>
@@ -383,9 +385,12 @@ public:
     tooth clicked where the gingiva's region is (a tooth the method missed) gets as seeds the crown
     top around `v` as well, as a detected tooth's: the vertices connected to `v` within
     `seed_radius` (2.5 mm, along the mesh) through vertices no lower than `seed_depth` (1.5 mm)
-    below it in the occlusal frame, in the gingiva's region (with the ring alone, the new region
-    stays near the click). A new tooth also frees the gingiva taken as far from every tooth
-    (`gingiva_distance`) within that distance of it, so that its whole crown can be its region.
+    below it in the occlusal frame, in the gingiva's region and not on a gingiva constraint (the
+    cut loop, the rim, a gingiva seed). With the ring alone, the new region stays near the
+    click. A new tooth also frees the gingiva taken as far from every tooth
+    (`gingiva_distance`, found once at construction) within that distance of it, so that its
+    whole crown can be its region (with CHOLMOD, more than 2000 changed constraints make the
+    next `update()` factor again).
     Takes effect at `update()`.
     \throws Parameter_error when `label` is out of range or the gingiva cut removed `v`.
   */
@@ -402,9 +407,11 @@ public:
     if(label == K + 1)
       add_crown_cap(k, patch);
     // the patch leaves any other tooth's seeds
+    std::sort(patch.begin(), patch.end());
+    patch.erase(std::unique(patch.begin(), patch.end()), patch.end());
     for(auto& r : m_state->records)
       r.seeds.erase(std::remove_if(r.seeds.begin(), r.seeds.end(),
-                                   [&](std::size_t s) { return std::find(patch.begin(), patch.end(), s) != patch.end(); }),
+                                   [&](std::size_t s) { return std::binary_search(patch.begin(), patch.end(), s); }),
                     r.seeds.end());
     m_state->constraints_changed = true;
     if(label == 0)
@@ -416,10 +423,10 @@ public:
       // thousands of vertices)
       if(label == K + 1 && !m_state->distant_gingiva.empty())
       {
-        const std::vector<double> d = distances_from(patch, m_state->gingiva_distance);
+        Reached_distances d;
+        grow_distances(patch, m_state->gingiva_distance, [](Kept_mesh::Vertex_index) { return true; }, d);
         auto& g = m_state->distant_gingiva;
-        g.erase(std::remove_if(g.begin(), g.end(), [&](std::size_t s) { return d[s] <= m_state->gingiva_distance; }),
-                g.end());
+        g.erase(std::remove_if(g.begin(), g.end(), [&](std::size_t s) { return d.d.count(s) > 0; }), g.end());
       }
       if(label == K + 1)
         m_state->records.push_back(new_tooth(k));
@@ -466,8 +473,8 @@ public:
   /// the field is on the same side of every level at every vertex that family's flood explored
   /// and no seed there changed, and its refined boundary when the labels, seeds and level it
   /// read are the same and the field moved by less than 1e-5 where it read it
-  /// (`recomputed_teeth()` says how many were computed). The labels are those of a fresh
-  /// `Segmentation` with the same seeds, up to a tie between two cuts within that tolerance.
+  /// (`recomputed_teeth()` says how many were computed). The labels are those of `update_all()`
+  /// after the same corrections, up to a tie between two cuts within that tolerance.
   void update()
   {
     CGAL::Real_timer total, timer;
@@ -622,25 +629,45 @@ private:
     return r;
   }
 
-  // the distance (mm, along the kept mesh's edges) from the nearest of `sources`, up to `limit`:
-  // farther vertices keep infinity
-  std::vector<double> distances_from(const std::vector<std::size_t>& sources, double limit) const
+  // distances from kept vertices, by vertex index: all of them (a vector) or the few reached (a map)
+  struct All_distances
+  {
+    std::vector<double> d;
+    explicit All_distances(std::size_t n) : d(n, std::numeric_limits<double>::infinity()) {}
+    double get(std::size_t v) const { return d[v]; }
+    void set(std::size_t v, double x) { d[v] = x; }
+  };
+  struct Reached_distances
+  {
+    std::unordered_map<std::size_t, double> d;
+    double get(std::size_t v) const
+    {
+      const auto it = d.find(v);
+      return it == d.end() ? std::numeric_limits<double>::infinity() : it->second;
+    }
+    void set(std::size_t v, double x) { d[v] = x; }
+  };
+
+  // the distance (mm, along the kept mesh's edges) from the nearest of `sources`, up to `limit`,
+  // through the vertices `allowed` accepts, into `d` (the others keep infinity)
+  template <typename Distances, typename Allowed>
+  void grow_distances(const std::vector<std::size_t>& sources, double limit, const Allowed& allowed,
+                      Distances& d) const
   {
     const Kept_mesh& km = m_state->cut.mesh;
-    std::vector<double> d(km.number_of_vertices(), std::numeric_limits<double>::infinity());
     typedef std::pair<double, std::size_t> Entry;
     std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
     for(std::size_t s : sources)
-      if(d[s] > 0.)
+      if(d.get(s) > 0.)
       {
-        d[s] = 0.;
+        d.set(s, 0.);
         queue.push(Entry(0., s));
       }
     while(!queue.empty())
     {
       const Entry e = queue.top();
       queue.pop();
-      if(e.first > d[e.second])
+      if(e.first > d.get(e.second))
         continue;
       const auto v = kept_index(e.second);
       if(km.halfedge(v) == Kept_mesh::null_halfedge())
@@ -648,14 +675,13 @@ private:
       for(auto u : CGAL::vertices_around_target(km.halfedge(v), km))
       {
         const double du = e.first + std::sqrt(CGAL::squared_distance(km.point(u), km.point(v)));
-        if(du <= limit && du < d[std::size_t(u)])
+        if(du <= limit && du < d.get(std::size_t(u)) && allowed(u))
         {
-          d[std::size_t(u)] = du;
+          d.set(std::size_t(u), du);
           queue.push(Entry(du, std::size_t(u)));
         }
       }
     }
-    return d;
   }
 
   // adds to `patch` the crown top around the kept vertex k, as the seed patch of a detected tooth:
@@ -691,39 +717,21 @@ private:
     }
     if(region != 0)
       return; // a tooth's region: the ring alone splits it
+    // nor over the gingiva's constraints (the cut loop, the rim, the user's gingiva seeds)
+    const std::unordered_set<std::size_t> gingiva(m_state->gingiva_seeds.begin(), m_state->gingiva_seeds.end());
     const auto in_region = [&](Kept_mesh::Vertex_index u) {
+      if(gingiva.count(std::size_t(u)))
+        return false;
       for(auto f : CGAL::faces_around_target(km.halfedge(u), km))
         if(f != Kept_mesh::null_face() && (std::size_t(f) >= labels.size() || labels[std::size_t(f)] != region))
           return false;
       return true;
     };
-    std::vector<double> d(km.number_of_vertices(), std::numeric_limits<double>::infinity());
-    typedef std::pair<double, std::size_t> Entry;
-    std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-    d[k] = 0.;
-    queue.push(Entry(0., k));
-    while(!queue.empty())
-    {
-      const Entry e = queue.top();
-      queue.pop();
-      if(e.first > d[e.second])
-        continue;
-      if(e.second != k)
-        patch.push_back(e.second);
-      const auto v = kept_index(e.second);
-      for(auto u : CGAL::vertices_around_target(km.halfedge(v), km))
-      {
-        const double du = e.first + std::sqrt(CGAL::squared_distance(km.point(u), km.point(v)));
-        if(du <= m_state->cap_radius && du < d[std::size_t(u)] && frame.height(km.point(u)) >= floor &&
-           in_region(u))
-        {
-          d[std::size_t(u)] = du;
-          queue.push(Entry(du, std::size_t(u)));
-        }
-      }
-    }
-    std::sort(patch.begin(), patch.end());
-    patch.erase(std::unique(patch.begin(), patch.end()), patch.end());
+    Reached_distances d;
+    grow_distances(std::vector<std::size_t>(1, k), m_state->cap_radius,
+                   [&](Kept_mesh::Vertex_index u) { return frame.height(km.point(u)) >= floor && in_region(u); }, d);
+    for(const auto& e : d.d)
+      patch.push_back(e.first);
   }
 
   // the gingiva far from the teeth: the kept vertices farther than gingiva_distance from every
@@ -737,12 +745,13 @@ private:
     std::vector<std::size_t> sources;
     for(const auto& r : st.records)
       sources.insert(sources.end(), r.seeds.begin(), r.seeds.end());
-    const std::vector<double> d = distances_from(sources, st.gingiva_distance);
-    for(std::size_t v = 0; v < d.size(); ++v)
-      if(d[v] > st.gingiva_distance)
+    All_distances d(st.cut.mesh.number_of_vertices());
+    grow_distances(sources, st.gingiva_distance, [](Kept_mesh::Vertex_index) { return true; }, d);
+    for(std::size_t v = 0; v < d.d.size(); ++v)
+      if(d.d[v] > st.gingiva_distance)
         st.distant_gingiva.push_back(v);
     if(st.verbose)
-      std::cerr << "segment_teeth: " << st.distant_gingiva.size() << " of " << d.size()
+      std::cerr << "segment_teeth: " << st.distant_gingiva.size() << " of " << d.d.size()
                 << " kept vertices farther than " << st.gingiva_distance << " mm from every tooth's seeds: at 0.5\n";
   }
 

@@ -1302,6 +1302,23 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
   for(std::size_t i = 0; i < features.size(); ++i)
     if(owner[features[i].vertex] >= 0)
       features_of[owner[features[i].vertex]].push_back(i);
+  // an incisor or a canine has one crown top, its incisal edge or its cusp: of its feature points,
+  // only those within seed_depth of the highest (a lower one is on the gum behind it, such as the
+  // incisive papilla, or on a neighbour: 6 and 2 of the 9 such points on the 62 real scans); a
+  // premolar's or a molar's cusps stand at different heights and all count
+  for(std::size_t k = 0; k < teeth.size(); ++k)
+  {
+    const int position = arch.teeth[k].position;
+    if(position < 1 || position > 3 || features_of[k].size() < 2)
+      continue;
+    double highest = -std::numeric_limits<double>::infinity();
+    for(std::size_t i : features_of[k])
+      highest = std::max(highest, ac.h[features[i].vertex]);
+    auto& f = features_of[k];
+    f.erase(std::remove_if(f.begin(), f.end(),
+                           [&](std::size_t i) { return ac.h[features[i].vertex] < highest - o.seed_depth; }),
+            f.end());
+  }
   std::size_t first_with_features = teeth.size(), last_with_features = 0;
   for(std::size_t k = 0; k < teeth.size(); ++k)
     if(!features_of[k].empty())
