@@ -177,7 +177,7 @@ struct Tooth_seed
 {
   /// the constraint patch: the top of the crown, a set of vertices connected over the crown
   std::vector<VertexDescriptor> vertices;
-  std::vector<Tooth_feature<VertexDescriptor> > features; ///< the feature points on this tooth
+  std::vector<Tooth_feature<VertexDescriptor> > features; ///< the feature points on this tooth that made its seed caps (of an incisor or a canine, those within `seed_depth` of its highest)
   std::size_t order = 0;                ///< 0, 1, ... along the arch
   double arch_begin = 0;                ///< arc length of the interstice (or end) before it, mm
   double arch_end = 0;                  ///< arc length of the interstice (or end) after it, mm

@@ -1533,9 +1533,8 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
     }
     if(seed.vertices.empty())
       continue;
-    for(const auto& f : features)
-      if(owner[f.vertex] == int(k))
-        seed.features.push_back(f);
+    for(std::size_t i : features_of[k]) // the ones that made caps (an anterior tooth's top ones)
+      seed.features.push_back(features[i]);
     seed.arch_begin = teeth[k].begin;
     seed.arch_end = teeth[k].end;
     double sc = 0;
