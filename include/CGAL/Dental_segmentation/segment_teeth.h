@@ -421,7 +421,7 @@ public:
       // a new tooth: the gingiva taken as far from every tooth is not, within gingiva_distance of
       // it (an existing tooth's seed leaves it, so that a seed on the palate does not free
       // thousands of vertices)
-      if(label == K + 1 && !m_state->distant_gingiva.empty())
+      if(label == K + 1 && distant_gingiva_near(k, patch))
       {
         Reached_distances d;
         grow_distances(patch, m_state->gingiva_distance, [](Kept_mesh::Vertex_index) { return true; }, d);
@@ -732,6 +732,23 @@ private:
                    [&](Kept_mesh::Vertex_index u) { return frame.height(km.point(u)) >= floor && in_region(u); }, d);
     for(const auto& e : d.d)
       patch.push_back(e.first);
+  }
+
+  // whether a vertex of the distant gingiva is within gingiva_distance (straight, so at least as
+  // near as along the mesh) of the patch around the kept vertex k: when none is, a new tooth there
+  // frees nothing, and the search along the mesh is skipped
+  bool distant_gingiva_near(std::size_t k, const std::vector<std::size_t>& patch) const
+  {
+    const Kept_mesh& km = m_state->cut.mesh;
+    const Epick::Point_3 c = km.point(kept_index(k));
+    double reach = 0;
+    for(std::size_t s : patch)
+      reach = (std::max)(reach, CGAL::squared_distance(c, km.point(kept_index(s))));
+    reach = std::sqrt(reach) + m_state->gingiva_distance;
+    for(std::size_t s : m_state->distant_gingiva)
+      if(CGAL::squared_distance(c, km.point(kept_index(s))) <= reach * reach)
+        return true;
+    return false;
   }
 
   // the gingiva far from the teeth: the kept vertices farther than gingiva_distance from every
