@@ -36,6 +36,7 @@
 #include <exception>
 #include <iostream>
 #include <limits>
+#include <map>
 #include <memory>
 #include <string>
 #include <vector>
@@ -404,7 +405,8 @@ public:
     std::vector<std::size_t> patch(1, k);
     for(auto u : CGAL::vertices_around_target(m_state->cut.mesh.halfedge(kept_index(k)), m_state->cut.mesh))
       patch.push_back(std::size_t(u));
-    if(label == K + 1)
+    const bool new_tooth_label = label == K + 1;
+    if(new_tooth_label)
       add_crown_cap(k, patch);
     // the patch leaves any other tooth's seeds
     std::sort(patch.begin(), patch.end());
@@ -421,14 +423,14 @@ public:
       // a new tooth: the gingiva taken as far from every tooth is not, within gingiva_distance of
       // it (an existing tooth's seed leaves it, so that a seed on the palate does not free
       // thousands of vertices)
-      if(label == K + 1 && distant_gingiva_near(k, patch))
+      if(new_tooth_label && distant_gingiva_near(k, patch))
       {
         Reached_distances d;
         grow_distances(patch, m_state->gingiva_distance, [](Kept_mesh::Vertex_index) { return true; }, d);
         auto& g = m_state->distant_gingiva;
         g.erase(std::remove_if(g.begin(), g.end(), [&](std::size_t s) { return d.d.count(s) > 0; }), g.end());
       }
-      if(label == K + 1)
+      if(new_tooth_label)
         m_state->records.push_back(new_tooth(k));
       auto& s = m_state->records[std::size_t(label - 1)].seeds;
       s.insert(s.end(), patch.begin(), patch.end());
@@ -686,36 +688,22 @@ private:
 
   // adds to `patch` the crown top around the kept vertex k, as the seed patch of a detected tooth:
   // the vertices connected to k within cap_radius (along the mesh's edges) through vertices no
-  // lower than cap_depth below it, in the occlusal frame, and only in the region k is in (so that
-  // it takes nothing of the teeth around a tooth the detection missed)
+  // lower than cap_depth below it, in the occlusal frame, and in the gingiva's region, when most of
+  // k's faces are there (so that it takes nothing of the teeth around a tooth the detection missed)
   void add_crown_cap(std::size_t k, std::vector<std::size_t>& patch) const
   {
     const Kept_mesh& km = m_state->cut.mesh;
     const Occlusal_frame& frame = m_state->detection.frame;
     const double floor = frame.height(km.point(kept_index(k))) - m_state->cap_depth;
     const std::vector<int>& labels = m_state->kept_labels;
-    int region = -1; // the label of most of k's faces
-    {
-      std::vector<int> around;
-      for(auto f : CGAL::faces_around_target(km.halfedge(kept_index(k)), km))
-        if(f != Kept_mesh::null_face() && std::size_t(f) < labels.size())
-          around.push_back(labels[std::size_t(f)]);
-      std::sort(around.begin(), around.end());
-      std::size_t best = 0;
-      for(std::size_t i = 0; i < around.size();)
-      {
-        std::size_t j = i;
-        while(j < around.size() && around[j] == around[i])
-          ++j;
-        if(j - i > best)
-        {
-          best = j - i;
-          region = around[i];
-        }
-        i = j;
-      }
-    }
-    if(region != 0)
+    // the label of most of k's faces (the lowest among equals)
+    std::map<int, std::size_t> around;
+    for(auto f : CGAL::faces_around_target(km.halfedge(kept_index(k)), km))
+      if(f != Kept_mesh::null_face())
+        ++around[labels[std::size_t(f)]];
+    const auto most = std::max_element(around.begin(), around.end(),
+                                       [](const auto& a, const auto& b) { return a.second < b.second; });
+    if(most == around.end() || most->first != 0)
       return; // a tooth's region: the ring alone splits it
     // nor over the gingiva's constraints (the cut loop, the rim, the user's gingiva seeds)
     const std::unordered_set<std::size_t> gingiva(m_state->gingiva_seeds.begin(), m_state->gingiva_seeds.end());
@@ -723,7 +711,7 @@ private:
       if(gingiva.count(std::size_t(u)))
         return false;
       for(auto f : CGAL::faces_around_target(km.halfedge(u), km))
-        if(f != Kept_mesh::null_face() && (std::size_t(f) >= labels.size() || labels[std::size_t(f)] != region))
+        if(f != Kept_mesh::null_face() && labels[std::size_t(f)] != 0)
           return false;
       return true;
     };
@@ -810,10 +798,9 @@ private:
     std::vector<double> values;
     seeds_and_values(seeds, values);
     std::vector<Tooth_boundary> boundaries;
-    std::vector<int>& kept_labels = st.kept_labels;
-    kept_labels =
-        internal::extract_tooth_boundaries(st.cut.mesh, st.phi, seeds, values, st.options, boundaries,
-                                           &st.boundary_cache);
+    st.kept_labels = internal::extract_tooth_boundaries(st.cut.mesh, st.phi, seeds, values, st.options, boundaries,
+                                                         &st.boundary_cache);
+    const std::vector<int>& kept_labels = st.kept_labels;
     st.face_labels = st.cut.labels_on_input_faces(kept_labels);
     st.teeth.assign(st.records.size(), Segmented_tooth());
     std::vector<double> area(st.records.size() + 1, 0.);
