@@ -1,22 +1,29 @@
-// segment_teeth: the whole method on one scan. Writes the scan with a label per face (0 = gingiva,
-// 1..K = teeth in arch order), optionally Teeth3DS-style per-vertex FDI labels and the harmonic
-// field; applies corrections from a seeds file; prints per-stage times and, when the input carries
-// per-face labels (a ground truth, e.g. a generated jaw), the scores against them.
+// segment_teeth: the whole method on one scan, or on many. Writes the scan with a label per face
+// (0 = gingiva, 1..K = teeth in arch order), optionally Teeth3DS-style per-vertex FDI labels and the
+// harmonic field; applies corrections from a seeds file; prints per-stage times and, when the input
+// carries per-face labels (a ground truth, e.g. a generated jaw), the scores against them.
 //
 //   segment_teeth IN [-o OUT.ply] [--json OUT.json] [--field FIELD.ply [--field-lines isolines|isoloops]]
 //                 [--seeds SEEDS.json] [--teeth-dir DIR] [--isoloop-cut CUT.ply] [--refinement-band MM]
 //                 [--jaw upper|lower] [--up X Y Z] [--quiet]
+//   segment_teeth DIR_OR_FILES... -o OUT_DIR [-j N] [--force] [--teeth] [--refinement-band MM]
+//                 [--jaw upper|lower] [--up X Y Z] [--quiet]
+//
+// The second form (several inputs, a folder, or -j) is the batch mode of batch.h: N scans at a
+// time, each one's labelled PLY and JSON under its relative path in OUT_DIR, written whole or not
+// at all, scans already done skipped, OUT_DIR/summary.csv and summary.json.
 //
 // SEEDS.json: [{"point": [x, y, z], "label": n}, ...]: the scan's vertex nearest to each point is
 // constrained to tooth n (1..K), to the gingiva (0) or to a new tooth (K + 1), in file order.
 //
 // Exit codes: 0 success, 1 bad command line, 2 unreadable input or output, 3 not a dental arch,
-// 4 no tooth found, 5 a bad seeds file.
+// 4 no tooth found, 5 a bad seeds file, 6 (batch) some scans failed, 130 / 143 (batch) interrupted.
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/IO/teeth3ds_json.h>
 #include <CGAL/Dental_segmentation/evaluation.h>
 #include <CGAL/Dental_segmentation/segment_teeth.h>
 #include <CGAL/Dental_segmentation/tooth_meshes.h>
+#include "batch.h"
 #include "figure_overlay.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
@@ -33,6 +40,7 @@
 #include <fstream>
 #include <iostream>
 #include <memory>
+#include <thread>
 
 namespace DS = CGAL::Dental_segmentation;
 typedef CGAL::Surface_mesh<CGAL::Epick::Point_3> Mesh;
@@ -114,9 +122,13 @@ void write_field(const std::string& file, const Mesh& mesh, const Segmentation& 
 }
 
 // one closed mesh per tooth, named tooth_<FDI>.ply (tooth_label<k>.ply when it has no FDI number)
-void write_tooth_meshes(const std::string& dir, const Mesh& mesh, const Segmentation& s, bool quiet)
+// (`whole`: into DIR.part, then renamed to DIR, replacing an older DIR: the batch mode's)
+std::size_t write_tooth_meshes(const std::string& final_dir, const Mesh& mesh, const Segmentation& s, bool quiet, bool whole = false)
 {
   std::error_code error;
+  const std::string dir = whole ? final_dir + ".part" : final_dir;
+  if(whole)
+    std::filesystem::remove_all(dir, error);
   std::filesystem::create_directories(dir, error);
   if(error)
     throw Failure{UNREADABLE, dir + ": cannot create the folder (" + error.message() + ")"};
@@ -140,77 +152,43 @@ void write_tooth_meshes(const std::string& dir, const Mesh& mesh, const Segmenta
                   file.c_str(), t.scan_faces, t.dropped_faces, t.holes, t.faired_holes,
                   t.closed ? "closed" : "NOT closed", t.volume);
   }
+  if(whole)
+  {
+    std::filesystem::remove_all(final_dir, error);
+    std::filesystem::rename(dir, final_dir, error);
+    if(error)
+      throw Failure{UNREADABLE, final_dir + ": cannot rename " + dir + " to it (" + error.message() + ")"};
+  }
   if(!quiet)
     std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", "tooth meshes", 1e3 * timer.time());
-  if(open > 0)
-    std::fprintf(stderr, "segment_teeth: warning: %zu tooth mesh(es) could not be closed\n", open);
+  return open;
 }
 
-} // namespace
-
-int main(int argc, char** argv)
+// what every scan is segmented with
+struct Run_options
 {
-  CLI::App app{"Segment a dental scan into the gingiva and its teeth (Liao et al. 2015, harmonic fields)."};
-  std::string in, out, json_file, field_file, field_lines, seeds_file, jaw, teeth_dir, isoloop_cut;
-  std::vector<double> up;
-  bool quiet = false;
+  std::string jaw;          // "", "upper" or "lower"
+  std::vector<double> up;   // empty or 3 values
   double refinement_band = 4.;
-  app.add_option("input", in, "the scan (PLY, STL, OBJ, OFF), in mm")->required();
-  app.add_option("-o,--output", out, "the scan as a labelled PLY (0 = gingiva, 1..K = teeth), faces in the input's order");
-  app.add_option("--json", json_file, "Teeth3DS-style per-vertex FDI labels and instances");
-  app.add_option("--teeth-dir", teeth_dir, "one closed mesh per tooth (PLY, named by FDI number), holes filled and faired");
-  app.add_option("--isoloop-cut", isoloop_cut,
-                 "the kept part of the scan cut exactly along the chosen isolines, with their labels (PLY; before the refinement)");
-  app.add_option("--field", field_file, "the harmonic field as a vertex property and colours (PLY)");
-  app.add_option("--field-lines", field_lines, "draw into the field's PLY its isolines (0.1, ..., 0.9 but 0.5) or the chosen isoloops")
-      ->check(CLI::IsMember({"isolines", "isoloops"}));
-  app.add_option("--seeds", seeds_file, "corrections: [{\"point\": [x, y, z], \"label\": n}, ...] (0 = gingiva, K + 1 = a new tooth)");
-  app.add_option("--jaw", jaw, "a hint: upper or lower")->check(CLI::IsMember({"upper", "lower"}));
-  app.add_option("--up", up, "a hint for the occlusal direction (from the gum to the biting surfaces)")->expected(3);
-  app.add_option("--refinement-band", refinement_band,
-                 "how far (mm) the refinement may move a boundary from its isoloop; 0: no refinement")
-      ->check(CLI::Range(0., 1000.))
-      ->capture_default_str();
-  app.add_flag("--quiet", quiet, "print nothing but errors");
-  int thread_count = 0;
-  app.add_option("--threads", thread_count,
-                 "threads of the parallel stages (TBB; 0: all of the machine's, 1: one; the labels are the same)")
-      ->check(CLI::Range(0, 1024))
-      ->capture_default_str();
-  std::vector<std::string> settings;
-  app.add_option("--set", settings, "a term of the arch model, model.TERM=VALUE (internal/arch_model.h), or "
-                                    "seed_radius=MM, seed_depth=MM, gingiva_distance=MM: for experiments such as scripts/fold_out.py; repeatable");
-  try
-  {
-    app.parse(argc, argv);
-  }
-  catch(const CLI::ParseError& e)
-  {
-    return app.exit(e) == 0 ? OK : COMMAND_LINE;
-  }
-  const DS::internal::Thread_limit thread_limit{std::size_t(thread_count)};
   DS::internal::Arch_model_options model;
   DS::internal::Detection_options detection; // its seed_radius and seed_depth
   double gingiva_distance = 14.;
-  for(const std::string& kv : settings)
-  {
-    const auto eq = kv.find('=');
-    const std::string name = kv.substr(0, eq);
-    double* term = eq == std::string::npos ? nullptr
-                   : name.rfind("model.", 0) == 0 ? DS::internal::arch_model_term(model, name.substr(6))
-                   : name == "seed_radius" ? &detection.seed_radius
-                   : name == "seed_depth" ? &detection.seed_depth
-                   : name == "gingiva_distance" ? &gingiva_distance : nullptr;
-    char* end = nullptr;
-    const double value = term ? std::strtod(kv.c_str() + eq + 1, &end) : 0.;
-    if(!term || end == kv.c_str() + eq + 1 || *end != '\0')
-    {
-      std::cerr << "segment_teeth: --set " << kv << ": expected model.TERM=VALUE with TERM a term of the arch model, "
-                   "seed_radius=VALUE, seed_depth=VALUE or gingiva_distance=VALUE\n";
-      return COMMAND_LINE;
-    }
-    *term = value;
-  }
+};
+
+// what one scan writes (empty: not written)
+struct Outputs
+{
+  std::string ply, json, teeth_dir, field, field_lines, isoloop_cut, seeds;
+  bool whole_teeth_dir = false; // the tooth meshes' folder whole or not at all (batch)
+};
+
+// one scan, file to files: the result (teeth, jaw, warnings) or the failure; prints the stages'
+// times, the teeth and what it wrote when `print`
+Batch_result segment_file(const std::string& in, const Outputs& out, const Run_options& r, bool print)
+{
+  CGAL::Real_timer wall;
+  wall.start();
+  Batch_result result;
   try
   {
     DS::IO::Scan<Mesh> scan;
@@ -222,10 +200,10 @@ int main(int argc, char** argv)
     {
       throw Failure{UNREADABLE, e.what()};
     }
+    result.faces = scan.input.triangles.size();
     if(!scan.report.unchanged())
-      std::fprintf(stderr, "segment_teeth: warning: %s: the mesh was repaired (%s); every face of the file keeps a label\n",
-                   in.c_str(), scan.report.summary().c_str());
-    if(!quiet)
+      result.warnings.push_back("the mesh was repaired (" + scan.report.summary() + "); every face of the file keeps a label");
+    if(print)
     {
       std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", "read", 1e3 * scan.times.read);
       std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", "repair", 1e3 * scan.times.repair);
@@ -233,23 +211,23 @@ int main(int argc, char** argv)
     }
     namespace P = DS::parameters;
     const std::function<void(const std::string&, double)> progress = [&](const std::string& stage, double seconds) {
-      if(!quiet)
+      if(print)
         std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", stage.c_str(), 1e3 * seconds);
     };
-    const CGAL::Epick::Vector_3 up_vector = up.size() == 3 ? CGAL::Epick::Vector_3(up[0], up[1], up[2])
-                                                           : CGAL::Epick::Vector_3(0, 0, 0);
+    const CGAL::Epick::Vector_3 up_vector = r.up.size() == 3 ? CGAL::Epick::Vector_3(r.up[0], r.up[1], r.up[2])
+                                                             : CGAL::Epick::Vector_3(0, 0, 0);
     std::unique_ptr<Segmentation> s;
     try
     {
-      const auto np = P::gingiva_distance(gingiva_distance, P::refinement_band(refinement_band, P::progress_callback(progress, P::arch_model_options(model,
-                                         P::seed_radius(detection.seed_radius, P::seed_depth(detection.seed_depth))))));
+      const auto np = P::gingiva_distance(r.gingiva_distance, P::refinement_band(r.refinement_band, P::progress_callback(progress, P::arch_model_options(r.model,
+                                         P::seed_radius(r.detection.seed_radius, P::seed_depth(r.detection.seed_depth))))));
       // the hints, when given
-      if(!jaw.empty() && up.size() == 3)
-        s.reset(new Segmentation(scan.mesh, P::jaw(jaw == "upper" ? DS::Jaw::UPPER : DS::Jaw::LOWER,
+      if(!r.jaw.empty() && r.up.size() == 3)
+        s.reset(new Segmentation(scan.mesh, P::jaw(r.jaw == "upper" ? DS::Jaw::UPPER : DS::Jaw::LOWER,
                                                    P::up_direction(up_vector, np))));
-      else if(!jaw.empty())
-        s.reset(new Segmentation(scan.mesh, P::jaw(jaw == "upper" ? DS::Jaw::UPPER : DS::Jaw::LOWER, np)));
-      else if(up.size() == 3)
+      else if(!r.jaw.empty())
+        s.reset(new Segmentation(scan.mesh, P::jaw(r.jaw == "upper" ? DS::Jaw::UPPER : DS::Jaw::LOWER, np)));
+      else if(r.up.size() == 3)
         s.reset(new Segmentation(scan.mesh, P::up_direction(up_vector, np)));
       else
         s.reset(new Segmentation(scan.mesh, np));
@@ -264,16 +242,20 @@ int main(int argc, char** argv)
       throw Failure{why.find("no tooth") != std::string::npos ? NO_TEETH : NOT_AN_ARCH, why};
     }
     for(const std::string& w : s->warnings())
-      std::fprintf(stderr, "segment_teeth: warning: %s: %s\n", in.c_str(), w.c_str());
-    if(!seeds_file.empty())
-      apply_seeds_file(seeds_file, *s);
+      result.warnings.push_back(w);
+    if(!out.seeds.empty())
+      apply_seeds_file(out.seeds, *s);
 
     CGAL::Real_timer output_timer;
     output_timer.start();
     const std::vector<int> labels = scan.labels_on_input_faces(CGAL::make_property_map(s->face_labels()));
-    if(!quiet)
+    if(print)
       std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", "labels on the file", 1e3 * output_timer.time());
-    if(!quiet)
+    result.jaw = DS::to_string(s->detection().arch.jaw);
+    for(const auto& tooth : s->teeth())
+      result.fdi.push_back(tooth.fdi);
+    result.teeth = s->teeth().size();
+    if(print)
     {
       const auto& t = s->times();
       const auto& cut = s->gingiva_cut();
@@ -306,65 +288,209 @@ int main(int argc, char** argv)
     }
     try
     {
-      if(!out.empty())
+      if(!out.ply.empty())
       {
         output_timer.reset();
-        DS::IO::write_labeled_PLY(out, scan.input, labels,
+        DS::IO::write_labeled_PLY(out.ply, scan.input, labels,
                                   {"segment_teeth: label 0 = gingiva, 1..K = teeth in arch order"});
-        if(!quiet)
+        if(print)
         {
           std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", "write", 1e3 * output_timer.time());
-          std::printf("wrote %s\n", out.c_str());
+          std::printf("wrote %s\n", out.ply.c_str());
         }
       }
-      if(!json_file.empty())
+      if(!out.json.empty())
       {
         std::vector<int> fdi(s->teeth().size() + 1, 0);
         for(const auto& tooth : s->teeth())
           fdi[std::size_t(tooth.label)] = tooth.fdi;
         DS::IO::write_teeth3ds_json(
-            json_file, DS::IO::teeth3ds_labels_from_face_labels(scan.input.points.size(), scan.input.triangles, labels,
+            out.json, DS::IO::teeth3ds_labels_from_face_labels(scan.input.points.size(), scan.input.triangles, labels,
                                                                  fdi, "", DS::to_string(s->detection().arch.jaw)));
-        if(!quiet)
-          std::printf("wrote %s\n", json_file.c_str());
+        if(print)
+          std::printf("wrote %s\n", out.json.c_str());
       }
     }
     catch(const DS::Error& e)
     {
       throw Failure{UNREADABLE, e.what()};
     }
-    if(!teeth_dir.empty())
-      write_tooth_meshes(teeth_dir, scan.mesh, *s, quiet);
+    if(!out.teeth_dir.empty())
+    {
+      const std::size_t open = write_tooth_meshes(out.teeth_dir, scan.mesh, *s, !print, out.whole_teeth_dir);
+      if(open > 0)
+        result.warnings.push_back(std::to_string(open) + " tooth mesh(es) could not be closed");
+    }
     // the kept part cut along the isoloops, once, for --isoloop-cut and --field-lines isoloops
     DS::Gingiva_cut::Mesh cut;
     std::vector<int> cut_labels;
-    if(!isoloop_cut.empty() || (!field_file.empty() && field_lines == "isoloops"))
+    if(!out.isoloop_cut.empty() || (!out.field.empty() && out.field_lines == "isoloops"))
       cut_labels = s->cut_along_isoloops(cut);
-    if(!isoloop_cut.empty())
+    if(!out.isoloop_cut.empty())
     {
       try
       {
-        DS::IO::write_labeled_PLY(isoloop_cut, DS::IO::triangle_soup_of_mesh(cut), cut_labels,
+        DS::IO::write_labeled_PLY(out.isoloop_cut, DS::IO::triangle_soup_of_mesh(cut), cut_labels,
                                   {"segment_teeth --isoloop-cut: the kept part cut along the isoloops"});
       }
       catch(const DS::Error& e)
       {
         throw Failure{UNREADABLE, e.what()};
       }
-      if(!quiet)
-        std::printf("wrote %s (%zu faces)\n", isoloop_cut.c_str(), std::size_t(cut.number_of_faces()));
+      if(print)
+        std::printf("wrote %s (%zu faces)\n", out.isoloop_cut.c_str(), std::size_t(cut.number_of_faces()));
     }
-    if(!field_file.empty())
+    if(!out.field.empty())
     {
-      write_field(field_file, scan.mesh, *s, field_lines, cut, cut_labels);
-      if(!quiet)
-        std::printf("wrote %s\n", field_file.c_str());
+      write_field(out.field, scan.mesh, *s, out.field_lines, cut, cut_labels);
+      if(print)
+        std::printf("wrote %s\n", out.field.c_str());
     }
-    return OK;
   }
   catch(const Failure& f)
   {
-    std::cerr << "segment_teeth: " << f.why << std::endl;
-    return f.code;
+    result.code = f.code;
+    result.error = f.why;
   }
+  catch(const std::bad_alloc&)
+  {
+    result.code = UNREADABLE;
+    result.error = in + ": out of memory";
+  }
+  result.seconds = wall.time();
+  return result;
+}
+
+} // namespace
+
+int main(int argc, char** argv)
+{
+  CLI::App app{"Segment a dental scan into the gingiva and its teeth (Liao et al. 2015, harmonic fields); "
+               "with several scans or a folder, segment them all (batch mode)."};
+  std::vector<std::string> inputs;
+  std::string out, json_file, field_file, field_lines, seeds_file, teeth_dir, isoloop_cut;
+  Run_options r;
+  bool quiet = false, force = false, teeth = false;
+  std::size_t jobs = 0;
+  app.add_option("input", inputs, "the scan (PLY, STL, OBJ, OFF), in mm; or several scans and folders of scans (batch mode)")->required();
+  app.add_option("-o,--output", out, "the scan as a labelled PLY (0 = gingiva, 1..K = teeth), faces in the input's order; "
+                                     "in batch mode the output folder");
+  app.add_option("-j,--jobs", jobs, "batch mode: scans segmented at a time (default 1; each in its own process)")
+      ->check(CLI::Range(1, 256));
+  app.add_flag("--force", force, "batch mode: segment again the scans whose outputs are already complete");
+  app.add_flag("--teeth", teeth, "batch mode: also one closed mesh per tooth, in OUT_DIR/PATH/NAME_teeth/");
+  app.add_option("--json", json_file, "Teeth3DS-style per-vertex FDI labels and instances");
+  app.add_option("--teeth-dir", teeth_dir, "one closed mesh per tooth (PLY, named by FDI number), holes filled and faired");
+  app.add_option("--isoloop-cut", isoloop_cut,
+                 "the kept part of the scan cut exactly along the chosen isolines, with their labels (PLY; before the refinement)");
+  app.add_option("--field", field_file, "the harmonic field as a vertex property and colours (PLY)");
+  app.add_option("--field-lines", field_lines, "draw into the field's PLY its isolines (0.1, ..., 0.9 but 0.5) or the chosen isoloops")
+      ->check(CLI::IsMember({"isolines", "isoloops"}));
+  app.add_option("--seeds", seeds_file, "corrections: [{\"point\": [x, y, z], \"label\": n}, ...] (0 = gingiva, K + 1 = a new tooth)");
+  app.add_option("--jaw", r.jaw, "a hint: upper or lower")->check(CLI::IsMember({"upper", "lower"}));
+  app.add_option("--up", r.up, "a hint for the occlusal direction (from the gum to the biting surfaces)")->expected(3);
+  app.add_option("--refinement-band", r.refinement_band,
+                 "how far (mm) the refinement may move a boundary from its isoloop; 0: no refinement")
+      ->check(CLI::Range(0., 1000.))
+      ->capture_default_str();
+  app.add_flag("--quiet", quiet, "print nothing but errors (in batch mode: no progress line)");
+  int thread_count = 0;
+  app.add_option("--threads", thread_count,
+                 "threads of the parallel stages (TBB; 0: all of the machine's, 1: one; the labels are the same); "
+                 "in batch mode per scan, by default the machine's divided by -j")
+      ->check(CLI::Range(0, 1024))
+      ->capture_default_str();
+  std::vector<std::string> settings;
+  app.add_option("--set", settings, "a term of the arch model, model.TERM=VALUE (internal/arch_model.h), or "
+                                    "seed_radius=MM, seed_depth=MM, gingiva_distance=MM: for experiments such as scripts/fold_out.py; repeatable");
+  try
+  {
+    app.parse(argc, argv);
+  }
+  catch(const CLI::ParseError& e)
+  {
+    return app.exit(e) == 0 ? OK : COMMAND_LINE;
+  }
+  for(const std::string& kv : settings)
+  {
+    const auto eq = kv.find('=');
+    const std::string name = kv.substr(0, eq);
+    double* term = eq == std::string::npos ? nullptr
+                   : name.rfind("model.", 0) == 0 ? DS::internal::arch_model_term(r.model, name.substr(6))
+                   : name == "seed_radius" ? &r.detection.seed_radius
+                   : name == "seed_depth" ? &r.detection.seed_depth
+                   : name == "gingiva_distance" ? &r.gingiva_distance : nullptr;
+    char* end = nullptr;
+    const double value = term ? std::strtod(kv.c_str() + eq + 1, &end) : 0.;
+    if(!term || end == kv.c_str() + eq + 1 || *end != '\0')
+    {
+      std::cerr << "segment_teeth: --set " << kv << ": expected model.TERM=VALUE with TERM a term of the arch model, "
+                   "seed_radius=VALUE, seed_depth=VALUE or gingiva_distance=VALUE\n";
+      return COMMAND_LINE;
+    }
+    *term = value;
+  }
+
+  std::error_code error;
+  const bool batch = inputs.size() > 1 || jobs > 0 || std::filesystem::is_directory(inputs[0], error);
+  if(!batch)
+  {
+    if(force || teeth)
+    {
+      std::cerr << "segment_teeth: --force and --teeth are for the batch mode (several scans, a folder or -j); "
+                   "for one scan use --teeth-dir DIR\n";
+      return COMMAND_LINE;
+    }
+    const DS::internal::Thread_limit thread_limit{std::size_t(thread_count)};
+    Outputs o;
+    o.ply = out;
+    o.json = json_file;
+    o.teeth_dir = teeth_dir;
+    o.field = field_file;
+    o.field_lines = field_lines;
+    o.isoloop_cut = isoloop_cut;
+    o.seeds = seeds_file;
+    const Batch_result result = segment_file(inputs[0], o, r, !quiet);
+    if(!quiet)
+      for(const std::string& w : result.warnings)
+        std::fprintf(stderr, "segment_teeth: warning: %s: %s\n", inputs[0].c_str(), w.c_str());
+    if(result.code != OK)
+    {
+      std::cerr << "segment_teeth: " << result.error << std::endl;
+      return result.code;
+    }
+    return OK;
+  }
+
+  // batch mode
+  if(out.empty())
+  {
+    std::cerr << "segment_teeth: batch mode (several scans, a folder or -j) needs -o OUT_DIR\n";
+    return COMMAND_LINE;
+  }
+  if(!json_file.empty() || !teeth_dir.empty() || !field_file.empty() || !isoloop_cut.empty() || !seeds_file.empty())
+  {
+    std::cerr << "segment_teeth: --json, --teeth-dir, --field, --isoloop-cut and --seeds are for one scan; "
+                 "the batch mode writes each scan's labelled PLY and JSON (and with --teeth its tooth meshes)\n";
+    return COMMAND_LINE;
+  }
+  Batch_options b;
+  b.inputs = inputs;
+  b.output_dir = out;
+  b.jobs = jobs == 0 ? 1 : jobs;
+  b.force = force;
+  b.teeth = teeth;
+  b.quiet = quiet;
+  b.threads_per_scan = thread_count > 0 ? std::size_t(thread_count)
+                                         : std::max<std::size_t>(1, std::thread::hardware_concurrency() / b.jobs);
+  return run_batch(b, [&](const Batch_job& job) {
+    const DS::internal::Thread_limit thread_limit{b.threads_per_scan};
+    Outputs o;
+    o.ply = job.ply;
+    o.json = job.json;
+    o.teeth_dir = job.teeth_dir;
+    o.whole_teeth_dir = true;
+    Batch_result result = segment_file(job.input, o, r, false);
+    return result;
+  });
 }

@@ -49,6 +49,13 @@ add_test(NAME executables_exit_codes_and_batch_mode
           -DCUT=$<TARGET_FILE:cut_gingiva> -DSEG=$<TARGET_FILE:segment_teeth> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/executables
           -P ${CMAKE_CURRENT_SOURCE_DIR}/executables_errors.cmake)
 
+# segment_teeth's batch mode: 12 generated jaws and two bad files, 2 at a time; killed and run again.
+if(UNIX)
+  add_test(NAME segment_teeth_batch_mode
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/batch_mode.sh $<TARGET_FILE:segment_teeth> $<TARGET_FILE:make_synthetic_jaw>
+            ${CMAKE_CURRENT_BINARY_DIR}/batch_mode)
+endif()
+
 # The doc builds without warnings.
 find_program(DOXYGEN_EXECUTABLE doxygen)
 add_test(NAME doc_builds_without_warnings
