@@ -1,6 +1,7 @@
 // segment_teeth on bad or unusual input: each case gets a clear error (a DS::Error naming the
 // problem) or a documented repair and then a correct result, never a crash or silently wrong
 // labels. The table of outcomes is in the user manual (section "Bad input").
+#include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/evaluation.h>
 #include <CGAL/Dental_segmentation/segment_teeth.h>
 #include "test_helpers.h"
@@ -11,7 +12,9 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <iostream>
+#include <map>
 #include <limits>
 #include <string>
 
@@ -93,6 +96,97 @@ TEST(BadInput, WrongUnitsAreRejected)
   std::cout << "metres: " << metres << "\nmicrometres: " << micrometres << "\n";
   EXPECT_NE(metres.find("if it is in metres, scale it by 1000"), std::string::npos) << metres;
   EXPECT_NE(micrometres.find("if it is in micrometres, scale it by 0.001"), std::string::npos) << micrometres;
+  // centimetres (the arch 6-9 units across) and inches
+  const std::string centimetres = error_of(scaled(jaw().mesh, 0.1));
+  const std::string inches = error_of(scaled(jaw().mesh, 1. / 25.4));
+  std::cout << "centimetres: " << centimetres << "\ninches: " << inches << "\n";
+  EXPECT_NE(centimetres.find("if it is in centimetres, scale it by 10"), std::string::npos) << centimetres;
+  EXPECT_NE(inches.find("if it is in inches, scale it by 25.4"), std::string::npos) << inches;
+}
+
+// an OBJ with a quad face: the quad is split into triangles (CGAL's triangulate_faces), the scan
+// segments like its triangulated copy, the repair report says so, and the labelled PLY has the
+// file's own faces, the quad with one label
+TEST(BadInput, QuadFacesAreTriangulated)
+{
+  const DS::IO::Triangle_soup soup = DS::IO::triangle_soup_of_mesh(jaw().mesh);
+  // two triangles of a crown that share an edge: (a, b, c) and (b, a, d) make the quad (a, d, b, c)
+  std::map<std::pair<std::size_t, std::size_t>, std::size_t> directed;
+  for(std::size_t t = 0; t < soup.triangles.size(); ++t)
+    for(int k = 0; k < 3; ++k)
+      directed[{soup.triangles[t][k], soup.triangles[t][(k + 1) % 3]}] = t;
+  std::size_t t0 = 0, t1 = 0, a = 0, b = 0, c = 0, d = 0;
+  for(t0 = 0; t0 < soup.triangles.size(); ++t0)
+  {
+    if(jaw().face_labels[t0] == 0)
+      continue;
+    a = soup.triangles[t0][0], b = soup.triangles[t0][1], c = soup.triangles[t0][2];
+    auto it = directed.find({b, a});
+    if(it == directed.end() || jaw().face_labels[it->second] != jaw().face_labels[t0])
+      continue;
+    t1 = it->second;
+    for(std::size_t v : soup.triangles[t1])
+      if(v != a && v != b)
+        d = v;
+    break;
+  }
+  ASSERT_LT(t0, soup.triangles.size());
+  auto write_obj = [&](const std::string& file, const std::vector<std::vector<std::size_t> >& faces) {
+    std::ofstream out(file);
+    out.precision(17);
+    for(const auto& p : soup.points)
+      out << "v " << p[0] << " " << p[1] << " " << p[2] << "\n";
+    for(const auto& f : faces)
+    {
+      out << "f";
+      for(std::size_t v : f)
+        out << " " << v + 1;
+      out << "\n";
+    }
+  };
+  std::vector<std::vector<std::size_t> > faces;
+  for(std::size_t t = 0; t < soup.triangles.size(); ++t)
+    if(t == t0)
+      faces.push_back({a, d, b, c});
+    else if(t != t1)
+      faces.push_back({soup.triangles[t][0], soup.triangles[t][1], soup.triangles[t][2]});
+  const std::string quad_file = test_helpers::temp_path("quad.obj");
+  write_obj(quad_file, faces);
+
+  DS::IO::Scan<Mesh> quad;
+  DS::IO::read_scan(quad_file, quad);
+  EXPECT_EQ(quad.report.triangulated_faces, 1u);
+  EXPECT_EQ(quad.input.polygons.size(), faces.size());
+  EXPECT_EQ(quad.input.triangles.size(), soup.triangles.size());
+  EXPECT_NE(quad.report.summary().find("1 face that is not a triangle split into triangles"), std::string::npos)
+      << quad.report.summary();
+  // its triangulated copy: the same triangles, each a face of the file
+  std::vector<std::vector<std::size_t> > triangles;
+  for(const auto& t : quad.input.triangles)
+    triangles.push_back({t[0], t[1], t[2]});
+  const std::string copy_file = test_helpers::temp_path("quad_triangulated.obj");
+  write_obj(copy_file, triangles);
+  DS::IO::Scan<Mesh> copy;
+  DS::IO::read_scan(copy_file, copy);
+  EXPECT_TRUE(copy.report.unchanged()) << copy.report.summary();
+
+  std::vector<int> quad_mesh_labels(quad.mesh.number_of_faces()), copy_mesh_labels(copy.mesh.number_of_faces());
+  DS::segment_teeth(quad.mesh, CGAL::make_property_map(quad_mesh_labels));
+  DS::segment_teeth(copy.mesh, CGAL::make_property_map(copy_mesh_labels));
+  const std::vector<int> quad_labels = quad.labels_on_input_faces(CGAL::make_property_map(quad_mesh_labels));
+  const std::vector<int> copy_labels = copy.labels_on_input_faces(CGAL::make_property_map(copy_mesh_labels));
+  EXPECT_EQ(quad_labels, copy_labels);
+
+  // the labelled PLY: the file's own faces (the quad is one), each with a label
+  const std::string ply = test_helpers::temp_path("quad_labels.ply");
+  DS::IO::write_labeled_PLY(ply, quad.input, quad_labels);
+  const DS::IO::Triangle_soup back = DS::IO::read_triangle_soup(ply);
+  ASSERT_EQ(back.polygons.size(), faces.size());
+  EXPECT_EQ(back.polygons[t0 < t1 ? t0 : t0 - 1].size(), 4u);
+  const std::vector<int> file_labels = quad.input.labels_on_file_faces(quad_labels);
+  ASSERT_EQ(back.face_labels.size(), quad_labels.size());
+  for(std::size_t t = 0; t < back.face_labels.size(); ++t)
+    EXPECT_EQ(back.face_labels[t], file_labels[back.triangle_polygon[t]]) << "triangle " << t;
 }
 
 // non-finite coordinates, an empty mesh, a tiny mesh, a mesh with no teeth: clear errors

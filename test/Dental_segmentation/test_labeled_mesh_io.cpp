@@ -163,6 +163,42 @@ TEST(LabeledMeshIO, GeneratedJawRoundTrip)
     ASSERT_EQ(scan.input_face[i], i);
 }
 
+// faces that are not triangles (a quad in OFF, a pentagon and a quad in an ASCII PLY with labels):
+// split into triangles in place, which share the face's label; the file's faces are kept
+TEST(LabeledMeshIO, PolygonsAreSplitIntoTriangles)
+{
+  const DS::IO::Triangle_soup off =
+      DS::IO::read_triangle_soup(test_helpers::write_text("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"));
+  ASSERT_EQ(off.triangles.size(), 2u);
+  EXPECT_EQ(off.triangulated_faces, 1u);
+  ASSERT_EQ(off.polygons.size(), 1u);
+  EXPECT_EQ(off.triangle_polygon, (std::vector<std::size_t>{0, 0}));
+  const DS::IO::Triangle_soup ply = DS::IO::read_triangle_soup(test_helpers::write_text(
+      "polygons.ply", "ply\nformat ascii 1.0\nelement vertex 7\nproperty float x\nproperty float y\nproperty float z\n"
+                      "element face 3\nproperty list uchar int vertex_indices\nproperty int label\nend_header\n"
+                      "0 0 0\n2 0 0\n3 1 0\n1 2 0\n-1 1 0\n0 -2 0\n2 -2 0\n"
+                      "5 0 1 2 3 4 7\n3 0 5 1 0\n4 5 6 1 0 2\n"));
+  ASSERT_EQ(ply.triangles.size(), 3u + 1u + 2u);
+  EXPECT_EQ(ply.triangulated_faces, 2u);
+  EXPECT_EQ(ply.face_labels, (std::vector<int>{7, 7, 7, 0, 2, 2}));
+  EXPECT_EQ(ply.triangle_polygon, (std::vector<std::size_t>{0, 0, 0, 1, 2, 2}));
+  for(std::size_t t = 0; t < 3; ++t) // the pentagon's triangles are on its points, none twice
+    for(std::size_t v : ply.triangles[t])
+      EXPECT_LT(v, 5u);
+  EXPECT_EQ(ply.labels_on_file_faces(ply.face_labels), (std::vector<int>{7, 0, 2}));
+  const DS::IO::Repaired_soup repaired = DS::IO::repair_triangle_soup(ply);
+  EXPECT_EQ(repaired.report.input_faces, 3u);
+  EXPECT_EQ(repaired.report.triangulated_faces, 2u);
+  EXPECT_FALSE(repaired.report.unchanged());
+  // written back: the file's three faces, with their labels
+  const std::string back = test_helpers::temp_path("polygons_back.ply");
+  DS::IO::write_labeled_PLY(back, ply, ply.face_labels);
+  const DS::IO::Triangle_soup again = DS::IO::read_triangle_soup(back);
+  ASSERT_EQ(again.polygons.size(), 3u);
+  EXPECT_EQ(again.polygons, ply.polygons);
+  EXPECT_EQ(again.face_labels, ply.face_labels);
+}
+
 TEST(LabeledMeshIO, ClearErrors)
 {
   auto expect_error = [](const std::string& path, const std::string& words) {
@@ -183,8 +219,8 @@ TEST(LabeledMeshIO, ClearErrors)
   expect_error(test_helpers::write_text("empty.stl", ""), "empty");
   expect_error(test_helpers::write_text("x.xyz", "0 0 0\n"), "unsupported file format");
   expect_error(test_helpers::write_text("notply.ply", "hello\n"), "not a valid PLY");
-  expect_error(test_helpers::write_text("quad.off", "OFF\n4 1 0\n0 0 0\n1 0 0\n1 1 0\n0 1 0\n4 0 1 2 3\n"),
-               "only triangle meshes");
+  expect_error(test_helpers::write_text("edge.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n1 1 0\n2 0 1\n"),
+               "face 0 has 2 vertices; a face needs at least three");
   {
     DS::IO::Triangle_soup nan_soup = square_soup();
     nan_soup.points[1][0] = std::numeric_limits<double>::quiet_NaN();
@@ -295,17 +331,17 @@ TEST(LabeledMeshIO, FormatMismatchesAndBrokenFiles)
   // a face with 2^32 - 1 vertices, in OFF and in PLY (also found by the fuzzer)
   const std::string off_face =
       read_error(test_helpers::write_text("huge_face.off", "OFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n4294967295 0 1 2\n"));
-  EXPECT_NE(off_face.find("only triangle meshes"), std::string::npos) << off_face;
+  EXPECT_NE(off_face.find("a face has 3 to 1000 vertices"), std::string::npos) << off_face;
   const std::string ply_face = read_error(test_helpers::write_text(
       "huge_face.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                        "element face 1\nproperty list int int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
                        "2147483647 0 1 2\n"));
-  EXPECT_NE(ply_face.find("only triangle meshes"), std::string::npos) << ply_face;
+  EXPECT_NE(ply_face.find("a face has 3 to 1000 vertices"), std::string::npos) << ply_face;
   const std::string ply_negative = read_error(test_helpers::write_text(
       "negative_face.ply", "ply\nformat ascii 1.0\nelement vertex 3\nproperty float x\nproperty float y\nproperty float z\n"
                            "element face 1\nproperty list int int vertex_indices\nend_header\n0 0 0\n1 0 0\n0 1 0\n"
                            "-1 0 1 2\n"));
-  EXPECT_NE(ply_negative.find("only triangle meshes"), std::string::npos) << ply_negative;
+  EXPECT_NE(ply_negative.find("a face has 3 to 1000 vertices"), std::string::npos) << ply_negative;
 }
 
 // a soup with the same triangle twice (in either orientation): the copy is left out of the mesh

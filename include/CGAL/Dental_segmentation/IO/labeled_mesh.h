@@ -225,12 +225,50 @@ struct Triangle_soup
 {
   /// the points, in file order.
   std::vector<std::array<double, 3> > points;
-  /// the triangles as indices into `points`, in file order.
+  /// the triangles as indices into `points`, in file order; a face of the file that is not a
+  /// triangle is split into triangles, in place (see `polygons`).
   std::vector<std::array<std::size_t, 3> > triangles;
-  /// one label per triangle (0 = gingiva, 1..K = teeth); empty when the file has none.
+  /// one label per triangle (0 = gingiva, 1..K = teeth); empty when the file has none. The
+  /// triangles of a face of the file that was split share its label.
   std::vector<int> face_labels;
   /// the file's comment lines (PLY only), without the `comment ` prefix.
   std::vector<std::string> comments;
+  /// the file's own faces, as indices into `points`, when some of them are not triangles (a
+  /// quad, a polygon); empty when all are. `triangles` then holds their triangulation
+  /// (`CGAL::Polygon_mesh_processing::triangulate_faces()`, each face on its own).
+  std::vector<std::vector<std::size_t> > polygons;
+  /// when `polygons` is not empty, for each triangle the index of its face in `polygons`.
+  std::vector<std::size_t> triangle_polygon;
+  /// the number of the file's faces that were not triangles and were split.
+  std::size_t triangulated_faces = 0;
+
+  /// the number of the file's own faces (`polygons.size()`, or `triangles.size()` when the
+  /// file's faces are all triangles).
+  std::size_t number_of_file_faces() const { return polygons.empty() ? triangles.size() : polygons.size(); }
+
+  /// labels of the file's own faces from labels of `triangles`: `triangle_labels` itself when
+  /// the file's faces are all triangles, else for each face of `polygons` the label most frequent
+  /// among its triangles (ties to the smallest).
+  std::vector<int> labels_on_file_faces(const std::vector<int>& triangle_labels) const
+  {
+    if(polygons.empty())
+      return triangle_labels;
+    std::vector<std::map<int, std::size_t> > votes(polygons.size());
+    for(std::size_t t = 0; t < triangle_labels.size() && t < triangle_polygon.size(); ++t)
+      ++votes[triangle_polygon[t]][triangle_labels[t]];
+    std::vector<int> labels(polygons.size(), 0);
+    for(std::size_t f = 0; f < polygons.size(); ++f)
+    {
+      std::size_t best = 0;
+      for(const auto& lv : votes[f])
+        if(lv.second > best)
+        {
+          best = lv.second;
+          labels[f] = lv.first;
+        }
+    }
+    return labels;
+  }
 };
 
 /*!
@@ -249,6 +287,7 @@ struct Repair_report
   std::size_t non_manifold_vertices = 0;  ///< vertices whose faces do not form one fan, duplicated
   std::size_t duplicated_points = 0;      ///< points added to resolve non-manifoldness or orientation
   std::size_t reoriented_faces = 0;       ///< faces whose orientation was reversed
+  std::size_t triangulated_faces = 0;     ///< faces of the file that were not triangles, split into triangles
   /// connected components of the repaired mesh (faces sharing a vertex are connected)
   std::size_t connected_components = 0;
   /// faces in the largest connected component
@@ -263,6 +302,8 @@ struct Repair_report
         return;
       out += (out.empty() ? "" : ", ") + std::to_string(n) + " " + (n == 1 ? one : many);
     };
+    add(triangulated_faces, "face that is not a triangle split into triangles",
+        "faces that are not triangles split into triangles");
     add(merged_points, "point welded", "points welded");
     add(unused_points, "unused point left out", "unused points left out");
     add(degenerate_faces, "degenerate face left out", "degenerate faces left out");
@@ -277,7 +318,7 @@ struct Repair_report
   {
     return merged_points == 0 && unused_points == 0 && degenerate_faces == 0 && duplicate_faces == 0 &&
            non_manifold_edges == 0 && non_manifold_vertices == 0 && duplicated_points == 0 &&
-           reoriented_faces == 0;
+           reoriented_faces == 0 && triangulated_faces == 0;
   }
 };
 
@@ -304,8 +345,12 @@ struct Repaired_soup
 
   \throws Input_error, with the file name and the problem, when the file cannot be opened, is
   empty, shows another format than its extension (a PLY, OFF or STL signature), has a PLY header
-  that its size cannot hold, cannot be parsed, has no face, has a face that is not a triangle, has an index out of
-  range, or has a coordinate that is not finite.
+  that its size cannot hold, cannot be parsed, has no face, has a face of fewer than three
+  vertices, has an index out of range, or has a coordinate that is not finite.
+
+  A face of more than three vertices (a quad, a polygon) is split into triangles by
+  `CGAL::Polygon_mesh_processing::triangulate_faces()`; the file's faces are kept in
+  `Triangle_soup::polygons`, and `write_labeled_PLY()` writes them back with a label each.
 */
 CGAL_DENTAL_SEGMENTATION_DECL Triangle_soup read_triangle_soup(const std::string& filename);
 
@@ -328,8 +373,10 @@ CGAL_DENTAL_SEGMENTATION_DECL Repaired_soup repair_triangle_soup(const Triangle_
   \brief writes a binary little-endian PLY file with per-face labels and per-vertex labels and
   colours.
 
-  The vertices and faces are those of `soup`, in the same order. `face_labels` (one per face, 0 =
-  gingiva, 1..K = teeth) is written as the face property `int label`; each vertex gets the
+  The vertices and faces are those of `soup`, in the same order. `face_labels` (one per triangle of
+  `soup`, 0 = gingiva, 1..K = teeth) is written as the face property `int label`; when the file's
+  faces were not all triangles, the faces written are the file's own (`Triangle_soup::polygons`),
+  each with the label most frequent among its triangles; each vertex gets the
   `int label` most frequent among its faces (ties go to the smallest tooth label) and the colour
   `label_color()` of that label, so that any viewer shows the teeth. The file's comments are
   `comments` (one line each).

@@ -17,11 +17,13 @@
 #include <Eigen/Dense>
 
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <functional>
 #include <iostream>
 #include <numeric>
 #include <queue>
+#include <sstream>
 #include <unordered_map>
 #include <utility>
 
@@ -498,9 +500,21 @@ CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arr
           }
     const double size = std::sqrt((hi[0] - lo[0]) * (hi[0] - lo[0]) + (hi[1] - lo[1]) * (hi[1] - lo[1]) +
                                   (hi[2] - lo[2]) * (hi[2] - lo[2]));
-    if(size < 5.)
+    // under 20 mm (a quadrant is 30 or more): the unit among metres, inches and centimetres
+    // that makes it closest, in ratio, to a typical arch of 70 mm
+    if(size < 20.)
+    {
+      const std::pair<double, const char*> units[] = {{1000., "metres"}, {25.4, "inches"}, {10., "centimetres"}};
+      std::size_t best = 2;
+      for(std::size_t u = 0; u < 3; ++u)
+        if(std::abs(std::log(size * units[u].first / 70.)) < std::abs(std::log(size * units[best].first / 70.)))
+          best = u;
+      std::ostringstream factor;
+      factor << units[best].first;
       throw Input_error("tooth detection: the scan is " + std::to_string(size) +
-                        " mm across, too small for a dental arch (40-120 mm): if it is in metres, scale it by 1000");
+                        " mm across, too small for a dental arch (40-120 mm): if it is in " + units[best].second +
+                        ", scale it by " + factor.str());
+    }
     if(size > 1000.)
       throw Input_error("tooth detection: the scan is " + std::to_string(size) +
                         " mm across, too large for a dental arch (40-120 mm): if it is in micrometres, scale it by 0.001");

@@ -18,6 +18,8 @@
 #include <CGAL/IO/PLY/PLY_reader.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
+#include <CGAL/Polygon_mesh_processing/triangulate_faces.h>
+#include <CGAL/Surface_mesh.h>
 
 #include <boost/pending/disjoint_sets.hpp>
 
@@ -382,7 +384,7 @@ inline void check_OFF_header(const std::string& filename, std::istream& is, std:
     // each face's vertex count (CGAL's reader allocates what it says: 2^32 - 1 for a corrupt face)
     if(first.size() > 6 || !is_count(first) || std::stoll(first) > maximum_face_size)
       throw Input_error(filename + ": the OFF file is corrupt (face " + std::to_string(face) + " has '" +
-                        first.substr(0, 20) + "' vertices; only triangle meshes are supported)");
+                        first.substr(0, 20) + "' vertices; a face has 3 to 1000 vertices)");
     ++face;
   }
   is.clear();
@@ -549,12 +551,15 @@ inline bool read_binary_PLY_bulk(const std::string& filename, std::istream& is, 
       if(n < 0 || n > maximum_face_size)
         throw Input_error(filename + ": the PLY file is corrupt (element '" + el.name + "', item " +
                           std::to_string(j) + ": a list of " + std::to_string(n) +
-                          " values; only triangle meshes are supported)");
+                          " values; a face has 3 to 1000 vertices)");
       if(std::size_t(n) * index.size > body.size() - at)
         throw truncated(el.name, j, el.count);
       if(n != 3)
-        throw Input_error(filename + ": face " + std::to_string(j) + " has " + std::to_string(n) +
-                          " vertices; only triangle meshes are supported");
+      {
+        // a face that is not a triangle: the general reader (read_PLY_soup) splits it
+        soup = Triangle_soup();
+        return false;
+      }
       for(std::size_t k = 0; k < 3; ++k, at += index.size)
       {
         const long long v = as_integer(body.data() + at, index);
@@ -609,7 +614,7 @@ inline void read_PLY_soup(const std::string& filename, std::istream& is, const P
     if(is_face)
     {
       has_face_element = true;
-      soup.triangles.reserve(element.number_of_items());
+      soup.polygons.reserve(element.number_of_items());
       long long dummy = 0;
       face_labels = read_integer_property(element, "label", dummy);
       if(!face_labels)
@@ -632,7 +637,7 @@ inline void read_PLY_soup(const std::string& filename, std::istream& is, const P
           if(count < 0 || count > maximum_face_size)
             throw Input_error(filename + ": the PLY file is corrupt (element '" + element.name() + "', item " +
                               std::to_string(j) + ": a list of " + std::to_string(count) +
-                              " values; only triangle meshes are supported)");
+                              " values; a face has 3 to 1000 vertices)");
         }
         element.property(k)->get(is);
         if(is.fail())
@@ -652,18 +657,14 @@ inline void read_PLY_soup(const std::string& filename, std::istream& is, const P
       {
         if(!read_index_list(element, indices))
           throw Input_error(filename + ": the PLY faces have no 'vertex_indices' list");
-        if(indices.size() != 3)
-          throw Input_error(filename + ": face " + std::to_string(j) + " has " +
-                            std::to_string(indices.size()) +
-                            " vertices; only triangle meshes are supported");
-        std::array<std::size_t, 3> t{{0, 0, 0}};
-        for(std::size_t k = 0; k < 3; ++k)
+        std::vector<std::size_t> face(indices.size());
+        for(std::size_t k = 0; k < indices.size(); ++k)
         {
           if(indices[k] < 0)
             throw Input_error(filename + ": face " + std::to_string(j) + " has a negative vertex index");
-          t[k] = static_cast<std::size_t>(indices[k]);
+          face[k] = static_cast<std::size_t>(indices[k]);
         }
-        soup.triangles.push_back(t);
+        soup.polygons.push_back(std::move(face));
         if(face_labels)
         {
           long long label = 0;
@@ -698,14 +699,77 @@ inline void read_generic_soup(const std::string& filename, Triangle_soup& soup)
   soup.points.reserve(points.size());
   for(const Point& p : points)
     soup.points.push_back({{p.x(), p.y(), p.z()}});
-  soup.triangles.reserve(polygons.size());
-  for(std::size_t j = 0; j < polygons.size(); ++j)
+  soup.polygons = std::move(polygons);
+}
+
+// the faces read as polygons (soup.polygons, with a label each when the file has labels) made
+// triangles: a triangle as it is, a larger face split by PMP::triangulate_faces() on its own (a
+// fan when that fails: a degenerate face), its triangles in its place and sharing its label;
+// soup.polygons is kept only when some face was split. The indices must be valid.
+inline void triangulate_file_faces(const std::string& filename, Triangle_soup& soup)
+{
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 Point;
+  typedef CGAL::Surface_mesh<Point> Polygon_mesh;
+  std::vector<int> labels;
+  labels.swap(soup.face_labels);
+  soup.triangles.clear();
+  soup.triangles.reserve(soup.polygons.size());
+  soup.triangle_polygon.clear();
+  soup.triangulated_faces = 0;
+  Polygon_mesh m;
+  std::vector<Polygon_mesh::Vertex_index> vs;
+  for(std::size_t j = 0; j < soup.polygons.size(); ++j)
   {
-    if(polygons[j].size() != 3)
-      throw Input_error(filename + ": face " + std::to_string(j) + " has " +
-                        std::to_string(polygons[j].size()) +
-                        " vertices; only triangle meshes are supported");
-    soup.triangles.push_back({{polygons[j][0], polygons[j][1], polygons[j][2]}});
+    const std::vector<std::size_t>& f = soup.polygons[j];
+    if(f.size() < 3)
+      throw Input_error(filename + ": face " + std::to_string(j) + " has " + std::to_string(f.size()) +
+                        " vertices; a face needs at least three");
+    const std::size_t first = soup.triangles.size();
+    bool split = false;
+    if(f.size() > 3)
+    {
+      ++soup.triangulated_faces;
+      // the face alone as a mesh (its vertex k is the face's k-th point), triangulated by CGAL
+      m.clear();
+      vs.clear();
+      for(std::size_t v : f)
+        vs.push_back(m.add_vertex(Point(soup.points[v][0], soup.points[v][1], soup.points[v][2])));
+      const Polygon_mesh::Face_index face = m.add_face(vs);
+      if(face != Polygon_mesh::null_face() && CGAL::Polygon_mesh_processing::triangulate_faces(m))
+      {
+        split = true;
+        for(Polygon_mesh::Face_index t : m.faces())
+        {
+          std::array<std::size_t, 3> tri{{0, 0, 0}};
+          std::size_t k = 0;
+          for(Polygon_mesh::Vertex_index v : vertices_around_face(m.halfedge(t), m))
+            if(k < 3)
+              tri[k++] = f[std::size_t(v)];
+          split = split && k == 3;
+          soup.triangles.push_back(tri);
+        }
+      }
+      if(!split) // a fan, whatever the face's shape
+      {
+        soup.triangles.resize(first);
+        for(std::size_t k = 1; k + 1 < f.size(); ++k)
+          soup.triangles.push_back({{f[0], f[k], f[k + 1]}});
+      }
+    }
+    else
+      soup.triangles.push_back({{f[0], f[1], f[2]}});
+    for(std::size_t t = first; t < soup.triangles.size(); ++t)
+    {
+      soup.triangle_polygon.push_back(j);
+      if(!labels.empty())
+        soup.face_labels.push_back(labels[j]);
+    }
+  }
+  if(soup.triangulated_faces == 0)
+  {
+    soup.polygons.clear();
+    soup.polygons.shrink_to_fit();
+    soup.triangle_polygon.clear();
   }
 }
 
@@ -941,12 +1005,21 @@ CGAL_DENTAL_SEGMENTATION_DECL Triangle_soup read_triangle_soup(const std::string
     throw Input_error(filename + ": unsupported file format '" + ext +
                       "' (supported: .ply, .stl, .obj, .off)");
 
-  if(soup.triangles.empty())
+  if(soup.triangles.empty() && soup.polygons.empty())
     throw Input_error(filename + ": the file has no face");
   for(std::size_t i = 0; i < soup.points.size(); ++i)
     for(double c : soup.points[i])
       if(!std::isfinite(c))
         throw Input_error(filename + ": point " + std::to_string(i) + " has a coordinate that is not finite");
+  // faces read as polygons (all but the binary PLY of triangles): checked, then triangles
+  for(std::size_t j = 0; j < soup.polygons.size(); ++j)
+    for(std::size_t v : soup.polygons[j])
+      if(v >= soup.points.size())
+        throw Input_error(filename + ": face " + std::to_string(j) + " refers to vertex " +
+                          std::to_string(v) + " but the file has " +
+                          std::to_string(soup.points.size()) + " vertices");
+  if(!soup.polygons.empty())
+    internal::triangulate_file_faces(filename, soup);
   for(std::size_t j = 0; j < soup.triangles.size(); ++j)
     for(std::size_t v : soup.triangles[j])
       if(v >= soup.points.size())
@@ -963,7 +1036,8 @@ CGAL_DENTAL_SEGMENTATION_DECL Repaired_soup repair_triangle_soup(const Triangle_
   Repaired_soup out;
   Repair_report& report = out.report;
   report.input_points = soup.points.size();
-  report.input_faces = soup.triangles.size();
+  report.input_faces = soup.number_of_file_faces();
+  report.triangulated_faces = soup.triangulated_faces;
 
   // 1. weld points at equal positions
   std::vector<std::size_t> representative(soup.points.size());
@@ -1125,6 +1199,12 @@ CGAL_DENTAL_SEGMENTATION_DECL void write_labeled_PLY(const std::string& filename
                           " labels for " + std::to_string(soup.triangles.size()) + " faces");
   const std::vector<int> vertex_labels =
       vertex_labels_from_face_labels(soup.points.size(), soup.triangles, face_labels);
+  // the file's own faces when some were split, with a label each
+  const bool polygons = !soup.polygons.empty();
+  const std::vector<int> file_labels = polygons ? soup.labels_on_file_faces(face_labels) : std::vector<int>();
+  bool large = false;
+  for(const auto& f : soup.polygons)
+    large = large || f.size() > 255;
   // the whole file in memory, then written at once (whole or not at all)
   std::ostringstream os;
   os << "ply\nformat binary_little_endian 1.0\n";
@@ -1139,8 +1219,8 @@ CGAL_DENTAL_SEGMENTATION_DECL void write_labeled_PLY(const std::string& filename
      << "property double x\nproperty double y\nproperty double z\n"
      << "property int label\n"
      << "property uchar red\nproperty uchar green\nproperty uchar blue\n"
-     << "element face " << soup.triangles.size() << "\n"
-     << "property list uchar int vertex_indices\n"
+     << "element face " << soup.number_of_file_faces() << "\n"
+     << "property list " << (large ? "int" : "uchar") << " int vertex_indices\n"
      << "property int label\n"
      << "end_header\n";
   std::string bytes = os.str();
@@ -1153,12 +1233,22 @@ CGAL_DENTAL_SEGMENTATION_DECL void write_labeled_PLY(const std::string& filename
     const auto rgb = label_color(vertex_labels[i]);
     bytes.append(reinterpret_cast<const char*>(rgb.data()), 3);
   }
-  for(std::size_t j = 0; j < soup.triangles.size(); ++j)
+  for(std::size_t j = 0; j < soup.triangles.size() && !polygons; ++j)
   {
     bytes.push_back(char(3));
     for(std::size_t v : soup.triangles[j])
       internal::put_le<std::int32_t>(bytes, static_cast<std::int32_t>(v));
     internal::put_le<std::int32_t>(bytes, face_labels[j]);
+  }
+  for(std::size_t j = 0; j < soup.polygons.size(); ++j)
+  {
+    if(large)
+      internal::put_le<std::int32_t>(bytes, static_cast<std::int32_t>(soup.polygons[j].size()));
+    else
+      bytes.push_back(char(static_cast<unsigned char>(soup.polygons[j].size())));
+    for(std::size_t v : soup.polygons[j])
+      internal::put_le<std::int32_t>(bytes, static_cast<std::int32_t>(v));
+    internal::put_le<std::int32_t>(bytes, file_labels[j]);
   }
   internal::write_whole_file(filename, bytes);
 }
