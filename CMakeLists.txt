@@ -86,6 +86,8 @@ if(DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS OR DENT
   target_compile_definitions(dental_segmentation_compiled_interface INTERFACE
                              CGAL_DENTAL_SEGMENTATION_SEPARATE_COMPILATION)
   target_link_libraries(dental_segmentation_compiled PUBLIC dental_segmentation_compiled_interface)
+  # position-independent, so that shared libraries link it (the Python module)
+  set_target_properties(dental_segmentation_compiled PROPERTIES POSITION_INDEPENDENT_CODE ON)
   target_compile_options(dental_segmentation_compiled PRIVATE ${DENTAL_SEGMENTATION_WARNINGS})
   # the closed tooth meshes (PMP hole filling and fairing) apart: only the segment_teeth example
   # and the test suite use them, and the sanitizer pass, which builds the fuzzer alone, does not
@@ -161,4 +163,9 @@ endif()
 if(DENTAL_SEGMENTATION_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test/Dental_segmentation)
+endif()
+# the Python binding (on when pybind11 and the Python headers are found), on the compiled library
+option(DENTAL_SEGMENTATION_BUILD_PYTHON "Build the Python binding when pybind11 is found" ${DENTAL_SEGMENTATION_TOP_LEVEL})
+if(DENTAL_SEGMENTATION_BUILD_PYTHON AND TARGET dental_segmentation_compiled AND TARGET segment_teeth)
+  add_subdirectory(python)
 endif()

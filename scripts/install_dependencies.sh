@@ -3,7 +3,8 @@
 # Runs 'apt-get update' only when something is missing; does nothing when all is there.
 set -euo pipefail
 packages=(cmake g++ make libcgal-dev libeigen3-dev libboost-dev libgtest-dev
-          nlohmann-json3-dev libcli11-dev doxygen ccache libsuitesparse-dev libtbb-dev zlib1g-dev)
+          nlohmann-json3-dev libcli11-dev doxygen ccache libsuitesparse-dev libtbb-dev zlib1g-dev
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed)
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
