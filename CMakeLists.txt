@@ -55,20 +55,17 @@ install(DIRECTORY include/ DESTINATION ${CMAKE_INSTALL_INCLUDEDIR})
 install(TARGETS CGAL_Dental_segmentation EXPORT CGAL_Dental_segmentationTargets)
 set(DENTAL_SEGMENTATION_CMAKE_DIR ${CMAKE_INSTALL_DATADIR}/cmake/CGAL_Dental_segmentation)
 install(EXPORT CGAL_Dental_segmentationTargets NAMESPACE CGAL:: DESTINATION ${DENTAL_SEGMENTATION_CMAKE_DIR})
-configure_package_config_file(cmake/CGAL_Dental_segmentationConfig.cmake.in
-  ${PROJECT_BINARY_DIR}/CGAL_Dental_segmentationConfig.cmake
-  INSTALL_DESTINATION ${DENTAL_SEGMENTATION_CMAKE_DIR})
-write_basic_package_version_file(${PROJECT_BINARY_DIR}/CGAL_Dental_segmentationConfigVersion.cmake
-  COMPATIBILITY SameMinorVersion ARCH_INDEPENDENT)
-install(FILES ${PROJECT_BINARY_DIR}/CGAL_Dental_segmentationConfig.cmake
-              ${PROJECT_BINARY_DIR}/CGAL_Dental_segmentationConfigVersion.cmake
-        DESTINATION ${DENTAL_SEGMENTATION_CMAKE_DIR})
 
 # ---------------------------------------------------------------------------------------------
 # Inside this build tree only: the heavy, non-template parts of the package compiled once for
 # CGAL::Surface_mesh<Epick::Point_3>, so that tests, examples and benchmarks do not each pay
 # the compile time of the CGAL headers they rely on (see src/Dental_segmentation/).
-if(DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS OR DENTAL_SEGMENTATION_BUILD_BENCHMARKS)
+# Installed too (DENTAL_SEGMENTATION_BUILD_LIBRARY): users' programs on Surface_mesh link it as
+# CGAL::Dental_segmentation_compiled and compile in seconds instead of minutes.
+option(DENTAL_SEGMENTATION_BUILD_LIBRARY
+       "Build and install the compiled library for CGAL::Surface_mesh<Epick::Point_3>" ${DENTAL_SEGMENTATION_TOP_LEVEL})
+if(DENTAL_SEGMENTATION_BUILD_LIBRARY OR DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS
+   OR DENTAL_SEGMENTATION_BUILD_BENCHMARKS)
   set(DENTAL_SEGMENTATION_WARNINGS -Wall -Wextra)
   # four translation units of 30 to 100 s each (-O3; twice that under the sanitizers), so that
   # two cores share them evenly
@@ -124,6 +121,22 @@ if(DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS OR DENT
       message(STATUS "Dental_segmentation: TBB not found (Debian: libtbb-dev); the parallel stages run in order")
     endif()
   endif()
+  set(DENTAL_SEGMENTATION_LINKED_TBB OFF)
+  if(TARGET CGAL::TBB_support)
+    set(DENTAL_SEGMENTATION_LINKED_TBB ON)
+  endif()
+  if(DENTAL_SEGMENTATION_BUILD_LIBRARY)
+    set_target_properties(dental_segmentation_compiled PROPERTIES EXPORT_NAME Dental_segmentation_compiled)
+    set_target_properties(dental_segmentation_compiled_interface PROPERTIES EXPORT_NAME Dental_segmentation_compiled_interface)
+    set_target_properties(dental_segmentation_compiled_tooth_meshes PROPERTIES EXPORT_NAME Dental_segmentation_tooth_meshes
+                                                                               POSITION_INDEPENDENT_CODE ON)
+    add_library(CGAL::Dental_segmentation_compiled ALIAS dental_segmentation_compiled)
+    add_library(CGAL::Dental_segmentation_tooth_meshes ALIAS dental_segmentation_compiled_tooth_meshes)
+    install(TARGETS dental_segmentation_compiled dental_segmentation_compiled_interface
+                    dental_segmentation_compiled_tooth_meshes
+            EXPORT CGAL_Dental_segmentationTargets
+            ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
+  endif()
   find_package(nlohmann_json 3.2 QUIET)
   find_package(CLI11 QUIET)
   # One precompiled header for the examples, the benchmarks and the fuzzer: the CGAL, Eigen and
@@ -132,7 +145,8 @@ if(DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS OR DENT
   # build as they are without it (OFF: no precompiled header).
   option(DENTAL_SEGMENTATION_PRECOMPILED_HEADERS
          "Compile the examples, benchmarks and fuzzer with one precompiled header" ON)
-  if(DENTAL_SEGMENTATION_PRECOMPILED_HEADERS)
+  if(DENTAL_SEGMENTATION_PRECOMPILED_HEADERS AND (DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS
+                                                  OR DENTAL_SEGMENTATION_BUILD_BENCHMARKS))
     add_library(dental_segmentation_pch OBJECT src/Dental_segmentation/precompiled_headers.cpp)
     target_link_libraries(dental_segmentation_pch PRIVATE dental_segmentation_compiled_interface)
     target_compile_options(dental_segmentation_pch PRIVATE ${DENTAL_SEGMENTATION_WARNINGS} -Winvalid-pch)
@@ -153,6 +167,19 @@ if(DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DENTAL_SEGMENTATION_BUILD_TESTS OR DENT
     endif()
   endfunction()
 endif()
+
+# the package configuration file (after the compiled library: it says whether that links TBB)
+if(NOT DEFINED DENTAL_SEGMENTATION_LINKED_TBB)
+  set(DENTAL_SEGMENTATION_LINKED_TBB OFF)
+endif()
+configure_package_config_file(cmake/CGAL_Dental_segmentationConfig.cmake.in
+  ${PROJECT_BINARY_DIR}/CGAL_Dental_segmentationConfig.cmake
+  INSTALL_DESTINATION ${DENTAL_SEGMENTATION_CMAKE_DIR})
+write_basic_package_version_file(${PROJECT_BINARY_DIR}/CGAL_Dental_segmentationConfigVersion.cmake
+  COMPATIBILITY SameMinorVersion)
+install(FILES ${PROJECT_BINARY_DIR}/CGAL_Dental_segmentationConfig.cmake
+              ${PROJECT_BINARY_DIR}/CGAL_Dental_segmentationConfigVersion.cmake
+        DESTINATION ${DENTAL_SEGMENTATION_CMAKE_DIR})
 
 if(DENTAL_SEGMENTATION_BUILD_EXAMPLES)
   add_subdirectory(examples/Dental_segmentation)

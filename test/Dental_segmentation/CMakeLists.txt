@@ -72,6 +72,11 @@ add_test(NAME user_project_installed_config
           -DWORK=${CMAKE_CURRENT_BINARY_DIR}/user_project_inst -DGENERATOR=${CMAKE_GENERATOR}
           -P ${CMAKE_CURRENT_SOURCE_DIR}/user_project.cmake)
 
+add_test(NAME user_project_compiled_library
+  COMMAND ${CMAKE_COMMAND} -DMODE=compiled -DSOURCE_DIR=${PROJECT_SOURCE_DIR} -DPACKAGE_BUILD=${PROJECT_BINARY_DIR}
+          -DWORK=${CMAKE_CURRENT_BINARY_DIR}/user_project_compiled -DGENERATOR=${CMAKE_GENERATOR}
+          -P ${CMAKE_CURRENT_SOURCE_DIR}/user_project.cmake)
+
 # The README's code example runs.
 add_test(NAME quick_start_example COMMAND quick_start WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
 # The manual's stage-by-stage example checks each step's result and the correction.
