@@ -85,10 +85,34 @@ def _row(file, status, result):
     return row
 
 
+_MALLOC_TUNED = False
+
+
+def _tune_malloc():
+    """Keeps glibc's malloc from returning freed memory to the system after every scan: a Dask
+    worker's nanny sets MALLOC_TRIM_THRESHOLD_=65536 and runs tasks in a thread (an mmap'd arena),
+    so that each scan's large arrays are unmapped when freed and faulted in again by the next (on
+    the 62 real scans, 800k page faults and scans 1.4 times as slow as in a plain process, two
+    workers on 2 cores). Thresholds of 256 MiB: the memory is reused instead."""
+    global _MALLOC_TUNED
+    if _MALLOC_TUNED:
+        return
+    _MALLOC_TUNED = True
+    try:
+        import ctypes
+        libc = ctypes.CDLL("libc.so.6")
+        M_TRIM_THRESHOLD, M_MMAP_THRESHOLD = -1, -3
+        libc.mallopt(M_TRIM_THRESHOLD, 256 << 20)
+        libc.mallopt(M_MMAP_THRESHOLD, 256 << 20)
+    except (OSError, AttributeError):
+        pass  # not glibc
+
+
 def segment_one(source, base, out_dir, force=False, threads=1):
     """One scan, on a worker: its outputs written whole, or skipped when they all exist. Returns
     the summary's row for it."""
     import dental_segmentation as ds
+    _tune_malloc()
     outputs = outputs_of(out_dir, base)
     if not force and all(os.path.exists(p) for p in outputs.values()):
         try:
