@@ -110,7 +110,13 @@ for sig in TERM KILL; do
   [ "$(count "$out/summary.csv" ',ok,')" -eq $((12 - n)) ] || fail "SIG$sig: $((12 - n)) ok rows expected"
 done
 
-# 3. bad command lines
+# 3. the tooth meshes, one folder per scan
+"$SEG" "$W/in/lower/jaw_1.ply" "$W/in/lower/jaw_3.ply" -o "$W/out_teeth" --teeth --quiet
+[ "$(ls "$W/out_teeth/jaw_1_teeth" | grep -c '^tooth_.*\.ply$')" -eq 14 ] || fail "--teeth: 14 tooth meshes expected for jaw_1"
+[ "$(ls "$W/out_teeth/jaw_3_teeth" | grep -c '^tooth_.*\.ply$')" -eq 13 ] || fail "--teeth: 13 tooth meshes expected for jaw_3 (36 missing)"
+[ -z "$(find "$W/out_teeth" -name '*.part')" ] || fail "--teeth: .part left"
+
+# 4. bad command lines
 "$SEG" "$W/in" > /dev/null 2>&1 && fail "batch without -o"
 "$SEG" "$W/in" -o "$W/x" --seeds s.json > /dev/null 2>&1 && fail "batch with --seeds"
 "$SEG" "$W/in/lower/jaw_1.ply" -o "$W/x.ply" --teeth > /dev/null 2>&1 && fail "--teeth for one scan"
