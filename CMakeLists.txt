@@ -137,7 +137,7 @@ if(DENTAL_SEGMENTATION_BUILD_LIBRARY OR DENTAL_SEGMENTATION_BUILD_EXAMPLES OR DE
             EXPORT CGAL_Dental_segmentationTargets
             ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR} LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR})
   endif()
-  find_package(nlohmann_json 3.2 QUIET)
+  find_package(nlohmann_json 3.4 QUIET)
   find_package(CLI11 QUIET)
   # One precompiled header for the examples, the benchmarks and the fuzzer: the CGAL, Eigen and
   # package headers they all include take about 16 s of each one's compile to parse (a third to

@@ -16,6 +16,7 @@
 #include <cmath>
 #include <map>
 #include <memory>
+#include <mutex>
 #include <string>
 #include <vector>
 
@@ -36,7 +37,7 @@ std::string shape_of(const py::array& a)
 
 // an n x 3 array of `T` from `object`, or an Input_error naming `what`
 template <typename T>
-py::array_t<T, py::array::c_style> rows_of_three(const py::handle& object, const char* what, bool integers)
+py::array_t<T, py::array::c_style | py::array::forcecast> rows_of_three(const py::handle& object, const char* what, bool integers)
 {
   py::array any = py::array::ensure(object);
   if(!any)
@@ -49,7 +50,12 @@ py::array_t<T, py::array::c_style> rows_of_three(const py::handle& object, const
     throw DS::Input_error(std::string(what) + ": expected an array of shape (n, 3), got " + shape_of(any));
   if(any.shape(0) == 0)
     throw DS::Input_error(std::string(what) + ": the array is empty");
-  return py::array_t<T, py::array::c_style>::ensure(any);
+  // forcecast: uint64 or long double arrays are cast too (the kind was checked above, and
+  // indices are checked for range after)
+  auto a = py::array_t<T, py::array::c_style | py::array::forcecast>::ensure(any);
+  if(!a)
+    throw DS::Input_error(std::string(what) + ": cannot be read as an array of " + (integers ? "integers" : "numbers"));
+  return a;
 }
 
 // vertices (n x 3) and faces (m x 3) as a triangle soup, checked
@@ -163,7 +169,15 @@ Options options_of(const py::kwargs& kwargs)
                    : name == "seed_depth" ? &o.seed_depth : nullptr;
     if(name == "threads")
     {
-      const long long t = py::cast<long long>(item.second);
+      long long t = 0;
+      try
+      {
+        t = py::cast<long long>(item.second);
+      }
+      catch(const py::cast_error&)
+      {
+        throw DS::Parameter_error("threads: expected an integer");
+      }
       if(t < 0)
         throw DS::Parameter_error("threads: expected 0 (all of the machine's) or more");
       o.threads = std::size_t(t);
@@ -226,15 +240,27 @@ public:
     m_threads = o.threads;
   }
 
+  // every member but the constructor locks m_lock: update() runs without the GIL, so another
+  // Python thread may call the same object meanwhile
   std::vector<int> labels() const
   {
+    std::lock_guard<std::mutex> lock(m_lock);
     return m_scan.labels_on_input_faces(CGAL::make_property_map(m_s->face_labels()));
   }
   py::array_t<std::int32_t> face_labels() const { return int_array(labels()); }
-  std::vector<DS::Segmented_tooth> teeth() const { return m_s->teeth(); }
-  std::string jaw() const { return DS::to_string(m_s->detection().arch.jaw); }
+  std::vector<DS::Segmented_tooth> teeth() const
+  {
+    std::lock_guard<std::mutex> lock(m_lock);
+    return m_s->teeth();
+  }
+  std::string jaw() const
+  {
+    std::lock_guard<std::mutex> lock(m_lock);
+    return DS::to_string(m_s->detection().arch.jaw);
+  }
   std::vector<std::string> warnings() const
   {
+    std::lock_guard<std::mutex> lock(m_lock);
     std::vector<std::string> w;
     if(!m_repair_warning.empty())
       w.push_back(m_repair_warning);
@@ -244,6 +270,7 @@ public:
   }
   std::map<std::string, double> times() const
   {
+    std::lock_guard<std::mutex> lock(m_lock);
     std::map<std::string, double> t = m_times;
     t["total"] = m_s->times().total;
     return t;
@@ -269,17 +296,20 @@ public:
         throw DS::Parameter_error("add_seed(): a coordinate is not finite");
       ps.emplace_back(d[i], d[i + 1], d[i + 2]);
     }
+    std::lock_guard<std::mutex> lock(m_lock);
     for(const Point& p : ps)
       m_s->add_seed(m_s->nearest_vertex(p), label);
   }
   void remove_seeds(const py::handle& point, double radius)
   {
     const Point p = point_of(point, "remove_seeds(): point");
+    std::lock_guard<std::mutex> lock(m_lock);
     m_s->remove_seeds(m_s->nearest_vertex(p), radius);
   }
   void update()
   {
-    py::gil_scoped_release release;
+    py::gil_scoped_release release; // released after the lock (destroyed before it)
+    std::lock_guard<std::mutex> lock(m_lock);
     const DS::internal::Thread_limit limit{m_threads};
     CGAL::Real_timer timer;
     timer.start();
@@ -289,9 +319,12 @@ public:
   // the Teeth3DS labels as JSON text, also written to `path` (whole or not at all) unless empty
   std::string teeth3ds_json(const std::string& id_patient, const std::string& path) const
   {
-    std::vector<int> fdi(m_s->teeth().size() + 1, 0);
-    for(const auto& t : m_s->teeth())
+    std::vector<int> fdi;
+    for(const auto& t : teeth())
+    {
+      fdi.resize(std::max(fdi.size(), std::size_t(t.label) + 1), 0);
       fdi[std::size_t(t.label)] = t.fdi;
+    }
     const DS::IO::Teeth3DS_labels l = DS::IO::teeth3ds_labels_from_face_labels(
         m_scan.input.points.size(), m_scan.input.triangles, labels(), fdi, id_patient, jaw());
     if(!path.empty())
@@ -312,6 +345,7 @@ private:
   std::map<std::string, double> m_times;
   std::string m_repair_warning;
   std::size_t m_threads = 0;
+  mutable std::mutex m_lock;
 };
 
 } // namespace
@@ -393,6 +427,8 @@ PYBIND11_MODULE(_dental_segmentation, m)
          const py::kwargs& kwargs) {
         DS::IO::Triangle_soup soup = soup_of_arrays(vertices, faces);
         const Options o = options_of(kwargs);
+        if(!jaw.is_none() && !py::isinstance<py::str>(jaw))
+          throw DS::Parameter_error("jaw: expected 'upper', 'lower' or None");
         return new Py_segmentation(std::move(soup), jaw.is_none() ? "" : py::cast<std::string>(jaw), up, o);
       },
       py::arg("vertices"), py::arg("faces"), py::arg("jaw") = py::none(), py::arg("up") = py::none(),

@@ -6,7 +6,7 @@
 //   (case-insensitive; the output folder is skipped when it lies inside an input folder);
 // - per scan, under its path relative to its folder (a file given on its own: its name) in the
 //   output folder: NAME.ply (labelled), NAME.json (Teeth3DS), with --teeth NAME_teeth/, and last
-//   NAME.result.json (what the summary says of it). Each is written to NAME.*.part and renamed, so
+//   NAME.result.json (what the summary says of it). Each is written to NAME.*.part.* and renamed, so
 //   a killed run leaves no half-written file under an output's name; a scan whose outputs and
 //   result are all there is skipped (--force: segmented again), the others are redone, their
 //   stale .part files removed first;
@@ -65,6 +65,12 @@ inline nlohmann::json to_json(const Batch_result& r)
                         {"warnings", r.warnings}, {"seconds", r.seconds}};
 }
 
+// JSON text that never throws: bytes of a file name that are not UTF-8 become U+FFFD
+inline std::string dump(const nlohmann::json& j, int indent = -1)
+{
+  return j.dump(indent, ' ', false, nlohmann::json::error_handler_t::replace);
+}
+
 inline Batch_result batch_result_from_json(const nlohmann::json& j)
 {
   Batch_result r;
@@ -117,8 +123,10 @@ inline bool is_scan_file(const std::filesystem::path& p)
 // whether `p` is `dir` or inside it (both made absolute and normal)
 inline bool is_inside(const std::filesystem::path& p, const std::filesystem::path& dir)
 {
-  std::error_code e;
-  const std::filesystem::path a = std::filesystem::weakly_canonical(p, e), b = std::filesystem::weakly_canonical(dir, e);
+  std::error_code e, f;
+  const std::filesystem::path a = std::filesystem::weakly_canonical(p, e), b = std::filesystem::weakly_canonical(dir, f);
+  if(e || f)
+    return false;
   auto i = a.begin(), j = b.begin();
   for(; j != b.end() && !j->empty(); ++i, ++j)
     if(i == a.end() || *i != *j)
@@ -126,11 +134,22 @@ inline bool is_inside(const std::filesystem::path& p, const std::filesystem::pat
   return true;
 }
 
+// the files and folders NAME.part* of the job's outputs (written by a run that was stopped)
 inline void remove_parts(const Batch_job& job)
 {
   std::error_code e;
   for(const std::string& o : job.outputs())
-    std::filesystem::remove_all(o + ".part", e);
+  {
+    const std::filesystem::path p(o);
+    const std::string prefix = p.filename().string() + ".part";
+    std::vector<std::filesystem::path> stale;
+    for(std::filesystem::directory_iterator it(p.parent_path().empty() ? "." : p.parent_path(), e), end; !e && it != end;
+        it.increment(e))
+      if(it->path().filename().string().rfind(prefix, 0) == 0)
+        stale.push_back(it->path());
+    for(const auto& x : stale)
+      std::filesystem::remove_all(x, e);
+  }
 }
 
 inline bool is_complete(const Batch_job& job)
@@ -183,7 +202,7 @@ inline std::vector<Batch_job> list_jobs(const Batch_options& b)
           continue;
         }
         if(it->is_regular_file(e) && is_scan_file(it->path()))
-          files.push_back(fs::relative(it->path(), in, e));
+          files.push_back(it->path().lexically_relative(in)); // not fs::relative: it follows symbolic links
       }
       std::sort(files.begin(), files.end(),
                 [](const fs::path& x, const fs::path& y) { return x.generic_string() < y.generic_string(); });
@@ -199,18 +218,33 @@ inline std::vector<Batch_job> list_jobs(const Batch_options& b)
   }
   // two inputs that would write the same outputs (a.ply and a.stl, or the same file twice), or
   // a scan whose outputs would be the summary's
-  std::map<std::string, std::size_t> first;
+  // (x.result.ply's JSON is x's record), a scan whose labelled PLY would replace it (-o the
+  // input's folder), or a scan whose outputs would be the summary's
+  std::map<std::string, std::size_t> owner;
   const std::set<std::string> summary{(fs::path(b.output_dir) / "summary.json").lexically_normal().string(),
                                       (fs::path(b.output_dir) / "summary.csv").lexically_normal().string()};
   for(std::size_t i = 0; i < jobs.size(); ++i)
   {
-    const std::string key = fs::path(jobs[i].ply).lexically_normal().string();
-    auto it = first.emplace(key, i).first;
-    if(it->second != i && jobs[i].error.empty())
-      jobs[i].error = jobs[i].input + ": its outputs (" + jobs[i].ply + ", ...) would be those of " +
-                      jobs[it->second].input + "; rename one of them";
-    if(summary.count(fs::path(jobs[i].json).lexically_normal().string()) && jobs[i].error.empty())
-      jobs[i].error = jobs[i].input + ": its output " + jobs[i].json + " would be the batch's summary; rename the scan";
+    if(!jobs[i].error.empty())
+      continue;
+    std::error_code e1, e2;
+    if(fs::weakly_canonical(jobs[i].ply, e1) == fs::weakly_canonical(jobs[i].input, e2) && !e1 && !e2)
+    {
+      jobs[i].error = jobs[i].input + ": its labelled copy " + jobs[i].ply + " would replace it; choose another output folder";
+      continue;
+    }
+    for(const std::string& o : jobs[i].outputs())
+    {
+      const std::string key = fs::path(o).lexically_normal().string();
+      auto it = owner.emplace(key, i).first;
+      if(it->second != i)
+        jobs[i].error = jobs[i].input + ": its output " + o + " would be one of " + jobs[it->second].input +
+                        "'s; rename one of them";
+      else if(summary.count(key))
+        jobs[i].error = jobs[i].input + ": its output " + o + " would be the batch's summary; rename the scan";
+      if(!jobs[i].error.empty())
+        break;
+    }
   }
   return jobs;
 }
@@ -269,7 +303,7 @@ inline void write_summary(const Batch_options& b, const std::vector<Batch_job>& 
                          {"seconds", seconds},
                          {"rows", list}};
   CGAL::Dental_segmentation::IO::internal::write_whole_file((fs::path(b.output_dir) / "summary.json").string(),
-                                                            j.dump(1) + "\n");
+                                                            dump(j, 1) + "\n");
   CGAL::Dental_segmentation::IO::internal::write_whole_file((fs::path(b.output_dir) / "summary.csv").string(), csv);
 }
 
@@ -290,7 +324,15 @@ inline Child launch(const Batch_job& job, std::size_t index, const std::function
     throw std::runtime_error(std::string("cannot create a pipe: ") + std::strerror(errno));
   std::fflush(nullptr);
   const pid_t parent = getpid();
+  // SIGINT and SIGTERM wait until the child has its own (default) handlers
+  sigset_t stop_signals, before;
+  sigemptyset(&stop_signals);
+  sigaddset(&stop_signals, SIGINT);
+  sigaddset(&stop_signals, SIGTERM);
+  sigprocmask(SIG_BLOCK, &stop_signals, &before);
   const pid_t pid = fork();
+  if(pid != 0)
+    sigprocmask(SIG_SETMASK, &before, nullptr);
   if(pid < 0)
   {
     close(p[0]);
@@ -299,6 +341,9 @@ inline Child launch(const Batch_job& job, std::size_t index, const std::function
   }
   if(pid == 0)
   {
+    // never returns: whatever happens, the child ends here
+    try
+    {
     close(p[0]);
     // dies with the batch, and is stopped by SIGINT / SIGTERM as a plain process is
     prctl(PR_SET_PDEATHSIG, SIGKILL);
@@ -306,6 +351,7 @@ inline Child launch(const Batch_job& job, std::size_t index, const std::function
       _exit(1);
     std::signal(SIGINT, SIG_DFL);
     std::signal(SIGTERM, SIG_DFL);
+    sigprocmask(SIG_SETMASK, &before, nullptr);
     Batch_result r;
     try
     {
@@ -315,7 +361,7 @@ inline Child launch(const Batch_job& job, std::size_t index, const std::function
       {
         nlohmann::json record = to_json(r);
         record["file"] = job.input;
-        CGAL::Dental_segmentation::IO::internal::write_whole_file(job.record, record.dump(1) + "\n");
+        CGAL::Dental_segmentation::IO::internal::write_whole_file(job.record, dump(record, 1) + "\n");
       }
     }
     catch(const std::exception& e)
@@ -323,7 +369,7 @@ inline Child launch(const Batch_job& job, std::size_t index, const std::function
       r.code = 2;
       r.error = job.input + ": " + e.what();
     }
-    const std::string s = to_json(r).dump();
+    const std::string s = dump(to_json(r));
     for(std::size_t at = 0; at < s.size();)
     {
       const ssize_t n = write(p[1], s.data() + at, s.size() - at);
@@ -332,6 +378,11 @@ inline Child launch(const Batch_job& job, std::size_t index, const std::function
       at += n > 0 ? std::size_t(n) : 0;
     }
     close(p[1]);
+    }
+    catch(...)
+    {
+      _exit(3); // the parent reports the scan's process as ended before it reported
+    }
     _exit(0);
   }
   close(p[1]);
@@ -429,6 +480,7 @@ inline int run_batch(const Batch_options& b, const std::function<Batch_result(co
 
   std::vector<Child> running;
   std::size_t next = 0;
+  int poll_failed = 0; // errno of a failed poll()
   auto finish = [&](Child& c, int status) {
     close(c.fd);
     Row& row = rows[c.job];
@@ -475,16 +527,19 @@ inline int run_batch(const Batch_options& b, const std::function<Batch_result(co
     }
     catch(const std::exception& x)
     {
-      // no process could be started: the scan fails, the batch goes on once others are done
-      Row& row = rows[todo[next]];
-      row.status = "failed";
-      row.result.code = 2;
-      row.result.error = jobs[todo[next]].input + ": " + x.what();
-      ++next;
-      ++done;
-      ++failed;
+      // no process could be started (too many processes, no memory): tried again once another
+      // scan has ended; with none running, the scan fails and the batch goes on
       if(running.empty())
+      {
+        Row& row = rows[todo[next]];
+        row.status = "failed";
+        row.result.code = 2;
+        row.result.error = jobs[todo[next]].input + ": " + x.what();
+        ++next;
+        ++done;
+        ++failed;
         continue;
+      }
     }
     if(running.empty())
       break;
@@ -493,7 +548,10 @@ inline int run_batch(const Batch_options& b, const std::function<Batch_result(co
       fds.push_back(pollfd{c.fd, POLLIN, 0});
     const int ready = poll(fds.data(), fds.size(), 250);
     if(ready < 0 && errno != EINTR)
+    {
+      poll_failed = errno;
       break;
+    }
     for(std::size_t k = running.size(); k-- > 0;)
     {
       if(ready <= 0 || fds[k].revents == 0)
@@ -553,6 +611,11 @@ inline int run_batch(const Batch_options& b, const std::function<Batch_result(co
   }
   if(stop)
     return 128 + stop;
+  if(poll_failed)
+  {
+    report(std::string("waiting for the scans' processes failed: ") + std::strerror(poll_failed));
+    return 2;
+  }
   return failed > 0 ? 6 : 0;
 }
 

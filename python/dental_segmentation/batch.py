@@ -11,7 +11,7 @@ into a local temporary file on the worker; the outputs go to a local or shared f
 
 What is written is what `segment_teeth DIR -o OUT -j N` writes, so that either may resume the
 other: per scan OUT/PATH/NAME.ply (labelled), NAME.json (Teeth3DS) and NAME.result.json, each
-written to a .part file and renamed; a scan whose three outputs exist is skipped (--force redoes
+written to a .part file of its own and renamed; a scan whose three outputs exist is skipped (--force redoes
 it); OUT/summary.csv and summary.json. One task per scan; a scan that fails is an error row; a
 worker that dies has its scans run again elsewhere (the scheduler's allowed failures, then
 --retries more). On a terminal, Dask's progress bar; the dashboard's address is printed.
@@ -71,10 +71,31 @@ def outputs_of(out_dir, base):
 
 
 def _write_whole(path, text):
-    part = path + ".part"
-    with open(part, "w") as f:
-        f.write(text)
-    os.replace(part, path)
+    """`text` as the file `path`, whole or not at all: a .part file of its own, then renamed."""
+    fd, part = tempfile.mkstemp(prefix=os.path.basename(path) + ".part.", dir=os.path.dirname(path) or ".")
+    try:
+        with os.fdopen(fd, "w") as f:
+            f.write(text)
+        os.replace(part, path)
+    except BaseException:
+        if os.path.exists(part):
+            os.remove(part)
+        raise
+
+
+def _remove_parts(path):
+    """The NAME.part* files of an output (left by a run that was stopped)."""
+    d, name = os.path.split(path)
+    try:
+        names = os.listdir(d or ".")
+    except OSError:
+        return
+    for f in names:
+        if f.startswith(name + ".part"):
+            try:
+                os.remove(os.path.join(d, f))
+            except OSError:
+                pass
 
 
 def _row(file, status, result):
@@ -121,9 +142,7 @@ def segment_one(source, base, out_dir, force=False, threads=1):
         except (OSError, ValueError):
             pass  # an unreadable record: segmented again
     for p in outputs.values():
-        for stale in (p + ".part",):
-            if os.path.exists(stale):
-                os.remove(stale)
+        _remove_parts(p)
     if os.path.exists(outputs["record"]):
         os.remove(outputs["record"])
     start = time.perf_counter()
@@ -143,8 +162,9 @@ def segment_one(source, base, out_dir, force=False, threads=1):
         record = dict(result, file=source)
         _write_whole(outputs["record"], json.dumps(record, indent=1) + "\n")
         return _row(source, "ok", result)
-    except (ds.Error, ValueError, OSError) as e:
-        return _row(source, "failed", {"code": 2, "error": str(e), "seconds": time.perf_counter() - start})
+    except Exception as e:  # an error row, not a retry: retries are for workers that die
+        message = str(e) if isinstance(e, (ds.Error, ValueError, OSError)) else "%s: %s: %s" % (source, type(e).__name__, e)
+        return _row(source, "failed", {"code": 2, "error": message, "seconds": time.perf_counter() - start})
     finally:
         if tmp:
             shutil.rmtree(tmp, ignore_errors=True)
@@ -178,12 +198,18 @@ def run(inputs, out_dir, client, force=False, retries=2, progress=False, on_resu
     seen = {}
     futures = {}
     for i, (source, base) in enumerate(jobs):
-        key = os.path.normpath(base)
-        if key in seen:
-            rows[i] = _row(source, "failed", {"code": 2, "error": "%s: its outputs would be those of %s; rename one of them"
-                                              % (source, jobs[seen[key]][0])})
+        outputs = outputs_of(out_dir, base)
+        if not _is_url(source) and os.path.realpath(outputs["ply"]) == os.path.realpath(source):
+            rows[i] = _row(source, "failed", {"code": 2, "error": "%s: its labelled copy %s would replace it; choose "
+                                              "another output folder" % (source, outputs["ply"])})
             continue
-        seen[key] = i
+        clash = [seen[os.path.normpath(o)] for o in outputs.values() if os.path.normpath(o) in seen]
+        if clash:
+            rows[i] = _row(source, "failed", {"code": 2, "error": "%s: its outputs would be among those of %s; rename one "
+                                              "of them" % (source, jobs[clash[0]][0])})
+            continue
+        for o in outputs.values():
+            seen[os.path.normpath(o)] = i
         f = client.submit(segment_one, source, base, out_dir, force, pure=False, retries=retries,
                           key="segment-%d-%s" % (i, base.replace(os.sep, "/")))
         futures[f] = i

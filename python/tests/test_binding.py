@@ -158,3 +158,17 @@ def test_hints(jaw):
     vertices, faces, truth, _ = jaw
     s = ds.segment_teeth(vertices, faces, jaw="lower", up=[0, 0, 1], refinement_band=0)
     assert s.jaw == "lower" and len(s.teeth) == 14
+
+
+def test_other_dtypes_and_layouts(jaw, segmented):
+    """int32 and uint64 faces, float32 and Fortran-ordered vertices: the same labels."""
+    vertices, faces, _, _ = jaw
+    for v, f in [(vertices, faces.astype(np.int32)), (vertices, faces.astype(np.uint64)),
+                 (np.asfortranarray(vertices), faces[:, :]), (vertices, np.asfortranarray(faces))]:
+        assert np.array_equal(ds.segment_teeth(v, f).face_labels, segmented.face_labels)
+    with pytest.raises(ds.InputError):
+        ds.segment_teeth(vertices, (faces.astype(np.uint64) | np.uint64(1 << 63)))
+    with pytest.raises(ds.ParameterError):
+        ds.segment_teeth(vertices, faces, threads="many")
+    with pytest.raises(ds.ParameterError):
+        ds.segment_teeth(vertices, faces, jaw=3)

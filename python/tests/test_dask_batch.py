@@ -50,7 +50,7 @@ def same_outputs(a, b):
 
 
 def parts(d):
-    return [os.path.join(r, f) for r, _, fs in os.walk(d) for f in fs if f.endswith(".part")]
+    return [os.path.join(r, f) for r, _, fs in os.walk(d) for f in fs if ".part" in f]
 
 
 def test_a_killed_worker_changes_nothing(work):

@@ -94,7 +94,7 @@ for sig in TERM KILL; do
   done
   if [ $sig = TERM ]; then
     [ "$(count "$out/summary.csv" ',interrupted,')" -ge 1 ] || fail "SIGTERM: no interrupted row in the summary"
-    [ -z "$(find "$out" -name '*.part')" ] || fail "SIGTERM: .part files left"
+    [ -z "$(find "$out" -name '*.part*')" ] || fail "SIGTERM: .part files left"
   fi
   inodes=$(for f in $done_before; do stat -c %i "$f" "${f%.result.json}.ply"; done)
   set +e
@@ -102,7 +102,7 @@ for sig in TERM KILL; do
   rc=$?
   set -e
   [ $rc -eq 6 ] || fail "SIG$sig: rc $rc of the second run, expected 6"
-  [ -z "$(find "$out" -name '*.part')" ] || fail "SIG$sig: .part files left after the second run"
+  [ -z "$(find "$out" -name '*.part*')" ] || fail "SIG$sig: .part files left after the second run"
   same_as_single "$out"
   [ "$(for f in $done_before; do stat -c %i "$f" "${f%.result.json}.ply"; done)" = "$inodes" ] ||
     fail "SIG$sig: a scan done before the kill was segmented again"
@@ -114,10 +114,19 @@ done
 "$SEG" "$W/in/lower/jaw_1.ply" "$W/in/lower/jaw_3.ply" -o "$W/out_teeth" --teeth --quiet
 [ "$(ls "$W/out_teeth/jaw_1_teeth" | grep -c '^tooth_.*\.ply$')" -eq 14 ] || fail "--teeth: 14 tooth meshes expected for jaw_1"
 [ "$(ls "$W/out_teeth/jaw_3_teeth" | grep -c '^tooth_.*\.ply$')" -eq 13 ] || fail "--teeth: 13 tooth meshes expected for jaw_3 (36 missing)"
-[ -z "$(find "$W/out_teeth" -name '*.part')" ] || fail "--teeth: .part left"
+[ -z "$(find "$W/out_teeth" -name '*.part*')" ] || fail "--teeth: .part left"
 
 # 4. bad command lines
 "$SEG" "$W/in" > /dev/null 2>&1 && fail "batch without -o"
 "$SEG" "$W/in" -o "$W/x" --seeds s.json > /dev/null 2>&1 && fail "batch with --seeds"
 "$SEG" "$W/in/lower/jaw_1.ply" -o "$W/x.ply" --teeth > /dev/null 2>&1 && fail "--teeth for one scan"
+# 5. the output folder is the input folder: no scan is replaced by its labelled copy
+cp "$W/in/lower/jaw_1.ply" "$W/jaw_1_before.ply"
+set +e
+"$SEG" "$W/in/lower" -o "$W/in/lower" --quiet
+rc=$?
+set -e
+[ $rc -eq 6 ] || fail "-o the input folder: rc $rc, expected 6"
+cmp -s "$W/in/lower/jaw_1.ply" "$W/jaw_1_before.ply" || fail "-o the input folder: a scan was replaced"
+grep -q 'would replace it' "$W/in/lower/summary.csv" || fail "-o the input folder: no error row"
 echo "batch mode: all checks passed"

@@ -197,6 +197,13 @@ TEST(LabeledMeshIO, PolygonsAreSplitIntoTriangles)
   ASSERT_EQ(again.polygons.size(), 3u);
   EXPECT_EQ(again.polygons, ply.polygons);
   EXPECT_EQ(again.face_labels, ply.face_labels);
+  // a face that repeats a vertex, one that repeats a position, one with no area (the first
+  // crashed CGAL's triangulation; found by the fuzzer): a fan each, no crash
+  const DS::IO::Triangle_soup odd = DS::IO::read_triangle_soup(test_helpers::write_text(
+      "odd_faces.obj", "v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 1 1 0\nv 2 0 0\nv 3 0 0\n"
+                       "f 1 2 3 3 4 1\nf 1 2 5 3 4\nf 1 2 6 7\n"));
+  EXPECT_EQ(odd.triangulated_faces, 3u);
+  EXPECT_EQ(odd.triangles.size(), 4u + 3u + 2u);
 }
 
 TEST(LabeledMeshIO, ClearErrors)
@@ -556,12 +563,22 @@ TEST(LabeledMeshIO, DefectsAreRepairedWhereTheyAre)
 
 // a written file is whole or absent: no ".part" is left after a write, a file that cannot be
 // written throws and leaves nothing under its name, and a failed write keeps the old file
+// the files NAME.part* beside `path`
+std::size_t parts_of(const std::string& path)
+{
+  const std::filesystem::path p(path);
+  std::size_t n = 0;
+  for(const auto& e : std::filesystem::directory_iterator(p.parent_path()))
+    n += e.path().filename().string().rfind(p.filename().string() + ".part", 0) == 0 ? 1 : 0;
+  return n;
+}
+
 TEST(LabeledMeshIO, WritesAreWholeOrNothing)
 {
   const auto soup = square_soup();
   const std::string path = test_helpers::temp_path("whole.ply");
   DS::IO::write_labeled_PLY(path, soup, soup.face_labels, {});
-  EXPECT_FALSE(std::ifstream(path + ".part").good());
+  EXPECT_EQ(parts_of(path), 0u);
   EXPECT_EQ(DS::IO::read_triangle_soup(path).face_labels, soup.face_labels);
   const std::string missing = test_helpers::temp_path("no_such_folder") + "/out.ply";
   EXPECT_THROW(DS::IO::write_labeled_PLY(missing, soup, soup.face_labels, {}), DS::Input_error);
@@ -571,7 +588,7 @@ TEST(LabeledMeshIO, WritesAreWholeOrNothing)
   std::filesystem::create_directories(folder);
   EXPECT_THROW(DS::IO::write_labeled_PLY(folder, soup, soup.face_labels, {}), DS::Input_error);
   EXPECT_TRUE(std::filesystem::is_directory(folder));
-  EXPECT_FALSE(std::ifstream(folder + ".part").good());
+  EXPECT_EQ(parts_of(folder), 0u);
   // wrong sizes write nothing
   const std::string other = test_helpers::temp_path("never.ply");
   std::filesystem::remove(other);

@@ -28,12 +28,14 @@
 
 #include <algorithm>
 #include <array>
+#include <atomic>
 #include <fstream>
 #include <cstdio>
 #include <cstddef>
 #include <cstdint>
 #include <cstring>
 #include <map>
+#include <random>
 #include <string>
 #include <unordered_map>
 #include <vector>
@@ -166,11 +168,15 @@ inline std::vector<std::size_t> non_manifold_points(std::size_t n, const std::ve
   return out;
 }
 
-// writes `bytes` as the file `filename`, whole or not at all: into FILENAME.part, then renamed
+// writes `bytes` as the file `filename`, whole or not at all: into FILENAME.part.XXXXXXXX (a name
+// of its own, so that two writers of the same file never rename each other's half), then renamed
 // (a failed or interrupted write leaves no half-written file under the name)
 inline void write_whole_file(const std::string& filename, const std::string& bytes)
 {
-  const std::string part = filename + ".part";
+  static std::atomic<unsigned> counter{0};
+  char suffix[24];
+  std::snprintf(suffix, sizeof(suffix), ".part.%08x", unsigned(std::random_device()()) ^ (counter++ * 2654435761u));
+  const std::string part = filename + suffix;
   {
     std::ofstream os(part, std::ios::binary);
     if(!os)

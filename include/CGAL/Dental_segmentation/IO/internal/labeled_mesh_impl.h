@@ -729,12 +729,29 @@ inline void triangulate_file_faces(const std::string& filename, Triangle_soup& s
     if(f.size() > 3)
     {
       ++soup.triangulated_faces;
+      // CGAL's triangulation (a constrained Delaunay triangulation in the face's plane) needs a
+      // face of distinct points with a normal: a repeated vertex or position (found by the fuzzer:
+      // it crashed) or a face with no area gets a fan, whose degenerate triangles the repair
+      // leaves out
+      bool usable = true;
+      double normal[3] = {0, 0, 0};
+      std::set<std::array<double, 3> > at;
+      for(std::size_t k = 0; k < f.size(); ++k)
+      {
+        const auto& a = soup.points[f[k]];
+        const auto& b = soup.points[f[(k + 1) % f.size()]];
+        normal[0] += (a[1] - b[1]) * (a[2] + b[2]); // Newell's normal
+        normal[1] += (a[2] - b[2]) * (a[0] + b[0]);
+        normal[2] += (a[0] - b[0]) * (a[1] + b[1]);
+        usable = usable && at.insert(a).second;
+      }
+      usable = usable && normal[0] * normal[0] + normal[1] * normal[1] + normal[2] * normal[2] > 0;
       // the face alone as a mesh (its vertex k is the face's k-th point), triangulated by CGAL
       m.clear();
       vs.clear();
       for(std::size_t v : f)
         vs.push_back(m.add_vertex(Point(soup.points[v][0], soup.points[v][1], soup.points[v][2])));
-      const Polygon_mesh::Face_index face = m.add_face(vs);
+      const Polygon_mesh::Face_index face = usable ? m.add_face(vs) : Polygon_mesh::null_face();
       if(face != Polygon_mesh::null_face() && CGAL::Polygon_mesh_processing::triangulate_faces(m))
       {
         split = true;
