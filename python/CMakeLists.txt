@@ -31,6 +31,9 @@ if(DENTAL_SEGMENTATION_BUILD_TESTS)
     add_test(NAME python_binding
       COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/tests
       WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})
+    add_test(NAME python_example
+      COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/examples/segment_and_correct.py "" ${CMAKE_CURRENT_BINARY_DIR}/example_output)
+    set_tests_properties(python_example PROPERTIES ENVIRONMENT "PYTHONPATH=${CMAKE_BINARY_DIR}/python")
     set_tests_properties(python_binding PROPERTIES ENVIRONMENT
       "PYTHONPATH=${CMAKE_BINARY_DIR}/python;DS_SEGMENT_TEETH=$<TARGET_FILE:segment_teeth>;DS_TEST_DIR=${CMAKE_CURRENT_BINARY_DIR}/test_output")
   endif()
