@@ -25,6 +25,7 @@ import shutil
 import sys
 import tempfile
 import time
+import uuid
 
 EXTENSIONS = (".ply", ".stl", ".obj", ".off")
 
@@ -194,6 +195,9 @@ def run(inputs, out_dir, client, force=False, retries=2, progress=False, on_resu
     start = time.perf_counter()
     os.makedirs(out_dir, exist_ok=True)
     jobs = list_jobs(inputs, out_dir)
+    # keys of this run's own: a second run on the same client must not get the first one's
+    # results back (they are still on the cluster until the client lets them go)
+    run_id = uuid.uuid4().hex[:12]
     rows = [None] * len(jobs)
     seen = {}
     futures = {}
@@ -211,7 +215,7 @@ def run(inputs, out_dir, client, force=False, retries=2, progress=False, on_resu
         for o in outputs.values():
             seen[os.path.normpath(o)] = i
         f = client.submit(segment_one, source, base, out_dir, force, pure=False, retries=retries,
-                          key="segment-%d-%s" % (i, base.replace(os.sep, "/")))
+                          key="segment-%s-%d-%s" % (run_id, i, base.replace(os.sep, "/")))
         futures[f] = i
     if progress and futures:
         from distributed import progress as dask_progress
