@@ -134,22 +134,28 @@ inline bool is_inside(const std::filesystem::path& p, const std::filesystem::pat
   return true;
 }
 
-// the files and folders NAME.part* of the job's outputs (written by a run that was stopped)
+// the files and folders NAME.part* of the job's outputs (written by a run that was stopped); the
+// outputs share one folder, listed once
 inline void remove_parts(const Batch_job& job)
 {
   std::error_code e;
+  std::vector<std::string> prefixes;
   for(const std::string& o : job.outputs())
+    prefixes.push_back(std::filesystem::path(o).filename().string() + ".part");
+  const std::filesystem::path folder = std::filesystem::path(job.ply).parent_path();
+  std::vector<std::filesystem::path> stale;
+  for(std::filesystem::directory_iterator it(folder.empty() ? "." : folder, e), end; !e && it != end; it.increment(e))
   {
-    const std::filesystem::path p(o);
-    const std::string prefix = p.filename().string() + ".part";
-    std::vector<std::filesystem::path> stale;
-    for(std::filesystem::directory_iterator it(p.parent_path().empty() ? "." : p.parent_path(), e), end; !e && it != end;
-        it.increment(e))
-      if(it->path().filename().string().rfind(prefix, 0) == 0)
+    const std::string name = it->path().filename().string();
+    for(const std::string& prefix : prefixes)
+      if(name.rfind(prefix, 0) == 0)
+      {
         stale.push_back(it->path());
-    for(const auto& x : stale)
-      std::filesystem::remove_all(x, e);
+        break;
+      }
   }
+  for(const auto& x : stale)
+    std::filesystem::remove_all(x, e);
 }
 
 inline bool is_complete(const Batch_job& job)
@@ -265,8 +271,9 @@ struct Row
   Batch_result result;
 };
 
-inline void write_summary(const Batch_options& b, const std::vector<Batch_job>& jobs, const std::vector<Row>& rows,
-                          double seconds)
+// writes OUT_DIR/summary.json and summary.csv; returns the number of rows of each status
+inline std::map<std::string, std::size_t> write_summary(const Batch_options& b, const std::vector<Batch_job>& jobs,
+                                                        const std::vector<Row>& rows, double seconds)
 {
   namespace fs = std::filesystem;
   std::map<std::string, std::size_t> count;
@@ -276,11 +283,11 @@ inline void write_summary(const Batch_options& b, const std::vector<Batch_job>& 
   {
     const Batch_result& r = rows[i].result;
     ++count[rows[i].status];
+    const bool segmented = rows[i].status == "ok" || rows[i].status == "skipped";
     nlohmann::json j = to_json(r);
     j["file"] = jobs[i].input;
     j["status"] = rows[i].status;
-    j["outputs"] = rows[i].status == "ok" || rows[i].status == "skipped" ? nlohmann::json(jobs[i].outputs())
-                                                                          : nlohmann::json::array();
+    j["outputs"] = segmented ? nlohmann::json(jobs[i].outputs()) : nlohmann::json::array();
     list.push_back(j);
     std::string fdi, warnings;
     for(int n : r.fdi)
@@ -290,7 +297,7 @@ inline void write_summary(const Batch_options& b, const std::vector<Batch_job>& 
     char time[32];
     std::snprintf(time, sizeof(time), "%.3f", r.seconds);
     csv += csv_field(jobs[i].input) + "," + rows[i].status + "," + csv_field(r.error) + "," +
-           (rows[i].status == "ok" || rows[i].status == "skipped" ? std::to_string(r.teeth) : std::string()) + "," +
+           (segmented ? std::to_string(r.teeth) : std::string()) + "," +
            r.jaw + "," + fdi + "," + csv_field(warnings) + "," + time + "\n";
   }
   const nlohmann::json j{{"output_dir", b.output_dir},
@@ -305,6 +312,7 @@ inline void write_summary(const Batch_options& b, const std::vector<Batch_job>& 
   CGAL::Dental_segmentation::IO::internal::write_whole_file((fs::path(b.output_dir) / "summary.json").string(),
                                                             dump(j, 1) + "\n");
   CGAL::Dental_segmentation::IO::internal::write_whole_file((fs::path(b.output_dir) / "summary.csv").string(), csv);
+  return count;
 }
 
 struct Child
@@ -584,15 +592,10 @@ inline int run_batch(const Batch_options& b, const std::function<Batch_result(co
   }
   sigaction(SIGINT, &old_int, nullptr);
   sigaction(SIGTERM, &old_term, nullptr);
-  std::size_t ok = 0, skipped = 0;
-  for(const Row& r : rows)
-  {
-    ok += r.status == "ok" ? 1 : 0;
-    skipped += r.status == "skipped" ? 1 : 0;
-  }
+  std::map<std::string, std::size_t> count;
   try
   {
-    write_summary(b, jobs, rows, wall.time());
+    count = write_summary(b, jobs, rows, wall.time());
   }
   catch(const std::exception& x)
   {
@@ -604,7 +607,7 @@ inline int run_batch(const Batch_options& b, const std::function<Batch_result(co
     char line[512];
     std::snprintf(line, sizeof(line), "%zu scans: %zu segmented, %zu skipped (done before), %zu failed%s, in %.1f s "
                   "(%.2f scans/s, %zu at a time); summary in %s",
-                  jobs.size(), ok, skipped, failed, stop ? ", the rest interrupted" : "", wall.time(),
+                  jobs.size(), count["ok"], count["skipped"], failed, stop ? ", the rest interrupted" : "", wall.time(),
                   done > 0 ? double(done) / wall.time() : 0., b.jobs,
                   (fs::path(b.output_dir) / "summary.csv").string().c_str());
     report(line);

@@ -306,7 +306,7 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
           fdi[std::size_t(tooth.label)] = tooth.fdi;
         DS::IO::write_teeth3ds_json(
             out.json, DS::IO::teeth3ds_labels_from_face_labels(scan.input.points.size(), scan.input.triangles, labels,
-                                                                 fdi, "", DS::to_string(s->detection().arch.jaw)));
+                                                                 fdi, "", result.jaw));
         if(print)
           std::printf("wrote %s\n", out.json.c_str());
       }
@@ -368,7 +368,8 @@ int main(int argc, char** argv)
   CLI::App app{"Segment a dental scan into the gingiva and its teeth (Liao et al. 2015, harmonic fields); "
                "with several scans or a folder, segment them all (batch mode)."};
   std::vector<std::string> inputs;
-  std::string out, json_file, field_file, field_lines, seeds_file, teeth_dir, isoloop_cut;
+  std::string out;
+  Outputs single; // the outputs of one scan but its labelled PLY (`out`)
   Run_options r;
   bool quiet = false, force = false, teeth = false;
   std::size_t jobs = 0;
@@ -379,14 +380,14 @@ int main(int argc, char** argv)
       ->check(CLI::Range(1, 256));
   app.add_flag("--force", force, "batch mode: segment again the scans whose outputs are already complete");
   app.add_flag("--teeth", teeth, "batch mode: also one closed mesh per tooth, in OUT_DIR/PATH/NAME_teeth/");
-  app.add_option("--json", json_file, "Teeth3DS-style per-vertex FDI labels and instances");
-  app.add_option("--teeth-dir", teeth_dir, "one closed mesh per tooth (PLY, named by FDI number), holes filled and faired");
-  app.add_option("--isoloop-cut", isoloop_cut,
+  app.add_option("--json", single.json, "Teeth3DS-style per-vertex FDI labels and instances");
+  app.add_option("--teeth-dir", single.teeth_dir, "one closed mesh per tooth (PLY, named by FDI number), holes filled and faired");
+  app.add_option("--isoloop-cut", single.isoloop_cut,
                  "the kept part of the scan cut exactly along the chosen isolines, with their labels (PLY; before the refinement)");
-  app.add_option("--field", field_file, "the harmonic field as a vertex property and colours (PLY)");
-  app.add_option("--field-lines", field_lines, "draw into the field's PLY its isolines (0.1, ..., 0.9 but 0.5) or the chosen isoloops")
+  app.add_option("--field", single.field, "the harmonic field as a vertex property and colours (PLY)");
+  app.add_option("--field-lines", single.field_lines, "draw into the field's PLY its isolines (0.1, ..., 0.9 but 0.5) or the chosen isoloops")
       ->check(CLI::IsMember({"isolines", "isoloops"}));
-  app.add_option("--seeds", seeds_file, "corrections: [{\"point\": [x, y, z], \"label\": n}, ...] (0 = gingiva, K + 1 = a new tooth)");
+  app.add_option("--seeds", single.seeds, "corrections: [{\"point\": [x, y, z], \"label\": n}, ...] (0 = gingiva, K + 1 = a new tooth)");
   app.add_option("--jaw", r.jaw, "a hint: upper or lower")->check(CLI::IsMember({"upper", "lower"}));
   app.add_option("--up", r.up, "a hint for the occlusal direction (from the gum to the biting surfaces)")->expected(3);
   app.add_option("--refinement-band", r.refinement_band,
@@ -442,15 +443,8 @@ int main(int argc, char** argv)
       return COMMAND_LINE;
     }
     const DS::internal::Thread_limit thread_limit{std::size_t(thread_count)};
-    Outputs o;
-    o.ply = out;
-    o.json = json_file;
-    o.teeth_dir = teeth_dir;
-    o.field = field_file;
-    o.field_lines = field_lines;
-    o.isoloop_cut = isoloop_cut;
-    o.seeds = seeds_file;
-    const Batch_result result = segment_file(inputs[0], o, r, !quiet);
+    single.ply = out;
+    const Batch_result result = segment_file(inputs[0], single, r, !quiet);
     if(!quiet)
       for(const std::string& w : result.warnings)
         std::fprintf(stderr, "segment_teeth: warning: %s: %s\n", inputs[0].c_str(), w.c_str());
@@ -468,7 +462,8 @@ int main(int argc, char** argv)
     std::cerr << "segment_teeth: batch mode (several scans, a folder or -j) needs -o OUT_DIR\n";
     return COMMAND_LINE;
   }
-  if(!json_file.empty() || !teeth_dir.empty() || !field_file.empty() || !isoloop_cut.empty() || !seeds_file.empty())
+  if(!single.json.empty() || !single.teeth_dir.empty() || !single.field.empty() || !single.isoloop_cut.empty() ||
+     !single.seeds.empty())
   {
     std::cerr << "segment_teeth: --json, --teeth-dir, --field, --isoloop-cut and --seeds are for one scan; "
                  "the batch mode writes each scan's labelled PLY and JSON (and with --teeth its tooth meshes)\n";
@@ -490,7 +485,6 @@ int main(int argc, char** argv)
     o.json = job.json;
     o.teeth_dir = job.teeth_dir;
     o.whole_teeth_dir = true;
-    Batch_result result = segment_file(job.input, o, r, false);
-    return result;
+    return segment_file(job.input, o, r, false);
   });
 }

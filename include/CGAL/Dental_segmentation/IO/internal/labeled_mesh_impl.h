@@ -1028,21 +1028,23 @@ CGAL_DENTAL_SEGMENTATION_DECL Triangle_soup read_triangle_soup(const std::string
     for(double c : soup.points[i])
       if(!std::isfinite(c))
         throw Input_error(filename + ": point " + std::to_string(i) + " has a coordinate that is not finite");
-  // faces read as polygons (all but the binary PLY of triangles): checked, then triangles
-  for(std::size_t j = 0; j < soup.polygons.size(); ++j)
-    for(std::size_t v : soup.polygons[j])
-      if(v >= soup.points.size())
-        throw Input_error(filename + ": face " + std::to_string(j) + " refers to vertex " +
-                          std::to_string(v) + " but the file has " +
-                          std::to_string(soup.points.size()) + " vertices");
-  if(!soup.polygons.empty())
+  // the file's faces: polygons (all but the binary PLY of triangles), made triangles once their
+  // indices are checked, or the binary PLY's triangles
+  auto check_indices = [&](const auto& faces) {
+    for(std::size_t j = 0; j < faces.size(); ++j)
+      for(std::size_t v : faces[j])
+        if(v >= soup.points.size())
+          throw Input_error(filename + ": face " + std::to_string(j) + " refers to vertex " +
+                            std::to_string(v) + " but the file has " +
+                            std::to_string(soup.points.size()) + " vertices");
+  };
+  if(soup.polygons.empty())
+    check_indices(soup.triangles);
+  else
+  {
+    check_indices(soup.polygons);
     internal::triangulate_file_faces(filename, soup);
-  for(std::size_t j = 0; j < soup.triangles.size(); ++j)
-    for(std::size_t v : soup.triangles[j])
-      if(v >= soup.points.size())
-        throw Input_error(filename + ": face " + std::to_string(j) + " refers to vertex " +
-                          std::to_string(v) + " but the file has " +
-                          std::to_string(soup.points.size()) + " vertices");
+  }
   return soup;
 }
 
