@@ -73,22 +73,62 @@ struct Run
   std::size_t faces = 0, teeth = 0;
 };
 
-// 20 corrections of the segmentation `s`, as a user makes them: a gingiva seed on a tooth, a
-// tooth's seed on the gingiva next to it, a new tooth, a removal; the times of each, seconds
-std::vector<double> corrections(DS::Segmentation<Mesh>& s, const Mesh& mesh, int count)
+// one timed correction: its kind, and its time per stage (seconds)
+struct Correction
 {
-  std::vector<double> times;
+  int kind = 0;
+  double seed = 0;       // add_seed() / remove_seeds()
+  double solve = 0;      // the constraints set on the field, its update (and factorisation, if any)
+  double boundaries = 0; // isoloops, refinement and labels
+  double total = 0;      // all of it, seed to labels
+  bool factored = false; // the update factored the system again
+};
+const char* const correction_kinds[] = {"gingiva seed on a tooth", "tooth seed anywhere", "new tooth on a tooth",
+                                        "removal", "new tooth on the gingiva"};
+
+// `count` corrections of the segmentation `s`, as a user makes them, in turn: a gingiva seed on a
+// tooth, a tooth's seed anywhere, a new tooth on a tooth, a removal, a new tooth on the gingiva
+// (a vertex of a gingiva face near a tooth: a tooth the method missed)
+std::vector<Correction> corrections(DS::Segmentation<Mesh>& s, const Mesh& mesh, int count)
+{
+  std::vector<Correction> times;
   std::mt19937 random(7);
   std::vector<Mesh::Vertex_index> all(mesh.vertices().begin(), mesh.vertices().end());
+  std::vector<Mesh::Face_index> faces(mesh.faces().begin(), mesh.faces().end());
   for(int k = 0; k < count && !s.teeth().empty(); ++k)
   {
     const auto& teeth = s.teeth();
     const auto& tooth = teeth[std::size_t(random()) % teeth.size()];
     const Mesh::Vertex_index on_tooth = s.nearest_vertex(tooth.seed_points[std::size_t(random()) % tooth.seed_points.size()]);
+    Correction c;
+    c.kind = k % 5;
+    Mesh::Vertex_index on_gingiva;
+    if(c.kind == 4)
+    {
+      // the gingiva face nearest to a point 3 to 8 mm from this tooth's seed, on the mesh
+      const auto p = mesh.point(on_tooth);
+      double best = 1e300;
+      const double r = 3. + 5. * double(random() % 1000) / 1000.;
+      for(std::size_t f = 0; f < faces.size(); ++f)
+      {
+        if(s.face_labels()[f] != 0)
+          continue;
+        const auto v = mesh.target(mesh.halfedge(faces[f]));
+        const double d = std::abs(std::sqrt(CGAL::squared_distance(mesh.point(v), p)) - r);
+        if(d < best)
+        {
+          best = d;
+          on_gingiva = v;
+        }
+      }
+      if(best == 1e300)
+        continue;
+    }
+    const std::size_t factorizations = s.harmonic_field().number_of_factorizations();
     const double t0 = benchmark_floor::now();
     try
     {
-      switch(k % 4)
+      switch(c.kind)
       {
       case 0: // this spot is gingiva
         s.add_seed(on_tooth, 0);
@@ -99,18 +139,54 @@ std::vector<double> corrections(DS::Segmentation<Mesh>& s, const Mesh& mesh, int
       case 2: // a new tooth here
         s.add_seed(on_tooth, int(teeth.size()) + 1);
         break;
-      default: // remove the seeds around here
+      case 3: // remove the seeds around here
         s.remove_seeds(on_tooth, 1.);
+        break;
+      default: // a tooth the method missed, on the gingiva
+        s.add_seed(s.nearest_vertex(mesh.point(on_gingiva)), int(teeth.size()) + 1);
       }
+      c.seed = benchmark_floor::now() - t0;
       s.update();
     }
     catch(const DS::Parameter_error&)
     {
       continue; // a vertex cut away with the gingiva: not a correction a user could make
     }
-    times.push_back(benchmark_floor::now() - t0);
+    c.total = benchmark_floor::now() - t0;
+    c.solve = s.times().factor + s.times().solve;
+    c.boundaries = s.times().boundaries;
+    c.factored = s.harmonic_field().number_of_factorizations() != factorizations;
+    times.push_back(c);
   }
   return times;
+}
+
+// the corrections' stages, median per kind
+void print_corrections(const std::string& name, const std::vector<Correction>& corrections)
+{
+  std::printf("  corrections of %s, median ms per stage (seed: add_seed/remove_seeds; solve: constraints, update of\n"
+              "  the factor and solve; bounds: isoloops, refinement, labels; refactored: how many factored again):\n",
+              name.c_str());
+  std::printf("  %-26s %3s %7s %7s %7s %7s %7s %s\n", "kind", "n", "seed", "solve", "bounds", "total", "worst", "refactored");
+  for(int kind = 0; kind < 5; ++kind)
+  {
+    std::vector<double> seed, solve, bounds, total;
+    int factored = 0;
+    for(const Correction& c : corrections)
+      if(c.kind == kind)
+      {
+        seed.push_back(c.seed);
+        solve.push_back(c.solve);
+        bounds.push_back(c.boundaries);
+        total.push_back(c.total);
+        factored += c.factored ? 1 : 0;
+      }
+    if(total.empty())
+      continue;
+    std::printf("  %-26s %3zu %7.1f %7.1f %7.1f %7.1f %7.1f %d\n", correction_kinds[kind], total.size(), 1e3 * median(seed),
+                1e3 * median(solve), 1e3 * median(bounds), 1e3 * median(total),
+                1e3 * *std::max_element(total.begin(), total.end()), factored);
+  }
 }
 
 // the method again in order (CGAL::Sequential_tag), after `s` is timed: its time, and whether its
@@ -313,6 +389,7 @@ int main(int argc, char** argv)
       for(int k = 0; k < repeat; ++k)
         runs.push_back(run_file(f, out));
       std::vector<double> correction;
+      std::vector<Correction> timed;
       double prepare = 0;
       if(correction_count > 0)
       {
@@ -322,9 +399,13 @@ int main(int argc, char** argv)
         const double t0 = benchmark_floor::now();
         s.prepare_corrections();
         prepare = benchmark_floor::now() - t0;
-        correction = corrections(s, scan.mesh, correction_count);
+        timed = corrections(s, scan.mesh, correction_count);
+        for(const Correction& c : timed)
+          correction.push_back(c.total);
       }
       print(fs::path(f).filename().string(), runs, correction, prepare);
+      if(!timed.empty())
+        print_corrections(fs::path(f).filename().string(), timed);
     }
     for(std::size_t n : faces)
     {
@@ -343,7 +424,8 @@ int main(int argc, char** argv)
               "SimplicialLDLT analyse, factorise and solve of the plain cotangent Laplacian; whole: read, repair, mesh,\n"
               "method, labels and the two files of `segment_teeth SCAN -o OUT.ply --json OUT.json`; prep:\n"
               "Segmentation::prepare_corrections() (the factor that corrections modify); corr: median and worst of the\n"
-              "corrections (gingiva seed, tooth seed, new tooth, removal; each with update()); seq: the method with\n"
+              "corrections (gingiva seed, tooth seed, new tooth, removal, new tooth on the gingiva; each with update());\n"
+              "seq: the method with "
               "CGAL::Sequential_tag, /seq: the method's time over it (%s).\n",
               threads().c_str());
   if(labels_differ)

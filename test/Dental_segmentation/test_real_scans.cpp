@@ -377,7 +377,8 @@ TEST(RealScans, OneClickBringsBackAMissedTooth)
   EXPECT_GE(3 * back, clicks);
 }
 
-// corrections on real scans (the largest, and one of each dataset): twenty of the kinds the
+// corrections on real scans (the largest, and one of each dataset; every scan with
+// DENTAL_SEGMENTATION_CORRECTIONS_ON_ALL_SCANS set, about 35 s): twenty of the kinds the
 // benchmark times (a gingiva seed on a tooth, a tooth's seed somewhere, a new tooth, a removal),
 // each with update(), give the labels of a segmentation that extracts every tooth again; and most
 // corrections leave most teeth as they were
@@ -389,7 +390,7 @@ TEST(RealScans, CorrectionsGiveTheLabelsOfAFreshExtraction)
   std::vector<fs::path> files;
   std::set<std::string> datasets;
   for(const auto& f : all)
-    if(f.filename() == "Example_01.ply" || datasets.insert(f.parent_path().filename().string()).second)
+    if(std::getenv("DENTAL_SEGMENTATION_CORRECTIONS_ON_ALL_SCANS") || f.filename() == "Example_01.ply" || datasets.insert(f.parent_path().filename().string()).second)
       files.push_back(f);
   std::size_t corrections = 0, refined = 0, teeth = 0;
   for(const auto& f : files)

@@ -321,6 +321,24 @@ TEST(SegmentTeeth, CorrectionsWithUpdate)
   EXPECT_GT(s.harmonic_field().number_of_updates(), 0u);
 #endif
 
+  // gingiva seeds on every seed of a tooth drop it (it was kept with no seed and no face, and a
+  // caller that picked one of its seed points divided by zero), the later teeth's labels go down
+  {
+    const DS::Segmented_tooth t6 = s.teeth()[5], t7 = s.teeth()[6];
+    const std::size_t before_gingiva = s.teeth().size();
+    for(const Point& p : t6.seed_points)
+      s.add_seed(s.nearest_vertex(p), 0);
+    s.update();
+    ASSERT_EQ(s.teeth().size(), before_gingiva - 1);
+    for(const auto& t : s.teeth())
+    {
+      EXPECT_FALSE(t.seed_points.empty()) << "tooth " << t.label;
+      EXPECT_GT(t.area, 0.) << "tooth " << t.label;
+    }
+    EXPECT_EQ(s.teeth()[5].fdi, t7.fdi);
+    EXPECT_EQ(s.teeth()[5].label, 6);
+  }
+
   // bad corrections
   EXPECT_THROW(s.add_seed(v, int(K) + 2), DS::Parameter_error);
   EXPECT_THROW(s.add_seed(v, -1), DS::Parameter_error);

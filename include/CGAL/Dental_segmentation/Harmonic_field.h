@@ -236,6 +236,8 @@ public:
     m_component.resize(n);
     for(std::size_t i = 0; i < n; ++i)
       m_component[i] = sets.find_set(i);
+    m_value.assign(n, 0.);
+    m_slot.assign(n, -1);
   }
 
   /// \name Constraints
@@ -250,26 +252,38 @@ public:
       throw Parameter_error("Harmonic_field::add_constraint(): the value must be in [0, 1] (got " +
                             std::to_string(value) + ")");
     const std::size_t i = get(m_index, v);
-    if(m_constraints.emplace(i, value).second)
+    if(m_slot[i] < 0)
+    {
+      m_slot[i] = static_cast<long>(m_constrained.size());
+      m_constrained.push_back(i);
       m_set_changed = true;
-    else
-      m_constraints[i] = value;
+    }
+    m_value[i] = value;
   }
   /// removes the constraint of `v`, if any.
   void remove_constraint(vertex_descriptor v)
   {
-    if(m_constraints.erase(get(m_index, v)) > 0)
-      m_set_changed = true;
+    const std::size_t i = get(m_index, v);
+    if(m_slot[i] < 0)
+      return;
+    const std::size_t last = m_constrained.back();
+    m_constrained[std::size_t(m_slot[i])] = last;
+    m_slot[last] = m_slot[i];
+    m_constrained.pop_back();
+    m_slot[i] = -1;
+    m_set_changed = true;
   }
   /// removes all constraints.
   void clear_constraints()
   {
-    if(!m_constraints.empty())
+    if(!m_constrained.empty())
       m_set_changed = true;
-    m_constraints.clear();
+    for(std::size_t i : m_constrained)
+      m_slot[i] = -1;
+    m_constrained.clear();
   }
   /// the number of constrained vertices.
-  std::size_t number_of_constraints() const { return m_constraints.size(); }
+  std::size_t number_of_constraints() const { return m_constrained.size(); }
   /// @}
 
   /// \name Solving
@@ -279,18 +293,18 @@ public:
   /// \throws Error when there is no constraint or the factorisation fails.
   void precompute()
   {
-    if(m_constraints.empty())
+    if(m_constrained.empty())
       throw Error("Harmonic_field::precompute(): no constraint: the field is undefined");
     const std::size_t n = m_vertices.size();
     // vertices of components holding a constraint
     std::vector<bool> constrained_component(n, false);
-    for(const auto& c : m_constraints)
-      constrained_component[m_component[c.first]] = true;
+    for(std::size_t c : m_constrained)
+      constrained_component[m_component[c]] = true;
     m_row.assign(n, -1);
     m_unknowns.clear();
     for(std::size_t i = 0; i < n; ++i)
       if(constrained_component[m_component[i]] &&
-         (m_form != Constraint_form::HARD || m_constraints.count(i) == 0))
+         (m_form != Constraint_form::HARD || m_slot[i] < 0))
       {
         m_row[i] = static_cast<long>(m_unknowns.size());
         m_unknowns.push_back(i);
@@ -316,8 +330,8 @@ public:
         }
       const Eigen::SparseMatrix<double> La = restricted_laplacian(m_active, m_active_vertices.size());
       std::vector<char> fixed(m_active_vertices.size(), 0);
-      for(const auto& c : m_constraints)
-        fixed[std::size_t(m_active[c.first])] = 1;
+      for(std::size_t c : m_constrained)
+        fixed[std::size_t(m_active[c])] = 1;
       m_updatable.reset(new internal::Updatable_factor(La, fixed));
       m_updates_since_factor = 0;
       m_set_changed = false;
@@ -342,8 +356,8 @@ public:
       {
         Eigen::SparseMatrix<double> S(m, m);
         std::vector<Eigen::Triplet<double> > st;
-        for(const auto& c : m_constraints)
-          st.emplace_back(int(m_row[c.first]), int(m_row[c.first]), w2);
+        for(std::size_t c : m_constrained)
+          st.emplace_back(int(m_row[c]), int(m_row[c]), w2);
         S.setFromTriplets(st.begin(), st.end());
         A += S;
       }
@@ -385,18 +399,18 @@ public:
     const double w2 = m_w * m_w;
     if(m_form == Constraint_form::HARD)
     {
-      // b = -L_fc x_c
-      for(const auto& c : m_constraints)
-        for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, int(c.first)); it; ++it)
+      // b = -L_fc x_c, each row's terms in increasing order of the constrained vertex
+      for(int r = 0; r < m; ++r)
+        for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, int(m_unknowns[std::size_t(r)])); it; ++it)
         {
-          const long r = m_row[std::size_t(it.row())];
-          if(r >= 0)
-            b[r] -= it.value() * c.second;
+          const std::size_t c = std::size_t(it.row());
+          if(m_slot[c] >= 0)
+            b[r] -= it.value() * m_value[c];
         }
     }
     else
-      for(const auto& c : m_constraints)
-        b[m_row[c.first]] = w2 * c.second;
+      for(std::size_t c : m_constrained)
+        b[m_row[c]] = w2 * m_value[c];
     if(m > 0 && !m_solver.linear_solver(b, x))
       throw Error("Harmonic_field::update(): the solve failed");
     for(std::size_t i = 0; i < n; ++i)
@@ -404,12 +418,8 @@ public:
       double value = m_unconstrained_value;
       if(m_row[i] >= 0)
         value = x[m_row[i]];
-      else if(m_form == Constraint_form::HARD)
-      {
-        auto it = m_constraints.find(i);
-        if(it != m_constraints.end())
-          value = it->second;
-      }
+      else if(m_form == Constraint_form::HARD && m_slot[i] >= 0)
+        value = m_value[i];
       if(!std::isfinite(value))
         throw Error("Harmonic_field::update(): the solution is not finite (degenerate mesh or weights)");
       put(field, m_vertices[i], value);
@@ -431,7 +441,7 @@ public:
   void prepare_updates()
   {
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
-    if(updatable() && !m_updatable && !m_constraints.empty())
+    if(updatable() && !m_updatable && !m_constrained.empty())
     {
       m_prepare_updates = true;
       precompute();
@@ -486,23 +496,24 @@ private:
     const std::size_t n = m_vertices.size();
     if(m_factored && m_set_changed && m_updatable)
     {
+      // in increasing vertex order
       std::vector<std::size_t> added, removed;
       std::vector<char> component_has(n, 0);
       bool refactor = false;
-      for(const auto& c : m_constraints)
+      for(std::size_t c : m_constrained)
       {
-        component_has[m_component[c.first]] = 1;
-        if(m_active[c.first] < 0)
+        component_has[m_component[c]] = 1;
+        if(m_active[c] < 0)
           refactor = true; // a component without a constraint at the factorisation
-        else if(!m_updatable->is_constrained(std::size_t(m_active[c.first])))
-          added.push_back(std::size_t(m_active[c.first]));
       }
       for(std::size_t a = 0; a < m_active_vertices.size() && !refactor; ++a)
       {
         const std::size_t i = m_active_vertices[a];
         if(!component_has[m_component[i]])
           refactor = true; // a component lost its last constraint
-        else if(m_updatable->is_constrained(a) && m_constraints.count(i) == 0)
+        else if(m_slot[i] >= 0 && !m_updatable->is_constrained(a))
+          added.push_back(a);
+        else if(m_slot[i] < 0 && m_updatable->is_constrained(a))
           removed.push_back(a);
       }
       refactor = refactor || m_updates_since_factor + added.size() + removed.size() > maximum_updates;
@@ -519,15 +530,21 @@ private:
     if(!m_factored || m_set_changed || !m_updatable)
       precompute();
     // b: the constraint values at constrained vertices, -L_fc x_c at free ones
+    // (each row's terms in increasing order of the constrained vertex)
     std::vector<double> b(m_active_vertices.size(), 0.), x;
-    for(const auto& c : m_constraints)
+    for(std::size_t a = 0; a < m_active_vertices.size(); ++a)
     {
-      b[std::size_t(m_active[c.first])] = c.second;
-      for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, int(c.first)); it; ++it)
+      const std::size_t i = m_active_vertices[a];
+      if(m_slot[i] >= 0)
       {
-        const std::size_t j = std::size_t(it.row());
-        if(j != c.first && m_constraints.count(j) == 0 && m_active[j] >= 0)
-          b[std::size_t(m_active[j])] -= it.value() * c.second;
+        b[a] = m_value[i];
+        continue;
+      }
+      for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, int(i)); it; ++it)
+      {
+        const std::size_t c = std::size_t(it.row());
+        if(c != i && m_slot[c] >= 0)
+          b[a] -= it.value() * m_value[c];
       }
     }
     m_updatable->solve(b, x);
@@ -550,7 +567,10 @@ private:
   std::vector<vertex_descriptor> m_vertices;
   Eigen::SparseMatrix<double> m_L;
   std::vector<std::size_t> m_component;
-  std::map<std::size_t, double> m_constraints;
+  // the constraints: each vertex's value and its place in the list of constrained vertices (-1: none)
+  std::vector<double> m_value;
+  std::vector<long> m_slot;
+  std::vector<std::size_t> m_constrained;
   std::vector<long> m_row;
   std::vector<std::size_t> m_unknowns;
   std::size_t m_number_of_unconstrained = 0;

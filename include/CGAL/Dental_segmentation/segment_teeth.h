@@ -392,6 +392,8 @@ public:
     (`gingiva_distance`, found once at construction) within that distance of it, so that its
     whole crown can be its region (with CHOLMOD, more than 2000 changed constraints make the
     next `update()` factor again).
+    The constrained vertices leave the other teeth's seeds; a tooth left without a seed is
+    dropped, and the teeth after it have their labels lowered by one (as with `remove_seeds()`).
     Takes effect at `update()`.
     \throws Parameter_error when `label` is out of range or the gingiva cut removed `v`.
   */
@@ -435,6 +437,8 @@ public:
       auto& s = m_state->records[std::size_t(label - 1)].seeds;
       s.insert(s.end(), patch.begin(), patch.end());
     }
+    // a tooth whose every seed the patch took is dropped, as by remove_seeds()
+    drop_teeth_without_seeds();
   }
 
   /// removes the tooth and gingiva constraints (the user's gingiva seeds and the gingiva far from
@@ -464,9 +468,7 @@ public:
                                  m_state->gingiva_seeds.end());
     auto& g = m_state->distant_gingiva;
     g.erase(std::remove_if(g.begin(), g.end(), near), g.end());
-    m_state->records.erase(std::remove_if(m_state->records.begin(), m_state->records.end(),
-                                          [](const Tooth_record& r) { return r.seeds.empty(); }),
-                           m_state->records.end());
+    drop_teeth_without_seeds();
   }
 
   /// solves the field for the current seeds (factoring again only when the set of constrained
@@ -737,6 +739,13 @@ private:
       if(CGAL::squared_distance(c, km.point(kept_index(s))) <= reach * reach)
         return true;
     return false;
+  }
+
+  void drop_teeth_without_seeds()
+  {
+    m_state->records.erase(std::remove_if(m_state->records.begin(), m_state->records.end(),
+                                          [](const Tooth_record& r) { return r.seeds.empty(); }),
+                           m_state->records.end());
   }
 
   // the gingiva far from the teeth: the kept vertices farther than gingiva_distance from every

@@ -133,6 +133,16 @@ inline std::vector<char> minimum_cut(std::size_t n, const std::vector<std::pair<
   return side;
 }
 
+// the same, from the corners' vertex indices (3 per face, as Boundary_cache::corner_vertex)
+inline double face_side_value(const std::vector<std::uint32_t>& corner, const std::vector<double>& field, std::size_t f,
+                              int side)
+{
+  double x = 0;
+  for(std::size_t k = 3 * f; k < 3 * f + 3; ++k)
+    x += side_value(field[corner[k]], side) / 3.;
+  return x;
+}
+
 // The cut cost of each edge for the refinement: its length times exp(-k / curvature), clamped to
 // [e^-3, e^3], where k is the edge's dihedral angle over the distance between its faces' centroids
 // (a normal curvature across the edge, 1/mm), positive on a concave edge (a valley) and negative on
@@ -177,8 +187,7 @@ struct Refinement_workspace
 
 inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std::size_t t,
                          const std::vector<long>& seed_owner, int side, double chosen_level,
-                         const std::vector<Epick::Point_3>& centroid, const std::vector<double>& cut_cost,
-                         const std::vector<double>& face_area, const Boundary_options& o, std::vector<int>& label,
+                         const Boundary_cache& C, const Boundary_options& o, std::vector<int>& label,
                          std::vector<std::size_t>& faces_of, std::vector<std::vector<std::size_t> >& members,
                          Refinement_workspace& w, Boundary_cache::Refinement* record)
 {
@@ -194,18 +203,24 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
   }
   ++w.stamp;
   const int tooth = int(t) + 1;
-  const auto face_psi = [&](Face f) { return face_side_value(mesh, field, f, side); };
-  const auto read_face = [&](Face f) {
+  const std::vector<std::uint32_t>& corner = C.corner_vertex;
+  const std::vector<std::uint32_t>& across = C.across_face;
+  const std::size_t none = nf;
+  const auto face_psi = [&](std::size_t f) { return face_side_value(corner, field, f, side); };
+  const auto read_face = [&](std::size_t f) {
     if(record == nullptr || w.face_stamp[f] == w.stamp)
       return;
     w.face_stamp[f] = w.stamp;
-    record->labels.emplace_back(std::size_t(f), label[f]);
-    for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+    record->labels.emplace_back(f, label[f]);
+    for(std::size_t k = 3 * f; k < 3 * f + 3; ++k)
+    {
+      const std::size_t v = corner[k];
       if(w.vertex_stamp[v] != w.stamp)
       {
         w.vertex_stamp[v] = w.stamp;
-        record->field.emplace_back(std::size_t(v), field[v]);
+        record->field.emplace_back(v, field[v]);
       }
+    }
   };
   if(record != nullptr)
     record->own_faces = faces_of[std::size_t(tooth)];
@@ -216,22 +231,21 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
   // the tooth's faces: those of `members[tooth]` (which holds every face given to the tooth, and
   // maybe some it lost since) that are still its own
-  for(std::size_t fi : members[std::size_t(tooth)])
-    if(label[fi] == tooth && w.member_stamp[fi] != w.stamp)
+  for(std::size_t f : members[std::size_t(tooth)])
+    if(label[f] == tooth && w.member_stamp[f] != w.stamp)
     {
-      w.member_stamp[fi] = w.stamp;
-      const Face f(static_cast<Mesh::size_type>(fi));
+      w.member_stamp[f] = w.stamp;
       read_face(f);
-      for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+      for(std::size_t k = 3 * f; k < 3 * f + 3; ++k)
       {
-        const Face g = mesh.face(mesh.opposite(h));
-        if(g != Mesh::null_face() && label[g] != tooth)
+        const std::size_t g = across[k];
+        if(g != none && label[g] != tooth)
         {
-          for(Face x : {f, g})
+          for(std::size_t x : {f, g})
             if(w.distance[x] > 0)
             {
               w.distance[x] = 0;
-              queue.emplace(0., std::size_t(x));
+              queue.emplace(0., x);
             }
         }
       }
@@ -240,23 +254,23 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
   {
     const Entry e = queue.top();
     queue.pop();
-    const Face f(static_cast<Mesh::size_type>(e.second));
+    const std::size_t f = e.second;
     if(e.first > w.distance[f])
       continue;
     w.node[f] = band.size();
     band.push_back(f);
     read_face(f);
-    for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+    for(std::size_t k = 3 * f; k < 3 * f + 3; ++k)
     {
-      const Face g = mesh.face(mesh.opposite(h));
-      if(g == Mesh::null_face())
+      const std::size_t g = across[k];
+      if(g == none)
         continue;
       read_face(g);
-      const double d = e.first + std::sqrt(CGAL::squared_distance(centroid[f], centroid[g]));
+      const double d = e.first + C.across_distance[k];
       if(d <= o.refinement_band && d < w.distance[g] && face_psi(g) <= chosen_level + o.refinement_core)
       {
         w.distance[g] = d;
-        queue.emplace(d, std::size_t(g));
+        queue.emplace(d, g);
       }
     }
   }
@@ -268,28 +282,29 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
   const double big = 1e9;
   for(std::size_t i = 0; i < band.size(); ++i)
   {
-    const Face f(static_cast<Mesh::size_type>(band[i]));
+    const std::size_t f = band[i];
     bool own_seed = false, other_seed = false;
-    for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
+    for(std::size_t k = 3 * f; k < 3 * f + 3; ++k)
     {
-      own_seed = own_seed || seed_owner[v] == long(t);
-      other_seed = other_seed || (seed_owner[v] != -1 && seed_owner[v] != long(t));
+      const long owner = seed_owner[corner[k]];
+      own_seed = own_seed || owner == long(t);
+      other_seed = other_seed || (owner != -1 && owner != long(t));
     }
     if(record != nullptr)
-      record->seed_code.emplace_back(std::size_t(f), char((own_seed ? 1 : 0) | (other_seed ? 2 : 0)));
+      record->seed_code.emplace_back(f, char((own_seed ? 1 : 0) | (other_seed ? 2 : 0)));
     const double d = (face_psi(f) - chosen_level) / 0.1;
-    cost[i][1] += o.refinement_field * face_area[f] * (std::max)(0., -d);
-    cost[i][0] += o.refinement_field * face_area[f] * (std::max)(0., d);
+    cost[i][1] += o.refinement_field * C.face_area[f] * (std::max)(0., -d);
+    cost[i][0] += o.refinement_field * C.face_area[f] * (std::max)(0., d);
     if(own_seed)
       cost[i][0] += big;
     if(other_seed)
       cost[i][1] += big;
-    for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+    for(std::size_t k = 3 * f; k < 3 * f + 3; ++k)
     {
-      const Face g = mesh.face(mesh.opposite(h));
-      if(g == Mesh::null_face())
+      const std::size_t g = across[k];
+      if(g == none)
         continue;
-      const double wt = cut_cost[mesh.edge(h)];
+      const double wt = C.cut_cost[C.across_edge[k]];
       if(w.node[g] == std::size_t(-1))
         cost[i][label[g] == tooth ? 0 : 1] += wt; // a fixed neighbour outside the band
       else if(w.node[g] > i)
@@ -302,22 +317,22 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
   const std::vector<char> graph_label = minimum_cut(band.size(), graph_edges, graph_weights, cost);
   // faces won by the tooth, and faces it lost, which take the label of a neighbour outside it
   std::vector<std::pair<std::size_t, int> > before;
-  const auto set_label = [&](Face f, int l) {
+  const auto set_label = [&](std::size_t f, int l) {
     if(label[f] == l)
       return;
-    before.emplace_back(std::size_t(f), label[f]);
+    before.emplace_back(f, label[f]);
     if(label[f] >= 0)
       --faces_of[std::size_t(label[f])];
     label[f] = l;
     if(l >= 0)
       ++faces_of[std::size_t(l)];
     if(l > 0)
-      members[std::size_t(l)].push_back(std::size_t(f));
+      members[std::size_t(l)].push_back(f);
   };
-  std::vector<Face> lost;
+  std::vector<std::size_t> lost;
   for(std::size_t i = 0; i < band.size(); ++i)
   {
-    const Face f(static_cast<Mesh::size_type>(band[i]));
+    const std::size_t f = band[i];
     if(graph_label[i] == 1)
       set_label(f, tooth);
     else if(label[f] == tooth)
@@ -328,15 +343,15 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
   }
   for(std::size_t pass = 0; !lost.empty() && pass < band.size(); ++pass)
   {
-    std::vector<Face> left;
-    std::vector<std::pair<Face, int> > taken;
-    for(Face f : lost)
+    std::vector<std::size_t> left;
+    std::vector<std::pair<std::size_t, int> > taken;
+    for(std::size_t f : lost)
     {
       int l = -1;
-      for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+      for(std::size_t k = 3 * f; k < 3 * f + 3; ++k)
       {
-        const Face g = mesh.face(mesh.opposite(h));
-        if(g != Mesh::null_face() && label[g] >= 0 && label[g] != tooth)
+        const std::size_t g = across[k];
+        if(g != none && label[g] >= 0 && label[g] != tooth)
         {
           l = label[g];
           break;
@@ -353,7 +368,7 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
       break;
     lost.swap(left);
   }
-  for(Face f : lost)
+  for(std::size_t f : lost)
     set_label(f, 0);
   for(std::size_t f : band)
   {
@@ -458,9 +473,10 @@ inline char seed_code_of(const std::vector<long>& seed_owner, std::size_t v, std
 // choice as in the global sweep this replaced; the invalid levels' figures are 0.
 inline void compute_family(const Mesh& mesh, const std::vector<double>& field, std::size_t t,
                            const std::vector<std::size_t>& seeds, int side, const std::vector<long>& seed_owner,
-                           const std::vector<double>& level, const std::vector<double>& vertex_area,
+                           const std::vector<double>& level, const Boundary_cache& C,
                            const Boundary_options& o, Flood_workspace& w, Boundary_cache::Family& fam)
 {
+  const std::vector<double>& vertex_area = C.vertex_area;
   const std::size_t nv = mesh.number_of_vertices(), K = level.size();
   if(w.mark.size() != nv || w.face_mark.size() != mesh.number_of_faces())
   {
@@ -517,8 +533,8 @@ inline void compute_family(const Mesh& mesh, const std::vector<double>& field, s
     w.local[e.second] = P.size();
     P.push_back(e.second);
     B.push_back(water);
-    for(Vertex u : CGAL::vertices_around_target(mesh.halfedge(Vertex(static_cast<Mesh::size_type>(e.second))), mesh))
-      explore(std::size_t(u));
+    for(std::size_t k = C.neighbor_start[e.second]; k < C.neighbor_start[e.second + 1]; ++k)
+      explore(C.neighbor[k]);
   }
   // in the region at level c: taken, with a water above c
   const auto in_region = [&](std::size_t v, double c) {
@@ -568,10 +584,11 @@ inline void compute_family(const Mesh& mesh, const std::vector<double>& field, s
         const std::size_t i = order[next++];
         sets.make_set(i);
         added[i] = 1;
-        for(Vertex u : CGAL::vertices_around_target(mesh.halfedge(Vertex(static_cast<Mesh::size_type>(P[i]))), mesh))
+        for(std::size_t k = C.neighbor_start[P[i]]; k < C.neighbor_start[P[i] + 1]; ++k)
         {
+          const std::size_t u = C.neighbor[k];
           const std::size_t j = w.local[u];
-          if(w.mark[u] != w.stamp || j >= P.size() || P[j] != std::size_t(u) || !added[j])
+          if(w.mark[u] != w.stamp || j >= P.size() || P[j] != u || !added[j])
             continue;
           const std::size_t ri = sets.find_set(i), rj = sets.find_set(j);
           if(ri != rj)
@@ -592,9 +609,10 @@ inline void compute_family(const Mesh& mesh, const std::vector<double>& field, s
   {
     std::vector<double> gradient_length(K, 0.);
     for(std::size_t v : P)
-      for(Face f : CGAL::faces_around_target(mesh.halfedge(Vertex(static_cast<Mesh::size_type>(v))), mesh))
+      for(std::size_t fk = C.incident_start[v]; fk < C.incident_start[v + 1]; ++fk)
       {
-        if(f == Mesh::null_face() || w.face_mark[f] == w.stamp)
+        const Face f(static_cast<Mesh::size_type>(C.incident[fk]));
+        if(w.face_mark[f] == w.stamp)
           continue;
         w.face_mark[f] = w.stamp;
         double lo = 2., hi = -1.;
@@ -670,10 +688,13 @@ inline bool family_holds(const Boundary_cache::Family& fam, std::size_t t, const
 {
   if(fam.side != side || fam.seeds != seeds)
     return false;
+  const std::size_t K = level.size();
   for(std::size_t i = 0; i < fam.zone.size(); ++i)
   {
-    const std::size_t v = fam.zone[i];
-    if(bucket_of(level, side_value(field[v], side)) != fam.zone_bucket[i] ||
+    // bucket_of(level, x) == b: level[b - 1] < x <= level[b]
+    const std::size_t v = fam.zone[i], b = std::size_t(fam.zone_bucket[i]);
+    const double x = side_value(field[v], side);
+    if((b > 0 && !(level[b - 1] < x)) || (b < K && !(x <= level[b])) ||
        seed_code_of(seed_owner, v, t) != fam.zone_seed[i])
       return false;
   }
@@ -729,6 +750,46 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
       C.centroid[f] = CGAL::centroid(mesh.point(mesh.source(h)), mesh.point(mesh.target(h)),
                                      mesh.point(mesh.target(mesh.next(h))));
     }
+    C.corner_vertex.assign(3 * nf, 0);
+    C.across_face.assign(3 * nf, std::uint32_t(nf));
+    C.across_edge.assign(3 * nf, 0);
+    C.across_distance.assign(3 * nf, 0.);
+    for(Face f : mesh.faces())
+    {
+      std::size_t k = 3 * std::size_t(f);
+      for(auto h : CGAL::halfedges_around_face(mesh.halfedge(f), mesh))
+      {
+        C.corner_vertex[k] = std::uint32_t(mesh.target(h));
+        C.across_edge[k] = std::uint32_t(mesh.edge(h));
+        const Face g = mesh.face(mesh.opposite(h));
+        if(g != Mesh::null_face())
+        {
+          C.across_face[k] = std::uint32_t(g);
+          C.across_distance[k] = std::sqrt(CGAL::squared_distance(C.centroid[f], C.centroid[g]));
+        }
+        ++k;
+      }
+    }
+    C.neighbor_start.assign(nv + 1, 0);
+    C.incident_start.assign(nv + 1, 0);
+    C.neighbor.clear();
+    C.incident.clear();
+    for(Vertex v : mesh.vertices())
+    {
+      if(mesh.halfedge(v) == Mesh::null_halfedge()) // an isolated vertex
+      {
+        C.neighbor_start[std::size_t(v) + 1] = std::uint32_t(C.neighbor.size());
+        C.incident_start[std::size_t(v) + 1] = std::uint32_t(C.incident.size());
+        continue;
+      }
+      for(Vertex u : CGAL::vertices_around_target(mesh.halfedge(v), mesh))
+        C.neighbor.push_back(std::uint32_t(u));
+      for(Face f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+        if(f != Mesh::null_face())
+          C.incident.push_back(std::uint32_t(f));
+      C.neighbor_start[std::size_t(v) + 1] = std::uint32_t(C.neighbor.size());
+      C.incident_start[std::size_t(v) + 1] = std::uint32_t(C.incident.size());
+    }
   }
   const int K = o.isoline_count;
   std::vector<double> level(static_cast<std::size_t>(K));
@@ -758,7 +819,6 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
       }
     }
   }
-
   // each tooth's family: kept when it holds, else computed
   // (each tooth's family from the field, its seeds and the mesh alone: in parallel when asked)
   std::vector<Boundary_cache::Family> families(T);
@@ -769,7 +829,7 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
       families[t] = std::move(C.families[std::size_t(old_of[t])]);
     else
     {
-      compute_family(mesh, field, t, seeds[t], side[t], seed_owner, level, C.vertex_area, o, flood, families[t]);
+      compute_family(mesh, field, t, seeds[t], side[t], seed_owner, level, C, o, flood, families[t]);
       computed[t] = 1;
     }
   });
@@ -783,31 +843,25 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
       if(vertex_label[v] == 0)
         vertex_label[v] = int(t) + 1;
   }
+  // each face's label (two or three corners in one region), and the faces around each tooth's
+  // region (in increasing order) for its loops
   std::vector<int> face_label(nf, 0);
-  for(Face f : mesh.faces())
+  std::vector<std::vector<Face> > candidates(T);
+  for(std::size_t f = 0; f < nf; ++f)
   {
-    int l[3], n = 0;
-    for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-      l[n++ % 3] = vertex_label[v];
+    const int l[3] = {vertex_label[C.corner_vertex[3 * f]], vertex_label[C.corner_vertex[3 * f + 1]],
+                      vertex_label[C.corner_vertex[3 * f + 2]]};
     if(l[0] > 0 && (l[0] == l[1] || l[0] == l[2]))
       face_label[f] = l[0];
     else if(l[1] > 0 && l[1] == l[2])
       face_label[f] = l[1];
-  }
-  // the faces around each tooth's region (in increasing order) for its loops
-  std::vector<std::vector<Face> > candidates(T);
-  for(Face f : mesh.faces())
-  {
-    int seen[3], n = 0;
-    for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(f), mesh))
-    {
-      const int l = vertex_label[v];
-      if(l > 0 && std::find(seen, seen + n, l) == seen + n)
-      {
-        seen[n++] = l;
-        candidates[std::size_t(l - 1)].push_back(f);
-      }
-    }
+    const Face face(static_cast<Mesh::size_type>(f));
+    if(l[0] > 0)
+      candidates[std::size_t(l[0] - 1)].push_back(face);
+    if(l[1] > 0 && l[1] != l[0])
+      candidates[std::size_t(l[1] - 1)].push_back(face);
+    if(l[2] > 0 && l[2] != l[0] && l[2] != l[1])
+      candidates[std::size_t(l[2] - 1)].push_back(face);
   }
   // per side, the value whose super-level sets are that side's regions (since every level is
   // above 0.5, the other side's vertices are below it anyway, and the isolines are where the
@@ -879,9 +933,9 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
         for(std::size_t i = 0; replay && i < r.seed_code.size(); ++i)
         {
           char code = 0;
-          for(Vertex v : CGAL::vertices_around_face(mesh.halfedge(Face(static_cast<Mesh::size_type>(r.seed_code[i].first))), mesh))
+          for(std::size_t k = 3 * r.seed_code[i].first; k < 3 * r.seed_code[i].first + 3; ++k)
           {
-            const char c = seed_code_of(seed_owner, v, t);
+            const char c = seed_code_of(seed_owner, C.corner_vertex[k], t);
             code = char(code | (c == 1 ? 1 : c == 2 ? 2 : 0));
           }
           replay = code == r.seed_code[i].second;
@@ -914,8 +968,7 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
         r.seeds = seeds[t];
         r.side = side[t];
         r.level = b.level;
-        refine_tooth(mesh, field, t, seed_owner, side[t], b.level, C.centroid, C.cut_cost, C.face_area, o, face_label,
-                     faces_of, members, work, &r);
+        refine_tooth(mesh, field, t, seed_owner, side[t], b.level, C, o, face_label, faces_of, members, work, &r);
         ++C.computed_refinements;
       }
     }
