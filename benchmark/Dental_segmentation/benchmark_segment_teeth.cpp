@@ -78,7 +78,7 @@ struct Correction
 {
   int kind = 0;
   double seed = 0;       // add_seed() / remove_seeds()
-  double solve = 0;      // the constraints set on the field, its update (and factorisation, if any)
+  double solve = 0;      // the field's update (its factor changed in place, or factored again) and solve
   double boundaries = 0; // isoloops, refinement and labels
   double total = 0;      // all of it, seed to labels
   bool factored = false; // the update factored the system again
@@ -164,8 +164,9 @@ std::vector<Correction> corrections(DS::Segmentation<Mesh>& s, const Mesh& mesh,
 // the corrections' stages, median per kind
 void print_corrections(const std::string& name, const std::vector<Correction>& corrections)
 {
-  std::printf("  corrections of %s, median ms per stage (seed: add_seed/remove_seeds; solve: constraints, update of\n"
-              "  the factor and solve; bounds: isoloops, refinement, labels; refactored: how many factored again):\n",
+  std::printf("  corrections of %s, median ms per stage (seed: add_seed/remove_seeds; solve: the field's update,\n"
+              "  the factor changed in place and the solve; bounds: isoloops, refinement, labels; total: all of it, with\n"
+              "  the constraints set on the field before the solve; refactored: how many factored again):\n",
               name.c_str());
   std::printf("  %-26s %3s %7s %7s %7s %7s %7s %s\n", "kind", "n", "seed", "solve", "bounds", "total", "worst", "refactored");
   for(int kind = 0; kind < 5; ++kind)

@@ -379,7 +379,8 @@ TEST(RealScans, OneClickBringsBackAMissedTooth)
 
 // corrections on real scans (the largest, and one of each dataset; every scan with
 // DENTAL_SEGMENTATION_CORRECTIONS_ON_ALL_SCANS set, about 35 s): twenty of the kinds the
-// benchmark times (a gingiva seed on a tooth, a tooth's seed somewhere, a new tooth, a removal),
+// benchmark times (a gingiva seed on a tooth, a tooth's seed somewhere, a new tooth, a removal, a
+// new tooth on the gingiva),
 // each with update(), give the labels of a segmentation that extracts every tooth again; and most
 // corrections leave most teeth as they were
 TEST(RealScans, CorrectionsGiveTheLabelsOfAFreshExtraction)
@@ -409,13 +410,31 @@ TEST(RealScans, CorrectionsGiveTheLabelsOfAFreshExtraction)
       const Mesh::Vertex_index on_tooth = s.nearest_vertex(tooth.seed_points[std::size_t(random()) % tooth.seed_points.size()]);
       const Mesh::Vertex_index anywhere = s.nearest_vertex(scan.mesh.point(vertices[std::size_t(random()) % vertices.size()]));
       const int label = tooth.label, added = int(s.teeth().size()) + 1;
+      // for a new tooth on the gingiva: a vertex of a gingiva face about 5 mm from the seed
+      Mesh::Vertex_index on_gingiva = on_tooth;
+      if(k % 5 == 4)
+      {
+        double best = 1e300;
+        std::size_t fi = 0;
+        for(auto f : scan.mesh.faces())
+        {
+          const auto v = scan.mesh.target(scan.mesh.halfedge(f));
+          const double d = std::abs(std::sqrt(CGAL::squared_distance(scan.mesh.point(v), scan.mesh.point(on_tooth))) - 5.);
+          if(s.face_labels()[fi++] == 0 && d < best)
+          {
+            best = d;
+            on_gingiva = v;
+          }
+        }
+      }
       const auto apply = [&](DS::Segmentation<Mesh>& seg) {
-        switch(k % 4)
+        switch(k % 5)
         {
         case 0: seg.add_seed(on_tooth, 0); break;
         case 1: seg.add_seed(anywhere, label); break;
         case 2: seg.add_seed(on_tooth, added); break;
-        default: seg.remove_seeds(on_tooth, 1.);
+        case 3: seg.remove_seeds(on_tooth, 1.); break;
+        default: seg.add_seed(seg.nearest_vertex(scan.mesh.point(on_gingiva)), added);
         }
       };
       try

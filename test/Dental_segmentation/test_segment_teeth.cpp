@@ -335,8 +335,22 @@ TEST(SegmentTeeth, CorrectionsWithUpdate)
       EXPECT_FALSE(t.seed_points.empty()) << "tooth " << t.label;
       EXPECT_GT(t.area, 0.) << "tooth " << t.label;
     }
-    EXPECT_EQ(s.teeth()[5].fdi, t7.fdi);
-    EXPECT_EQ(s.teeth()[5].label, 6);
+    EXPECT_EQ(s.teeth()[5].seed_points, t7.seed_points);
+  }
+  // several corrections before one update() use the labels of the last result: a stroke that
+  // takes every seed of tooth 2, then a seed for tooth 9, which is tooth 8 after the update
+  {
+    const DS::Segmented_tooth t2 = s.teeth()[1], t9 = s.teeth()[8];
+    const std::size_t teeth_before = s.teeth().size();
+    for(const Point& p : t2.seed_points)
+      s.add_seed(s.nearest_vertex(p), 0);
+    const Point far_side = t9.seed_points.front();
+    s.add_seed(s.nearest_vertex(far_side), t9.label);
+    s.update();
+    ASSERT_EQ(s.teeth().size(), teeth_before - 1);
+    const auto& seeds8 = s.teeth()[7].seed_points;
+    for(const Point& p : t9.seed_points)
+      EXPECT_NE(std::find(seeds8.begin(), seeds8.end(), p), seeds8.end()) << "tooth 9's seed is not tooth 8's";
   }
 
   // bad corrections

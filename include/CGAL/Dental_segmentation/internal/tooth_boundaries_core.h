@@ -17,6 +17,7 @@
 #include <CGAL/Dental_segmentation/internal/config.h>
 #include <CGAL/Dental_segmentation/internal/gingiva_cut_core.h>
 
+#include <limits>
 #include <string>
 #include <utility>
 #include <cstdint>
@@ -107,15 +108,18 @@ struct Boundary_options
 // of its faces, of its band and of the faces around the band, the seeds there, its level and the
 // field at their vertices: when the labels, seeds and level are the same and the field moved by
 // less than `refinement_tolerance` at every one of those vertices, its cut is the same (up to a
-// tie between two cuts within that tolerance) and it is replayed. The tolerance is 1e-3 of the
-// field's range (an isoline moves by it over |grad field|), and it changes the refinement's
-// costs by 1e-3 / 0.1 of the field term's weight per face area. A correction's change of the
-// field falls off by about 5 times per tooth along the arch (measured on the 100k-face scan), so
-// that 1e-5 refined two or three teeth more per correction; with 1e-3, 1228 corrections on the
-// 62 real scans gave the labels of a fresh extraction every time.
+// tie between two cuts within that tolerance) and it is replayed. The band is then the same,
+// exactly: the field must also have moved by less than the margin of every face the band's flood
+// tested against its threshold. The tolerance is 1e-4 of the field's range (an isoline moves by
+// it over |grad field|), and it changes the refinement's costs by at most 1e-4 / 0.1 of the
+// field term's weight per face area. A correction's change of the field falls off by about 5
+// times per tooth along the arch (measured on the 100k-face scan). On 1229 corrections of the 62
+// real scans (test RealScans.CorrectionsGiveTheLabelsOfAFreshExtraction with
+// DENTAL_SEGMENTATION_CORRECTIONS_ON_ALL_SCANS): 1e-5 refined 48 % of the teeth again, 1e-4 41 %,
+// both with the labels of a fresh extraction every time; 1e-3 gave other labels once (a tie).
 struct Boundary_cache
 {
-  double refinement_tolerance = 1e-3;
+  double refinement_tolerance = 1e-4;
   // of the mesh
   const void* mesh = nullptr;
   std::size_t vertices = 0, faces = 0;
@@ -154,6 +158,8 @@ struct Boundary_cache
     std::vector<std::pair<std::size_t, double> > field;   // vertex, field then
     std::vector<std::pair<std::size_t, char> > seed_code; // band face, 1 own seed, 2 another's, 3 both
     std::vector<std::pair<std::size_t, int> > writes;     // face, its label after
+    // the smallest |value - threshold| of the faces the band's flood tested against its threshold
+    double band_margin = std::numeric_limits<double>::infinity();
   };
   std::vector<Family> families;
   std::vector<Refinement> refinements;

@@ -267,7 +267,13 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
         continue;
       read_face(g);
       const double d = e.first + C.across_distance[k];
-      if(d <= o.refinement_band && d < w.distance[g] && face_psi(g) <= chosen_level + o.refinement_core)
+      if(d > o.refinement_band || !(d < w.distance[g]))
+        continue;
+      // the one test that reads the field: its margin bounds the moves that keep the band
+      const double margin = face_psi(g) - (chosen_level + o.refinement_core);
+      if(record != nullptr)
+        record->band_margin = (std::min)(record->band_margin, std::abs(margin));
+      if(margin <= 0)
       {
         w.distance[g] = d;
         queue.emplace(d, g);
@@ -928,8 +934,15 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
                  r.own_faces == faces_of[t + 1] && !r.labels.empty();
         for(std::size_t i = 0; replay && i < r.labels.size(); ++i)
           replay = face_label[r.labels[i].first] == renumbered(r.labels[i].second);
+        // the field moved by at most the tolerance, and by less than every band test's margin (a
+        // face's value is the mean of its corners', so it moved by at most as much)
+        double moved = 0;
         for(std::size_t i = 0; replay && i < r.field.size(); ++i)
-          replay = std::abs(field[r.field[i].first] - r.field[i].second) <= C.refinement_tolerance;
+        {
+          moved = (std::max)(moved, std::abs(field[r.field[i].first] - r.field[i].second));
+          replay = moved <= C.refinement_tolerance;
+        }
+        replay = replay && moved + 1e-12 < r.band_margin;
         for(std::size_t i = 0; replay && i < r.seed_code.size(); ++i)
         {
           char code = 0;
