@@ -413,9 +413,11 @@ PYBIND11_MODULE(_dental_segmentation, m)
       .def_property_readonly("number_of_faces", &Py_segmentation::number_of_faces)
       .def("add_seed", &Py_segmentation::add_seed, py::arg("point"), py::arg("label"),
            "constrains the vertex nearest to `point` (3 coordinates, or a stroke: k x 3) to tooth `label` (1..K), "
-           "the gingiva (0) or a new tooth (K + 1); call update() after the corrections")
+           "the gingiva (0) or a new tooth (K + 1); call update() after the corrections (until then, labels are those "
+           "of the last result; a tooth left without seeds is dropped at update())")
       .def("remove_seeds", &Py_segmentation::remove_seeds, py::arg("point"), py::arg("radius"),
-           "removes the constraints within `radius` mm of the vertex nearest to `point`")
+           "removes the constraints within `radius` mm of the vertex nearest to `point` (a tooth left without seeds "
+           "is dropped at update())")
       .def("update", &Py_segmentation::update, "recomputes the labels after corrections (the GIL is released)")
       .def("_teeth3ds_json", &Py_segmentation::teeth3ds_json, py::arg("id_patient") = "", py::arg("path") = "")
       .def("write_labeled_ply", &Py_segmentation::write_labeled_ply, py::arg("path"),

@@ -130,16 +130,19 @@ def _tune_malloc():
         pass  # not glibc
 
 
-def segment_one(source, base, out_dir, force=False, threads=1):
+def segment_one(source, base, out_dir, force=False, threads=1, run=None):
     """One scan, on a worker: its outputs written whole, or skipped when they all exist. Returns
-    the summary's row for it."""
+    the summary's row for it. `run`, the run's id, goes into the record: a task run again in the
+    same run (its worker died after it wrote its outputs, before its result reached the client)
+    finds its own record and reports it "ok", not "skipped"."""
     import dental_segmentation as ds
     _tune_malloc()
     outputs = outputs_of(out_dir, base)
     if not force and all(os.path.exists(p) for p in outputs.values()):
         try:
             with open(outputs["record"]) as f:
-                return _row(source, "skipped", json.load(f))
+                record = json.load(f)
+            return _row(source, "ok" if run is not None and record.get("run") == run else "skipped", record)
         except (OSError, ValueError):
             pass  # an unreadable record: segmented again
     for p in outputs.values():
@@ -161,6 +164,8 @@ def segment_one(source, base, out_dir, force=False, threads=1):
                   "fdi": [t.fdi for t in s.teeth], "warnings": list(s.warnings),
                   "seconds": time.perf_counter() - start}
         record = dict(result, file=source)
+        if run is not None:
+            record["run"] = run
         _write_whole(outputs["record"], json.dumps(record, indent=1) + "\n")
         return _row(source, "ok", result)
     except Exception as e:  # an error row, not a retry: retries are for workers that die
@@ -214,7 +219,7 @@ def run(inputs, out_dir, client, force=False, retries=2, progress=False, on_resu
             continue
         for o in outputs.values():
             seen[os.path.normpath(o)] = i
-        f = client.submit(segment_one, source, base, out_dir, force, pure=False, retries=retries,
+        f = client.submit(segment_one, source, base, out_dir, force, run=run_id, pure=False, retries=retries,
                           key="segment-%s-%d-%s" % (run_id, i, base.replace(os.sep, "/")))
         futures[f] = i
     if progress and futures:
