@@ -34,7 +34,6 @@
 #include <boost/pending/disjoint_sets.hpp>
 
 #include <cmath>
-#include <map>
 #include <memory>
 #include <type_traits>
 #include <vector>

@@ -143,6 +143,20 @@ inline double face_side_value(const std::vector<std::uint32_t>& corner, const st
   return x;
 }
 
+// whose seeds face f's corners are, for tooth t: 1 (bit 0) t's own, 2 (bit 1) another tooth's
+// (`seed_owner` by vertex: -1 none, -2 several teeth's)
+inline char face_seed_code(const std::vector<std::uint32_t>& corner, const std::vector<long>& seed_owner,
+                           std::size_t f, std::size_t t)
+{
+  char code = 0;
+  for(std::size_t k = 3 * f; k < 3 * f + 3; ++k)
+  {
+    const long owner = seed_owner[corner[k]];
+    code = char(code | (owner == long(t) ? 1 : owner != -1 ? 2 : 0));
+  }
+  return code;
+}
+
 // The cut cost of each edge for the refinement: its length times exp(-k / curvature), clamped to
 // [e^-3, e^3], where k is the edge's dihedral angle over the distance between its faces' centroids
 // (a normal curvature across the edge, 1/mm), positive on a concave edge (a valley) and negative on
@@ -289,15 +303,10 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
   for(std::size_t i = 0; i < band.size(); ++i)
   {
     const std::size_t f = band[i];
-    bool own_seed = false, other_seed = false;
-    for(std::size_t k = 3 * f; k < 3 * f + 3; ++k)
-    {
-      const long owner = seed_owner[corner[k]];
-      own_seed = own_seed || owner == long(t);
-      other_seed = other_seed || (owner != -1 && owner != long(t));
-    }
+    const char code = face_seed_code(corner, seed_owner, f, t);
+    const bool own_seed = (code & 1) != 0, other_seed = (code & 2) != 0;
     if(record != nullptr)
-      record->seed_code.emplace_back(f, char((own_seed ? 1 : 0) | (other_seed ? 2 : 0)));
+      record->seed_code.emplace_back(f, code);
     const double d = (face_psi(f) - chosen_level) / 0.1;
     cost[i][1] += o.refinement_field * C.face_area[f] * (std::max)(0., -d);
     cost[i][0] += o.refinement_field * C.face_area[f] * (std::max)(0., d);
@@ -782,17 +791,14 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
     C.incident.clear();
     for(Vertex v : mesh.vertices())
     {
-      if(mesh.halfedge(v) == Mesh::null_halfedge()) // an isolated vertex
+      if(mesh.halfedge(v) != Mesh::null_halfedge()) // none around an isolated vertex
       {
-        C.neighbor_start[std::size_t(v) + 1] = std::uint32_t(C.neighbor.size());
-        C.incident_start[std::size_t(v) + 1] = std::uint32_t(C.incident.size());
-        continue;
+        for(Vertex u : CGAL::vertices_around_target(mesh.halfedge(v), mesh))
+          C.neighbor.push_back(std::uint32_t(u));
+        for(Face f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+          if(f != Mesh::null_face())
+            C.incident.push_back(std::uint32_t(f));
       }
-      for(Vertex u : CGAL::vertices_around_target(mesh.halfedge(v), mesh))
-        C.neighbor.push_back(std::uint32_t(u));
-      for(Face f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
-        if(f != Mesh::null_face())
-          C.incident.push_back(std::uint32_t(f));
       C.neighbor_start[std::size_t(v) + 1] = std::uint32_t(C.neighbor.size());
       C.incident_start[std::size_t(v) + 1] = std::uint32_t(C.incident.size());
     }
@@ -944,15 +950,7 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
         }
         replay = replay && moved + 1e-12 < r.band_margin;
         for(std::size_t i = 0; replay && i < r.seed_code.size(); ++i)
-        {
-          char code = 0;
-          for(std::size_t k = 3 * r.seed_code[i].first; k < 3 * r.seed_code[i].first + 3; ++k)
-          {
-            const char c = seed_code_of(seed_owner, C.corner_vertex[k], t);
-            code = char(code | (c == 1 ? 1 : c == 2 ? 2 : 0));
-          }
-          replay = code == r.seed_code[i].second;
-        }
+          replay = face_seed_code(C.corner_vertex, seed_owner, r.seed_code[i].first, t) == r.seed_code[i].second;
         for(std::size_t i = 0; replay && i < r.writes.size(); ++i)
           replay = renumbered(r.writes[i].second) >= 0;
       }
