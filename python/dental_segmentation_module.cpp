@@ -306,6 +306,11 @@ public:
     std::lock_guard<std::mutex> lock(m_lock);
     m_s->remove_seeds(m_s->nearest_vertex(p), radius);
   }
+  void merge_teeth(int keep, int other)
+  {
+    std::lock_guard<std::mutex> lock(m_lock);
+    m_s->merge_teeth(keep, other);
+  }
   void update()
   {
     py::gil_scoped_release release; // released after the lock (destroyed before it)
@@ -418,6 +423,9 @@ PYBIND11_MODULE(_dental_segmentation, m)
       .def("remove_seeds", &Py_segmentation::remove_seeds, py::arg("point"), py::arg("radius"),
            "removes the constraints within `radius` mm of the vertex nearest to `point` (a tooth left without seeds "
            "is dropped at update())")
+      .def("merge_teeth", &Py_segmentation::merge_teeth, py::arg("keep"), py::arg("other"),
+           "merges tooth `other` into tooth `keep` (labels 1..K); the teeth beyond `other` take the opposite field "
+           "value, so that neighbours still differ; call update() (`other` is dropped then)")
       .def("update", &Py_segmentation::update, "recomputes the labels after corrections (the GIL is released)")
       .def("_teeth3ds_json", &Py_segmentation::teeth3ds_json, py::arg("id_patient") = "", py::arg("path") = "")
       .def("write_labeled_ply", &Py_segmentation::write_labeled_ply, py::arg("path"),

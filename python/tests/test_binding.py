@@ -100,6 +100,20 @@ def test_a_tooth_removed_and_brought_back(jaw):
         s.remove_seeds(centre, -1.0)
 
 
+def test_two_teeth_merged(jaw):
+    vertices, faces, _, _ = jaw
+    s = ds.segment_teeth(vertices, faces)
+    before = s.face_labels.copy()
+    k = len(s.teeth)
+    s.merge_teeth(4, 5)
+    s.update()
+    assert len(s.teeth) == k - 1
+    union = np.where(before == 5, 4, before)
+    assert iou(s.face_labels, 4, union, 4) >= 0.9
+    with pytest.raises(ds.ParameterError):
+        s.merge_teeth(2, 2)
+
+
 def test_bad_arrays_raise_input_error(jaw):
     vertices, faces, _, _ = jaw
     nan = vertices.copy()

@@ -359,6 +359,54 @@ TEST(SegmentTeeth, CorrectionsWithUpdate)
   EXPECT_THROW(s.remove_seeds(v, -1.), DS::Parameter_error);
 }
 
+// merging two neighbouring teeth in the middle of the arch: one region, their union; the teeth
+// beyond take the opposite values (else the merged tooth and its new neighbour, of one value, run
+// into each other); no factorisation; the labels are a fresh extraction's; at the arch's end too
+TEST(SegmentTeeth, MergeTwoTeeth)
+{
+  const DS::Synthetic_jaw g = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 311);
+  DS::Segmentation<Mesh> s(g.mesh);
+  const std::size_t K = s.teeth().size();
+  ASSERT_GE(K, 12u);
+  const std::vector<int> before = s.face_labels();
+  const std::vector<DS::Segmented_tooth> teeth = s.teeth();
+  s.prepare_corrections();
+  const std::size_t factorizations = s.harmonic_field().number_of_factorizations();
+  // tooth 5 into tooth 4
+  s.merge_teeth(4, 5);
+  s.update();
+  ASSERT_EQ(s.teeth().size(), K - 1);
+  EXPECT_EQ(s.harmonic_field().number_of_factorizations(), factorizations);
+  std::vector<int> both = before;
+  for(int& l : both)
+    l = l == 5 ? 4 : l;
+  const double merged = iou(g.mesh, s.face_labels(), 4, both, 4);
+  EXPECT_GE(merged, 0.9) << "merged";
+  // the other teeth as they were (the later ones one label lower, with the opposite value)
+  for(std::size_t t = 0; t < K; ++t)
+  {
+    if(t == 3 || t == 4)
+      continue;
+    const int now = t < 3 ? int(t) + 1 : int(t);
+    EXPECT_GE(iou(g.mesh, s.face_labels(), now, before, int(t) + 1), 0.9) << "tooth " << t + 1;
+    EXPECT_EQ(s.teeth()[std::size_t(now - 1)].value, t < 3 ? teeth[t].value : 1. - teeth[t].value) << "tooth " << t + 1;
+  }
+  const std::vector<int> incremental = s.face_labels();
+  s.update_all();
+  EXPECT_EQ(s.face_labels(), incremental);
+  // the first tooth into the second, at the arch's end: no value changes
+  s.merge_teeth(2, 1);
+  s.update();
+  ASSERT_EQ(s.teeth().size(), K - 2);
+  std::vector<int> ends = before;
+  for(int& l : ends)
+    l = l == 1 ? 2 : l;
+  EXPECT_GE(iou(g.mesh, s.face_labels(), 1, ends, 2), 0.9);
+  EXPECT_THROW(s.merge_teeth(1, 1), DS::Parameter_error);
+  EXPECT_THROW(s.merge_teeth(0, 2), DS::Parameter_error);
+  EXPECT_THROW(s.merge_teeth(1, int(K)), DS::Parameter_error);
+}
+
 // the gum farther than gingiva_distance from every tooth's seeds is at 0.5: on a generated upper
 // jaw the palate is (most of it; none with gingiva_distance(0)), the teeth are the same, and a
 // field value there is exactly 0.5

@@ -472,6 +472,72 @@ public:
     g.erase(std::remove_if(g.begin(), g.end(), near), g.end());
   }
 
+  /*!
+    merges tooth `other` into tooth `keep` (labels 1 to the number of teeth, as for `add_seed()`):
+    `keep` takes `other`'s seeds, and `other`, left without seeds, is dropped at the next
+    `update()`. Neighbouring teeth must have opposite values in the field (0 and 1), else the
+    field does not separate them; the merged tooth now borders a tooth of its own value (the one
+    beyond `other`), so the teeth are valued again from `keep` outwards: each, in the order of its
+    distance from the teeth already valued (between the centroids of their seeds), takes the
+    opposite of the value of its nearest valued tooth. On an arch this flips the values of the teeth
+    beyond `other` and leaves the others as they were; their constraints are the same vertices,
+    so the next `update()` solves without factoring again, and redoes every tooth whose value
+    changed.
+    Takes effect at `update()`.
+    \throws Parameter_error when a label is out of range, or `keep == other`.
+  */
+  void merge_teeth(int keep, int other)
+  {
+    auto& records = m_state->records;
+    const int K = int(records.size());
+    if(keep < 1 || keep > K || other < 1 || other > K || keep == other)
+      throw Parameter_error("Segmentation::merge_teeth(): teeth " + std::to_string(keep) + " and " +
+                            std::to_string(other) + " are not two of the teeth 1 to " + std::to_string(K));
+    Tooth_record& k = records[std::size_t(keep - 1)];
+    Tooth_record& o = records[std::size_t(other - 1)];
+    k.seeds.insert(k.seeds.end(), o.seeds.begin(), o.seeds.end());
+    std::sort(k.seeds.begin(), k.seeds.end());
+    k.seeds.erase(std::unique(k.seeds.begin(), k.seeds.end()), k.seeds.end());
+    o.seeds.clear();
+    m_state->constraints_changed = true;
+    // the values again, outwards from `keep`
+    const auto& km = m_state->cut.mesh;
+    std::vector<Epick::Vector_3> centroid(records.size(), Epick::Vector_3(0, 0, 0));
+    std::vector<char> valued(records.size(), 0);
+    for(std::size_t t = 0; t < records.size(); ++t)
+    {
+      for(std::size_t s : records[t].seeds)
+        centroid[t] = centroid[t] + (km.point(kept_index(s)) - CGAL::ORIGIN);
+      if(!records[t].seeds.empty())
+        centroid[t] = centroid[t] / double(records[t].seeds.size());
+      else
+        valued[t] = 1; // `other` and any tooth already left without seeds: dropped at update()
+    }
+    valued[std::size_t(keep - 1)] = 1;
+    for(;;)
+    {
+      std::size_t next = records.size(), nearest = records.size();
+      double best = std::numeric_limits<double>::infinity();
+      for(std::size_t t = 0; t < records.size(); ++t)
+        if(!valued[t])
+          for(std::size_t u = 0; u < records.size(); ++u)
+            if(valued[u] && !records[u].seeds.empty())
+            {
+              const double d = (centroid[t] - centroid[u]).squared_length();
+              if(d < best)
+              {
+                best = d;
+                next = t;
+                nearest = u;
+              }
+            }
+      if(next == records.size())
+        break;
+      records[next].value = 1. - records[nearest].value;
+      valued[next] = 1;
+    }
+  }
+
   /// solves the field for the current seeds (factoring again only when the set of constrained
   /// vertices changed, and with the default solver not even then) and extracts the boundaries
   /// and labels again, for the teeth the change reaches: a tooth keeps its family of isoloops when
