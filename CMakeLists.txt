@@ -191,6 +191,11 @@ if(DENTAL_SEGMENTATION_BUILD_TESTS)
   enable_testing()
   add_subdirectory(test/Dental_segmentation)
 endif()
+# the Qt demo (on when Qt5 and CGAL_Qt5 are found), on the compiled library
+option(DENTAL_SEGMENTATION_BUILD_DEMO "Build the Qt demo when Qt5 and CGAL_Qt5 are found" ${DENTAL_SEGMENTATION_TOP_LEVEL})
+if(DENTAL_SEGMENTATION_BUILD_DEMO AND TARGET dental_segmentation_compiled)
+  add_subdirectory(demo/Dental_segmentation)
+endif()
 # the Python binding (on when pybind11 and the Python headers are found), on the compiled library
 option(DENTAL_SEGMENTATION_BUILD_PYTHON "Build the Python binding when pybind11 is found" ${DENTAL_SEGMENTATION_TOP_LEVEL})
 if(DENTAL_SEGMENTATION_BUILD_PYTHON AND TARGET dental_segmentation_compiled AND TARGET segment_teeth)

@@ -4,7 +4,8 @@
 set -euo pipefail
 packages=(cmake g++ make libcgal-dev libeigen3-dev libboost-dev libgtest-dev
           nlohmann-json3-dev libcli11-dev doxygen ccache libsuitesparse-dev libtbb-dev zlib1g-dev
-          pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed)
+          pybind11-dev python3-dev python3-numpy python3-pytest python3-distributed
+          qtbase5-dev libcgal-qt5-dev libqglviewer-dev-qt5 xvfb xauth libgl1-mesa-dri)
 missing=()
 for p in "${packages[@]}"; do
   if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then

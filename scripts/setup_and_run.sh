@@ -10,10 +10,21 @@ cd "$top"
 bash scripts/install_dependencies.sh
 build=${DENTAL_SEGMENTATION_BUILD_DIR:-build}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DDENTAL_SEGMENTATION_BUILD_TESTS=OFF >/dev/null
-cmake --build "$build" -j"$(nproc)" --target make_synthetic_jaw evaluate_segmentation segment_teeth
+targets="make_synthetic_jaw evaluate_segmentation segment_teeth"
+# the demo too, when Qt5 and CGAL_Qt5 were found (install_dependencies.sh installs them)
+if cmake --build "$build" --target help | grep -q "Dental_segmentation_demo$"; then
+  targets="$targets Dental_segmentation_demo"
+fi
+cmake --build "$build" -j"$(nproc)" --target $targets
 mkdir -p out
 "$build"/examples/Dental_segmentation/make_synthetic_jaw -o out/example_jaw.ply --json out/example_jaw.json \
   --faces 100000 --seed 1 "$@"
 "$build"/examples/Dental_segmentation/segment_teeth out/example_jaw.ply -o out/example_jaw_segmented.ply \
   --json out/example_jaw_segmented.json --field out/example_jaw_field.ply
+demo="$build"/demo/Dental_segmentation/Dental_segmentation_demo
+if [ -x "$demo" ] && command -v xvfb-run >/dev/null; then
+  # the demo's occlusal view of the segmented jaw, as a picture
+  xvfb-run -a -s "-screen 0 1280x1024x24" "$demo" out/example_jaw.ply --screenshot out/example_jaw_demo.png 2>/dev/null
+  echo "setup_and_run: the demo: $demo out/example_jaw.ply (Shift + click to correct)"
+fi
 echo "setup_and_run: view them with e.g.  f3d out/example_jaw_segmented.ply --scalars=RGB --comp=-2 --up=+Z"
