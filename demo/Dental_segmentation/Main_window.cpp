@@ -85,7 +85,7 @@ Main_window::Main_window(QWidget* parent) : QMainWindow(parent), m_session(new S
         if(m_table_dirty)
           fill_table();
       });
-    if(!m_timing)
+    if(!m_timing || !m_viewer->frame_complete || m_applied == 0)
       return;
     m_timing = false;
     m_viewer->measure_drawing = false;
@@ -102,7 +102,7 @@ Main_window::Main_window(QWidget* parent) : QMainWindow(parent), m_session(new S
   m_help->setObjectName("help_overlay");
   m_help->setText(help_text);
   m_help->setStyleSheet("QLabel { background: rgba(20, 20, 20, 210); color: white; padding: 12px; border-radius: 6px; }");
-  m_help->adjustSize();
+  m_help->setWordWrap(true);
   m_help->hide();
 
   m_table = new QTableWidget(0, 5, this);
@@ -112,7 +112,7 @@ Main_window::Main_window(QWidget* parent) : QMainWindow(parent), m_session(new S
   m_table->setEditTriggers(QAbstractItemView::NoEditTriggers);
   m_table->setSelectionBehavior(QAbstractItemView::SelectRows);
   m_table->setContextMenuPolicy(Qt::CustomContextMenu);
-  m_table->setMinimumWidth(340);
+  m_table->setMinimumWidth(400);
   connect(m_table, &QTableWidget::customContextMenuRequested, this, [this](const QPoint& p) {
     const int row = m_table->rowAt(p.y());
     if(m_busy || row < 0 || std::size_t(row) >= m_session->teeth().size())
@@ -176,6 +176,7 @@ Main_window::Main_window(QWidget* parent) : QMainWindow(parent), m_session(new S
   QMenu* view = menuBar()->addMenu("&View");
   auto toggle = [&](const QString& name, const QString& key, bool on, std::function<void(bool)> f) {
     QAction* a = view->addAction(name);
+    a->setObjectName("toggle_" + key.toLower());
     a->setCheckable(true);
     a->setChecked(on);
     a->setShortcut(QKeySequence(key));
@@ -194,6 +195,7 @@ Main_window::Main_window(QWidget* parent) : QMainWindow(parent), m_session(new S
   addAction(occlusal);
   QMenu* help = menuBar()->addMenu("&Help");
   QAction* h = help->addAction("&Keys and mouse", this, &Main_window::toggle_help);
+  h->setObjectName("help");
   h->setShortcuts({QKeySequence::HelpContents, QKeySequence("H")});
   addAction(h);
 
@@ -216,6 +218,8 @@ void Main_window::run(const QString& what, int steps, Work work, std::function<v
 {
   m_busy = true;
   m_cancelled = false;
+  m_last_error.clear();
+  m_timing = false;
   update_actions();
   m_progress->setRange(0, std::max(1, steps));
   m_progress->setValue(0);
@@ -257,6 +261,10 @@ void Main_window::run(const QString& what, int steps, Work work, std::function<v
     {
       error = QString::fromStdString(e.what());
     }
+    catch(...)
+    {
+      error = "unexpected error";
+    }
     QMetaObject::invokeMethod(this, [this, what, done, error, cancelled]() {
       m_thread->wait();
       delete m_thread;
@@ -265,9 +273,7 @@ void Main_window::run(const QString& what, int steps, Work work, std::function<v
       m_progress->hide();
       m_cancel->hide();
       const bool ok = error.isEmpty() && !cancelled;
-      // a correction that failed is not kept
-      if(m_correcting && !ok && m_history.size() > m_applied)
-        m_history.resize(m_applied);
+      const bool broken = m_correcting && !ok && !m_session->consistent();
       m_correcting = false;
       if(ok)
         done();
@@ -294,6 +300,21 @@ void Main_window::run(const QString& what, int steps, Work work, std::function<v
         show_error(what, error);
       }
       update_actions();
+      if(!m_busy)
+      {
+        // what waited for the session while the job had it
+        if(m_colours_pending)
+          refresh_colours();
+        if(m_table_dirty)
+          fill_table();
+      }
+      if(broken && !m_busy)
+      {
+        // the library's update() failed after the seeds changed: the result they give, again
+        const std::vector<Correction> keep(m_history.begin(), m_history.begin() + std::ptrdiff_t(m_applied));
+        run("restoring the result", int(stages().size()) - 1 + int(keep.size()),
+            [this, keep](const Scan_session::Progress& p) { m_session->replay(keep, p); }, [this]() { refresh(false); });
+      }
       Q_EMIT job_finished(ok);
     }, Qt::QueuedConnection);
   });
@@ -318,25 +339,24 @@ void Main_window::open_file(const QString& file)
     return;
   }
   const std::string name = file.toStdString();
-  const std::string before = m_session->has_scan() ? m_session->file() : std::string();
-  run("opening " + QFileInfo(file).fileName(), int(stages().size()), [this, name](const Scan_session::Progress& p) {
-    m_session->open(name, p);
-    // the scan is shown while it is segmented
-    QMetaObject::invokeMethod(this, [this]() {
-      m_history.clear();
-      m_applied = 0;
-      refresh(true);
-    }, Qt::BlockingQueuedConnection);
-    m_session->segment(p);
-  }, [this]() {
-    refresh(false);
-    show_occlusal_view();
-    const std::vector<std::string> w = m_session->warnings();
-    QString text = QString::fromStdString(m_session->summary());
-    for(const std::string& s : w)
-      text += "; warning: " + QString::fromStdString(s);
-    m_status->setText(text);
-  });
+  // two jobs: the scan is shown (the session read on this thread) between the reading and the
+  // segmentation, with no thread waiting for the other
+  run("opening " + QFileInfo(file).fileName(), 1, [this, name](const Scan_session::Progress& p) { m_session->open(name, p); },
+      [this, file]() {
+        m_history.clear();
+        m_applied = 0;
+        refresh(true);
+        run("segmenting " + QFileInfo(file).fileName(), int(stages().size()) - 1,
+            [this](const Scan_session::Progress& p) { m_session->segment(p); },
+            [this]() {
+              refresh(false);
+              show_occlusal_view();
+              QString text = QString::fromStdString(m_session->summary());
+              for(const std::string& w : m_session->warnings())
+                text += "; warning: " + QString::fromStdString(w);
+              m_status->setText(text);
+            });
+      });
 }
 
 QString Main_window::open_and_segment_now(const QString& file)
@@ -366,12 +386,13 @@ void Main_window::correct(const Correction& c)
     return;
   m_click.start();
   m_last_correction_ms = m_last_update_ms = m_last_draw_ms = -1;
-  m_history.resize(m_applied);
-  m_history.push_back(c);
   auto seconds = std::make_shared<double>(0.);
   run(QString::fromStdString(c.describe()), 1,
       [this, c, seconds](const Scan_session::Progress&) { *seconds = m_session->apply(c); },
-      [this, seconds]() {
+      [this, c, seconds]() {
+        // the redo list goes only once the correction is made
+        m_history.resize(m_applied);
+        m_history.push_back(c);
         ++m_applied;
         m_last_update_ms = 1e3 * *seconds;
         m_timing = true;
@@ -456,6 +477,13 @@ std::array<float, 3> Main_window::tooth_colour(const Tooth_info& t)
 
 void Main_window::refresh_colours()
 {
+  if(m_busy)
+  {
+    // the worker has the session: after the job
+    m_colours_pending = true;
+    return;
+  }
+  m_colours_pending = false;
   if(!m_session->has_scan())
     return;
   if(m_field->isChecked() && m_session->segmented())
@@ -516,6 +544,8 @@ void Main_window::refresh(bool new_mesh)
 
 void Main_window::fill_table()
 {
+  if(m_busy)
+    return; // after the job (still dirty)
   m_table_dirty = false;
   const std::vector<Tooth_info>& teeth = m_session->teeth();
   m_table->setUpdatesEnabled(false);
@@ -601,8 +631,7 @@ QMenu* Main_window::correction_menu(const Pick& pick, const std::vector<Point>& 
     r.kind = Correction::REMOVE_TOOTH;
     r.label = here->label;
     add(menu, "remove " + tooth_name(*here), "remove_tooth", r);
-    for(int n : {here->label - 1, here->label + 1})
-      if(n >= 1 && std::size_t(n) <= teeth.size())
+    for(int n : m_session->neighbours(here->label))
       {
         Correction mg;
         mg.kind = Correction::MERGE;
@@ -657,7 +686,7 @@ void Main_window::stroke(const QVector<QPoint>& pixels)
 
 void Main_window::show_occlusal_view()
 {
-  if(!m_session->has_scan())
+  if(m_busy || !m_session->has_scan())
     return;
   const Point up = m_session->up();
   // the front: from the teeth's centre towards the incisors', in the occlusal plane
@@ -693,6 +722,7 @@ void Main_window::show_occlusal_view()
 void Main_window::toggle_help()
 {
   m_help->setVisible(!m_help->isVisible());
+  m_help->setFixedWidth(std::max(200, std::min(620, m_viewer->width() - 32)));
   m_help->adjustSize();
   m_help->move(16, 16);
   m_help->raise();
@@ -714,6 +744,11 @@ void Main_window::dropEvent(QDropEvent* e)
 void Main_window::resizeEvent(QResizeEvent* e)
 {
   QMainWindow::resizeEvent(e);
+  if(m_help->isVisible())
+  {
+    m_help->setFixedWidth(std::max(200, std::min(620, m_viewer->width() - 32)));
+    m_help->adjustSize();
+  }
   m_help->move(16, 16);
 }
 

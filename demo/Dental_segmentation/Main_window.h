@@ -49,6 +49,7 @@ public:
   Scan_session& session() { return *m_session; }
   Viewer* viewer() { return m_viewer; }
   std::size_t history_size() const { return m_history.size(); }
+  const std::vector<Correction>& history() const { return m_history; }
   std::size_t applied_corrections() const { return m_applied; }
   /// the last correction: from the choice in the menu to the first frame drawn with its labels,
   /// and the library's share of it (milliseconds; negative before the first)
@@ -107,6 +108,7 @@ private:
   bool m_timing = false;
   double m_last_correction_ms = -1, m_last_update_ms = -1, m_last_draw_ms = -1;
   bool m_table_dirty = false;
+  bool m_colours_pending = false; // asked for while the worker had the session
   QString m_last_error;
   std::string m_shown_file; // the scan the viewer shows
 };

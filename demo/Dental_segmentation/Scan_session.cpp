@@ -90,7 +90,8 @@ struct Scan_session::Impl
   std::vector<float> positions, normals;
   std::vector<int> labels;
   std::vector<Tooth_info> teeth;
-  std::vector<std::pair<std::string, double> > times;
+  std::vector<std::pair<std::string, double> > times, pending_times;
+  bool consistent = true; // false when a correction changed the seeds but its update() failed
   std::unique_ptr<Tree> tree;
   std::unique_ptr<Kd_tree> kd;
   Progress current_progress;
@@ -112,13 +113,13 @@ struct Scan_session::Impl
   }
 
   // the kept vertex nearest to each point, points on parts the gingiva cut removed left out
-  std::vector<Vertex> kept_vertices(const std::vector<Point>& points) const
+  std::vector<Vertex> kept_vertices(const Segmentation& seg, const std::vector<Point>& points) const
   {
     std::vector<Vertex> out;
     for(const Point& p : points)
     {
       const Vertex v = nearest_vertex(p);
-      if(!std::isnan(s->field_at(v)) && std::find(out.begin(), out.end(), v) == out.end())
+      if(!std::isnan(seg.field_at(v)) && std::find(out.begin(), out.end(), v) == out.end())
         out.push_back(v);
     }
     if(out.empty() && !points.empty())
@@ -127,64 +128,122 @@ struct Scan_session::Impl
     return out;
   }
 
-  std::vector<Vertex> seed_vertices(int label) const
+  std::vector<Vertex> seed_vertices(const Segmentation& seg, int label) const
   {
     std::vector<Point> points;
-    for(const Point_3& p : s->teeth()[std::size_t(label - 1)].seed_points)
+    for(const Point_3& p : seg.teeth()[std::size_t(label - 1)].seed_points)
       points.push_back(to_point(p));
-    return kept_vertices(points);
+    return kept_vertices(seg, points);
   }
 
-  void check_tooth(int label, const char* what) const
+  static void check_tooth(const Segmentation& seg, int label, const char* what)
   {
-    if(label < 1 || label > int(s->teeth().size()))
+    if(label < 1 || label > int(seg.teeth().size()))
       throw std::runtime_error(std::string(what) + ": there is no tooth " + std::to_string(label) + " (the teeth are 1 to " +
-                               std::to_string(s->teeth().size()) + ")");
+                               std::to_string(seg.teeth().size()) + ")");
   }
 
-  // the correction's add_seed() and remove_seeds() calls, then update()
+  // the label, in `seg`'s result, of a face around `v`
+  int label_at(const Segmentation& seg, Vertex v) const
+  {
+    const Mesh& mesh = scan->mesh;
+    for(auto f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+      if(f != Mesh::null_face() && std::size_t(f) < seg.face_labels().size())
+        return seg.face_labels()[std::size_t(f)];
+    return 0;
+  }
+
+  // the correction's add_seed(), remove_seeds() or merge_teeth() calls on `seg`, then update().
+  // Everything that can be wrong with the correction is checked before `seg` is changed; returns
+  // with `seg` changed only when update() succeeded, else throws Broken (seg's seeds changed).
+  struct Broken : std::runtime_error
+  {
+    using std::runtime_error::runtime_error;
+  };
+  void apply_to(Segmentation& seg, const Correction& c) const
+  {
+    std::vector<Vertex> vs;
+    switch(c.kind)
+    {
+    case Correction::GINGIVA:
+      vs = kept_vertices(seg, c.points);
+      break;
+    case Correction::TOOTH:
+      check_tooth(seg, c.label, "tooth");
+      vs = kept_vertices(seg, c.points);
+      break;
+    case Correction::NEW_TOOTH:
+      vs = kept_vertices(seg, c.points);
+      if(vs.empty())
+        throw std::runtime_error("new tooth: no point given");
+      break;
+    case Correction::REMOVE_TOOTH:
+      check_tooth(seg, c.label, "remove tooth");
+      vs = seed_vertices(seg, c.label);
+      break;
+    case Correction::MERGE:
+      check_tooth(seg, c.label, "merge");
+      check_tooth(seg, c.other, "merge");
+      if(c.label == c.other)
+        throw std::runtime_error("merge: a tooth with itself");
+      break;
+    }
+    try
+    {
+      switch(c.kind)
+      {
+      case Correction::GINGIVA:
+      case Correction::REMOVE_TOOTH:
+        for(Vertex v : vs)
+          seg.add_seed(v, 0);
+        break;
+      case Correction::TOOTH:
+        for(Vertex v : vs)
+          seg.add_seed(v, c.label);
+        break;
+      case Correction::NEW_TOOTH:
+      {
+        // a new tooth clicked on the gingiva's region overrides the constraints around the click
+        // (the user's own gingiva seeds, as on a tooth removed by mistake and clicked again: they
+        // would keep its crown top out of its seeds); one clicked on a tooth's region (to split it)
+        // takes its ring and crown top only
+        if(label_at(seg, vs.front()) == 0)
+          seg.remove_seeds(vs.front(), new_tooth_clearing_radius);
+        const int label = int(seg.teeth().size()) + 1;
+        for(Vertex v : vs)
+          seg.add_seed(v, label);
+        break;
+      }
+      case Correction::MERGE:
+        seg.merge_teeth(c.label, c.other);
+        break;
+      }
+      seg.update();
+    }
+    catch(const Cancelled&)
+    {
+      throw;
+    }
+    catch(const std::exception& e)
+    {
+      throw Broken(e.what());
+    }
+  }
+
   void apply(const Correction& c)
   {
     if(!s)
       throw std::runtime_error("segment the scan first");
-    switch(c.kind)
+    try
     {
-    case Correction::GINGIVA:
-      for(Vertex v : kept_vertices(c.points))
-        s->add_seed(v, 0);
-      break;
-    case Correction::TOOTH:
-      check_tooth(c.label, "tooth");
-      for(Vertex v : kept_vertices(c.points))
-        s->add_seed(v, c.label);
-      break;
-    case Correction::NEW_TOOTH:
+      apply_to(*s, c);
+    }
+    catch(const Broken&)
     {
-      const std::vector<Vertex> vs = kept_vertices(c.points);
-      if(vs.empty())
-        throw std::runtime_error("new tooth: no point given");
-      // a click that says "a tooth is here" overrides the user's own gingiva seeds around it
-      // (a tooth removed by mistake, then clicked again): they would keep its crown cap out
-      s->remove_seeds(vs.front(), new_tooth_clearing_radius);
-      const int label = int(s->teeth().size()) + 1;
-      for(Vertex v : vs)
-        s->add_seed(v, label);
-      break;
+      // the seeds changed, the result did not: the result no longer follows from the seeds
+      consistent = false;
+      throw;
     }
-    case Correction::REMOVE_TOOTH:
-      check_tooth(c.label, "remove tooth");
-      for(Vertex v : seed_vertices(c.label))
-        s->add_seed(v, 0);
-      break;
-    case Correction::MERGE:
-      check_tooth(c.label, "merge");
-      check_tooth(c.other, "merge");
-      if(c.label == c.other)
-        throw std::runtime_error("merge: a tooth with itself");
-      s->merge_teeth(c.label, c.other);
-      break;
-    }
-    s->update();
     take_result();
   }
 
@@ -283,22 +342,25 @@ struct Scan_session::Impl
            }))
           free.push_back(number(p, up));
       if(free.size() == 1)
+      {
         t.proposed_fdi = free.front();
+        // its class from that number (the library calls an added tooth a molar)
+        t.tooth_class = DS::to_string(DS::tooth_class_of_fdi(t.proposed_fdi));
+      }
     }
   }
 
-  // runs the constructor with a progress callback that can stop it
-  void segment(const Progress& progress)
+  // a new segmentation of the scan, with a progress callback that can stop it; the current
+  // result is not touched. The segmentation keeps its callback for its update()s: it reports to
+  // the progress of the call at hand (none for a correction)
+  std::unique_ptr<Segmentation> new_segmentation(const Progress& progress)
   {
     if(!scan)
       throw std::runtime_error("no scan is open");
-    clear_result();
-    times.erase(std::remove_if(times.begin(), times.end(), [](const auto& t) { return t.first != "read"; }), times.end());
-    // the segmentation keeps its callback for its update()s: it reads the progress of the call
-    // at hand (none for a correction)
+    pending_times.clear();
     current_progress = progress;
     const std::function<void(const std::string&, double)> report = [this](const std::string& stage, double seconds) {
-      times.emplace_back(stage, seconds);
+      pending_times.emplace_back(stage, seconds);
       if(current_progress && !current_progress(stage, seconds))
         throw Cancelled();
     };
@@ -307,30 +369,57 @@ struct Scan_session::Impl
       Progress& p;
       ~Reset() { p = Progress(); }
     } reset{current_progress};
+    std::unique_ptr<Segmentation> fresh;
     try
     {
-      s.reset(new Segmentation(scan->mesh, DS::parameters::progress_callback(report)));
+      fresh.reset(new Segmentation(scan->mesh, DS::parameters::progress_callback(report)));
       CGAL::Real_timer t;
       t.start();
       // the factor that corrections modify in place, built now rather than at the first click
-      s->prepare_corrections();
+      fresh->prepare_corrections();
       report("corrections ready", t.time());
     }
     catch(const Cancelled&)
     {
-      clear_result();
       throw;
     }
     catch(const DS::Error& e)
     {
-      clear_result();
       throw std::runtime_error(e.what());
     }
     catch(const std::bad_alloc&)
     {
-      clear_result();
       throw std::runtime_error(file + ": out of memory");
     }
+    return fresh;
+  }
+
+  void segment(const Progress& progress)
+  {
+    std::unique_ptr<Segmentation> fresh = new_segmentation(progress);
+    s = std::move(fresh);
+    consistent = true;
+    times.erase(std::remove_if(times.begin(), times.end(), [](const auto& t) { return t.first != "read"; }), times.end());
+    times.insert(times.end(), pending_times.begin(), pending_times.end());
+    take_result();
+  }
+
+  void replay(const std::vector<Correction>& corrections, const Progress& progress)
+  {
+    std::unique_ptr<Segmentation> fresh = new_segmentation(progress);
+    std::vector<std::pair<std::string, double> > t = pending_times;
+    for(const Correction& c : corrections)
+    {
+      CGAL::Real_timer timer;
+      timer.start();
+      apply_to(*fresh, c);
+      t.emplace_back("correction", timer.time());
+      if(progress && !progress("correction", timer.time()))
+        throw Cancelled();
+    }
+    s = std::move(fresh);
+    consistent = true;
+    times = t;
     take_result();
   }
 };
@@ -391,24 +480,47 @@ void Scan_session::open(const std::string& file, const Progress& progress)
   n->kd->build();
   n->clear_result();
   m = std::move(n);
-  if(progress)
-    progress("read", m->times.front().second);
+  if(progress && !progress("read", m->times.front().second))
+    throw Cancelled();
 }
 
 void Scan_session::segment(const Progress& progress) { m->segment(progress); }
 
 void Scan_session::replay(const std::vector<Correction>& corrections, const Progress& progress)
 {
-  m->segment(progress);
-  for(const Correction& c : corrections)
-  {
-    CGAL::Real_timer t;
-    t.start();
-    m->apply(c);
-    m->times.emplace_back("correction", t.time());
-    if(progress && !progress("correction", t.time()))
-      throw Cancelled();
-  }
+  m->replay(corrections, progress);
+}
+
+bool Scan_session::consistent() const { return m->consistent; }
+
+std::vector<int> Scan_session::neighbours(int label) const
+{
+  // the nearest tooth, and the nearest on the other side of this one (by the teeth's anchors)
+  std::vector<int> out;
+  const std::vector<Tooth_info>& teeth = m->teeth;
+  if(label < 1 || std::size_t(label) > teeth.size())
+    return out;
+  const Point_3 a = to_cgal(teeth[std::size_t(label - 1)].anchor);
+  auto nearest = [&](const std::function<bool(const Tooth_info&)>& allowed) {
+    int best = 0;
+    double d = std::numeric_limits<double>::infinity();
+    for(const Tooth_info& t : teeth)
+      if(t.label != label && allowed(t) && CGAL::squared_distance(a, to_cgal(t.anchor)) < d)
+      {
+        d = CGAL::squared_distance(a, to_cgal(t.anchor));
+        best = t.label;
+      }
+    return best;
+  };
+  const int first = nearest([](const Tooth_info&) { return true; });
+  if(first == 0)
+    return out;
+  out.push_back(first);
+  const Vector_3 towards = to_cgal(teeth[std::size_t(first - 1)].anchor) - a;
+  const int second = nearest([&](const Tooth_info& t) { return (to_cgal(t.anchor) - a) * towards < 0; });
+  if(second != 0)
+    out.push_back(second);
+  return out;
 }
 
 double Scan_session::apply(const Correction& c)

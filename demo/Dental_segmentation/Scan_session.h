@@ -28,7 +28,7 @@ struct Cancelled : std::runtime_error
 /// one tooth as the demo lists and draws it
 struct Tooth_info
 {
-  int label = 0;             // 1..K in arch order
+  int label = 0;             // 1..K: in arch order, but for teeth added by corrections (after them)
   int fdi = 0;               // 0 for a tooth added by a correction
   /// for a tooth added by a correction: the FDI number of the gap it fills, when its two nearest
   /// numbered teeth are of the same jaw and leave exactly one free number between them; else 0
@@ -81,14 +81,20 @@ public:
   /// reads a scan (STL, OBJ, PLY, OFF), replacing the current one; throws std::runtime_error with
   /// the library's message (the current scan is kept then)
   void open(const std::string& file, const Progress& progress = Progress());
-  /// segments the scan (throws std::runtime_error with the library's message, or Cancelled)
+  /// segments the scan (throws std::runtime_error with the library's message, or Cancelled; the
+  /// current result is kept then)
   void segment(const Progress& progress = Progress());
   /// segments again and applies `corrections` in order, each followed by `update()`, as they were
-  /// first applied: the result is the one they gave (undo and redo)
+  /// first applied: the result is the one they gave (undo). On a cancel or an error the current
+  /// result is kept.
   void replay(const std::vector<Correction>& corrections, const Progress& progress = Progress());
   /// applies one correction and updates the labels; returns the seconds the library took.
-  /// Throws std::runtime_error when it cannot be applied (the result is unchanged then)
+  /// Throws std::runtime_error when it cannot be applied: when the correction is wrong (a tooth
+  /// that is not there, a spot below the gingiva cut), nothing changed; when the library's
+  /// update() failed, the seeds changed but not the result, and `consistent()` is false until a
+  /// `segment()` or `replay()`.
   double apply(const Correction& c);
+  bool consistent() const;
 
   bool has_scan() const;
   bool segmented() const;
@@ -113,6 +119,9 @@ public:
   /// the constrained vertices of the teeth, with their tooth's label
   std::vector<std::pair<Point, int> > seeds() const;
   const std::vector<Tooth_info>& teeth() const;
+  /// the teeth next to tooth `label` along the arch: its nearest tooth, and the nearest on the
+  /// other side of it (by the teeth's anchors; labels are not in arch order after a new tooth)
+  std::vector<int> neighbours(int label) const;
   /// the scan's bounding sphere and occlusal frame (up: towards the crowns)
   Point centre() const;
   double radius() const;

@@ -13,13 +13,14 @@ namespace Dental_segmentation_demo {
 
 namespace {
 
-// GLSL 1.50 for the 4.x contexts CGAL's viewer asks for, GLSL ES 1.0 / 1.20 otherwise
+// GLSL 1.50 for the 4.x contexts CGAL's viewer asks for, else GLSL ES 1.00 / GLSL 1.10 (the
+// "highp" qualifiers are defined away on desktop OpenGL by Qt)
 const char* lit_vertex_150 =
     "#version 150\n"
     "in vec3 position; in vec3 normal; in vec3 colour;\n"
-    "uniform mat4 mvp; uniform mat4 mv;\n"
+    "uniform mat4 mvp; uniform mat3 normal_matrix;\n"
     "out vec3 v_normal; out vec3 v_colour;\n"
-    "void main() { gl_Position = mvp * vec4(position, 1.0); v_normal = mat3(mv) * normal; v_colour = colour; }\n";
+    "void main() { gl_Position = mvp * vec4(position, 1.0); v_normal = normal_matrix * normal; v_colour = colour; }\n";
 const char* lit_fragment_150 =
     "#version 150\n"
     "in vec3 v_normal; in vec3 v_colour; out vec4 out_colour;\n"
@@ -29,9 +30,9 @@ const char* lit_fragment_150 =
     "}\n";
 const char* lit_vertex_120 =
     "attribute highp vec3 position; attribute highp vec3 normal; attribute highp vec3 colour;\n"
-    "uniform highp mat4 mvp; uniform highp mat4 mv;\n"
+    "uniform highp mat4 mvp; uniform highp mat3 normal_matrix;\n"
     "varying highp vec3 v_normal; varying highp vec3 v_colour;\n"
-    "void main() { gl_Position = mvp * vec4(position, 1.0); v_normal = mat3(mv) * normal; v_colour = colour; }\n";
+    "void main() { gl_Position = mvp * vec4(position, 1.0); v_normal = normal_matrix * normal; v_colour = colour; }\n";
 const char* lit_fragment_120 =
     "varying highp vec3 v_normal; varying highp vec3 v_colour;\n"
     "void main() {\n"
@@ -76,25 +77,30 @@ Viewer::~Viewer()
   for(QOpenGLBuffer* b : {&m_positions, &m_normals, &m_colours, &m_boundaries, &m_isoloops, &m_seeds, &m_seed_colours})
     b->destroy();
   m_vao.destroy();
+  // with the context current, as OpenGL objects are
+  delete m_lit;
+  delete m_flat;
   doneCurrent();
 }
 
 void Viewer::compile_programs()
 {
+  m_lit = new QOpenGLShaderProgram;
+  m_flat = new QOpenGLShaderProgram;
   const bool modern = isOpenGL_4_3();
-  m_lit.addShaderFromSourceCode(QOpenGLShader::Vertex, modern ? lit_vertex_150 : lit_vertex_120);
-  m_lit.addShaderFromSourceCode(QOpenGLShader::Fragment, modern ? lit_fragment_150 : lit_fragment_120);
-  m_lit.bindAttributeLocation("position", 0);
-  m_lit.bindAttributeLocation("normal", 1);
-  m_lit.bindAttributeLocation("colour", 2);
-  if(!m_lit.link())
-    qWarning("Dental_segmentation_demo: the shading program does not link: %s", qPrintable(m_lit.log()));
-  m_flat.addShaderFromSourceCode(QOpenGLShader::Vertex, modern ? flat_vertex_150 : flat_vertex_120);
-  m_flat.addShaderFromSourceCode(QOpenGLShader::Fragment, modern ? flat_fragment_150 : flat_fragment_120);
-  m_flat.bindAttributeLocation("position", 0);
-  m_flat.bindAttributeLocation("colour", 2);
-  if(!m_flat.link())
-    qWarning("Dental_segmentation_demo: the line program does not link: %s", qPrintable(m_flat.log()));
+  m_lit->addShaderFromSourceCode(QOpenGLShader::Vertex, modern ? lit_vertex_150 : lit_vertex_120);
+  m_lit->addShaderFromSourceCode(QOpenGLShader::Fragment, modern ? lit_fragment_150 : lit_fragment_120);
+  m_lit->bindAttributeLocation("position", 0);
+  m_lit->bindAttributeLocation("normal", 1);
+  m_lit->bindAttributeLocation("colour", 2);
+  if(!m_lit->link())
+    qWarning("Dental_segmentation_demo: the shading program does not link: %s", qPrintable(m_lit->log()));
+  m_flat->addShaderFromSourceCode(QOpenGLShader::Vertex, modern ? flat_vertex_150 : flat_vertex_120);
+  m_flat->addShaderFromSourceCode(QOpenGLShader::Fragment, modern ? flat_fragment_150 : flat_fragment_120);
+  m_flat->bindAttributeLocation("position", 0);
+  m_flat->bindAttributeLocation("colour", 2);
+  if(!m_flat->link())
+    qWarning("Dental_segmentation_demo: the line program does not link: %s", qPrintable(m_flat->log()));
 }
 
 void Viewer::init()
@@ -196,6 +202,7 @@ QPointF Viewer::project(const std::array<double, 3>& p) const
 
 void Viewer::draw()
 {
+  frame_complete = false;
   if(!m_ready)
     return;
 
@@ -243,31 +250,31 @@ void Viewer::draw()
   // the faces, pushed back a little so that the lines on them are seen
   glEnable(GL_POLYGON_OFFSET_FILL);
   glPolygonOffset(1.f, 1.f);
-  m_lit.bind();
-  m_lit.setUniformValue("mvp", mvp);
-  m_lit.setUniformValue("mv", mv);
-  auto attribute = [](QOpenGLShaderProgram& program, QOpenGLBuffer& buffer, int location) {
+  m_lit->bind();
+  m_lit->setUniformValue("mvp", mvp);
+  m_lit->setUniformValue("normal_matrix", mv.normalMatrix());
+  auto attribute = [](QOpenGLShaderProgram* program, QOpenGLBuffer& buffer, int location) {
     buffer.bind();
-    program.enableAttributeArray(location);
-    program.setAttributeBuffer(location, GL_FLOAT, 0, 3);
+    program->enableAttributeArray(location);
+    program->setAttributeBuffer(location, GL_FLOAT, 0, 3);
     buffer.release();
   };
   attribute(m_lit, m_positions, 0);
   attribute(m_lit, m_normals, 1);
   attribute(m_lit, m_colours, 2);
   glDrawArrays(GL_TRIANGLES, 0, m_vertices);
-  m_lit.disableAttributeArray(1);
-  m_lit.release();
+  m_lit->disableAttributeArray(1);
+  m_lit->release();
   glDisable(GL_POLYGON_OFFSET_FILL);
-  m_flat.bind();
-  m_flat.setUniformValue("mvp", mvp);
-  m_flat.setUniformValue("point_size", 5.f);
+  m_flat->bind();
+  m_flat->setUniformValue("mvp", mvp);
+  m_flat->setUniformValue("point_size", 5.f);
   auto draw_lines = [&](QOpenGLBuffer& buffer, int count, const QVector3D& colour) {
     if(count == 0)
       return;
     attribute(m_flat, buffer, 0);
-    m_flat.disableAttributeArray(2);
-    m_flat.setAttributeValue(2, colour);
+    m_flat->disableAttributeArray(2);
+    m_flat->setAttributeValue(2, colour);
     glDrawArrays(GL_LINES, 0, count);
   };
   if(show_isoloops)
@@ -280,10 +287,11 @@ void Viewer::draw()
     attribute(m_flat, m_seed_colours, 2);
     glDrawArrays(GL_POINTS, 0, m_seed_count);
   }
-  m_flat.disableAttributeArray(0);
-  m_flat.disableAttributeArray(2);
-  m_flat.release();
+  m_flat->disableAttributeArray(0);
+  m_flat->disableAttributeArray(2);
+  m_flat->release();
   m_vao.release();
+  frame_complete = true;
   if(measure_drawing)
   {
     // waits for the frame, so that its time is the drawing's, not only the calls'

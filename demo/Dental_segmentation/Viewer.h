@@ -55,6 +55,8 @@ public:
   /// when set, each frame waits for the drawing to end and `last_draw_ms` is its time
   bool measure_drawing = false;
   double last_draw_ms = 0;
+  /// the last frame drew the scan with its colours (not an empty or a half-loaded view)
+  bool frame_complete = false;
   bool show_boundaries = true, show_isoloops = false, show_seeds = false, show_numbers = true;
 
   /// the ray from the eye through a pixel of the widget
@@ -81,7 +83,7 @@ private:
   void upload(QOpenGLBuffer& buffer, const std::vector<float>& data);
   void compile_programs();
 
-  QOpenGLShaderProgram m_lit, m_flat;
+  QOpenGLShaderProgram *m_lit = nullptr, *m_flat = nullptr; // made and deleted with the context current
   QOpenGLVertexArrayObject m_vao;
   QOpenGLBuffer m_positions, m_normals, m_colours, m_boundaries, m_isoloops, m_seeds, m_seed_colours;
   std::vector<float> m_pending_positions, m_pending_normals, m_pending_colours, m_pending_boundaries,

@@ -25,8 +25,13 @@
 #include <QElapsedTimer>
 #include <QFileInfo>
 #include <QImage>
+#include <QLabel>
 #include <QMenu>
 #include <QMessageBox>
+#include <QMimeData>
+#include <QUrl>
+#include <QDragEnterEvent>
+#include <QDropEvent>
 #include <QTest>
 
 #include <algorithm>
@@ -198,6 +203,8 @@ int main(int argc, char** argv)
   CHECK(!w.busy(), "the segmentation did not end");
   std::printf("opened and segmented %s in %.2f s (the event loop ran %zu times meanwhile)\n", qPrintable(jaw),
               1e-3 * double(timer.elapsed()), events_while_busy);
+  CHECK(events_while_busy >= 10, "the window did not answer while it segmented (%zu passes of its event loop)",
+        events_while_busy);
   Scan_session& s = w.session();
   CHECK(s.segmented(), "not segmented: %s", qPrintable(w.last_error()));
   if(!s.segmented())
@@ -256,6 +263,20 @@ int main(int argc, char** argv)
   wait_for([&]() { return w.last_correction_ms() >= 0; }, 10);
   QTest::qWait(50);
   const std::vector<int> added = s.labels_on_file_faces();
+  const std::vector<Tooth_info> teeth_added = s.teeth();
+  auto same_teeth = [&](const std::vector<Tooth_info>& a, const std::vector<Tooth_info>& b) {
+    if(a.size() != b.size())
+      return false;
+    for(std::size_t i = 0; i < a.size(); ++i)
+      if(a[i].fdi != b[i].fdi || a[i].proposed_fdi != b[i].proposed_fdi || a[i].area != b[i].area ||
+         a[i].confidence != b[i].confidence)
+      {
+        std::printf("tooth %zu: area %.3f / %.3f, confidence %.3f / %.3f\n", i + 1, a[i].area, b[i].area, a[i].confidence,
+                    b[i].confidence);
+        return false;
+      }
+    return true;
+  };
   CHECK(s.teeth().size() == teeth0.size(), "%zu teeth after the new tooth", s.teeth().size());
   const int new_label = int(s.teeth().size());
   const double back = iou(added, new_label, truth, truth_label);
@@ -276,6 +297,7 @@ int main(int argc, char** argv)
   w.redo();
   CHECK(wait_idle(w), "redo did not end");
   CHECK(s.labels_on_file_faces() == added, "redo does not give the labels of the new tooth");
+  CHECK(same_teeth(s.teeth(), teeth_added), "redo does not give the teeth of the new tooth");
   const QString restored_base = out + "/restored";
   CHECK(w.save_all(restored_base).isEmpty(), "save after redo");
   // two undos and two redos: the same again
@@ -307,15 +329,55 @@ int main(int argc, char** argv)
     CHECK(QDir(saved.first + "_teeth").entryList({"*.ply"}).size() >= int(teeth0.size()) - 1, "tooth meshes");
   }
 
-  // the overlays, as the manual shows them
-  w.viewer()->show_seeds = true;
-  w.viewer()->show_isoloops = true;
-  w.viewer()->update();
+  // the overlays, as the manual shows them, through the View menu's actions
+  auto action = [&](const char* name) {
+    QAction* a = w.findChild<QAction*>(name);
+    CHECK(a != nullptr, "no action %s", name);
+    return a;
+  };
+  if(QAction* seeds = action("toggle_s"))
+    seeds->trigger();
+  if(QAction* isoloops = action("toggle_i"))
+    isoloops->trigger();
+  CHECK(w.viewer()->show_seeds && w.viewer()->show_isoloops, "the seeds and isoloops toggles");
   QTest::qWait(50);
   w.viewer()->grabFramebuffer().save(out + "/demo_seeds_isoloops.png");
-  w.viewer()->show_seeds = w.viewer()->show_isoloops = false;
+  for(const char* name : {"toggle_s", "toggle_i"})
+    if(QAction* a = action(name))
+      a->trigger();
+  // the field: blue (0), white (0.5) and red (1) teeth
+  if(QAction* field = action("toggle_f"))
+  {
+    field->trigger();
+    QTest::qWait(50);
+    const QImage f = w.viewer()->grabFramebuffer();
+    f.save(out + "/demo_field.png");
+    std::size_t red = 0, blue = 0;
+    for(int y = 0; y < f.height(); ++y)
+      for(int x = 0; x < f.width(); ++x)
+      {
+        const QColor p = f.pixelColor(x, y);
+        red += p.red() > 2 * p.blue() + 40 && p.red() > 2 * p.green();
+        blue += p.blue() > 2 * p.red() + 40 && p.blue() > 2 * p.green();
+      }
+    std::printf("the field: %zu red and %zu blue pixels\n", red, blue);
+    CHECK(red > 2000 && blue > 2000, "the field's picture has %zu red and %zu blue pixels", red, blue);
+    field->trigger();
+  }
+  // the help overlay, on the window's picture
+  if(QAction* help = action("help"))
+  {
+    help->trigger();
+    QTest::qWait(50);
+    const QLabel* overlay = w.findChild<QLabel*>("help_overlay");
+    CHECK(overlay != nullptr && overlay->isVisible(), "no help overlay");
+    w.grab().save(out + "/demo_help.png");
+    help->trigger();
+    CHECK(overlay == nullptr || !overlay->isVisible(), "the help overlay stays");
+  }
 
-  // a stroke: Shift + drag across the gingiva beside the tooth, "gingiva": one correction
+  // a stroke: Shift + drag across the new tooth's crown, "tooth NN" (its own): one correction of
+  // several points
   {
     const std::size_t before = w.history_size();
     const QPoint a = pixel + QPoint(0, 0), b = pixel + QPoint(12, 6);
@@ -339,6 +401,7 @@ int main(int argc, char** argv)
         tooth_action->trigger();
         CHECK(wait_idle(w), "stroke");
         CHECK(w.history_size() == before + 1, "a stroke is not one correction");
+        CHECK(w.history().back().points.size() >= 3, "the stroke gave %zu point(s)", w.history().back().points.size());
       }
     }
   }
@@ -383,21 +446,58 @@ int main(int argc, char** argv)
     CHECK(s.teeth().size() == count - 1, "%zu teeth after the merge, %zu before", s.teeth().size(), count);
     std::vector<int> union_truth = truth;
     for(int& l : union_truth)
-      l = (l == a || l == b) ? a : (l == a ? -1 : l);
+      l = l == b ? a : l;
     const double m = iou(merged, 1, union_truth, a);
-    {
-      std::map<int, int> cb, ca;
-      for(int l : before) ++cb[l];
-      for(int l : merged) ++ca[l];
-      for(auto& x : cb) std::printf("  before %d: %d\n", x.first, x.second);
-      for(auto& x : ca) std::printf("  after %d: %d\n", x.first, x.second);
-      std::printf("a %d b %d second label %d fdi %d\n", a, b, second.label, second.fdi);
-    }
+
     std::printf("merged teeth 1 and 2: IoU %.3f with the union of the generator's two\n", m);
     CHECK(m >= 0.9, "the merged region's IoU with the two teeth is %.3f", m);
     w.undo();
     CHECK(wait_idle(w), "undo the merge");
     CHECK(s.labels_on_file_faces() == before, "undo does not bring the two teeth back");
+  }
+
+  // the new tooth (the last label, out of arch order): its menu offers to merge it into its
+  // neighbours along the arch, the teeth numbered 33 and 31 (not labels 13 and 15)
+  {
+    const Tooth_info added_tooth = s.teeth().back();
+    int n33 = 0, n31 = 0;
+    for(const Tooth_info& t : s.teeth())
+    {
+      n33 = t.fdi == tooth.fdi + 1 ? t.label : n33;
+      n31 = t.fdi == tooth.fdi - 1 ? t.label : n31;
+    }
+    const QPointF p = w.viewer()->project(added_tooth.anchor);
+    QTest::mouseClick(w.viewer(), Qt::LeftButton, Qt::ShiftModifier, QPoint(int(std::lround(p.x())), int(std::lround(p.y()))));
+    QMenu* menu = nullptr;
+    CHECK(wait_for([&]() { return (menu = qobject_cast<QMenu*>(QApplication::activePopupWidget())) != nullptr; }, 10),
+          "no menu on the new tooth");
+    if(menu)
+    {
+      QStringList merges;
+      for(QAction* a : menu->findChildren<QAction*>())
+        if(a->objectName().startsWith("merge_into_"))
+          merges << a->objectName();
+      merges.sort();
+      QStringList expected{QString("merge_into_%1").arg(n33), QString("merge_into_%1").arg(n31)};
+      expected.sort();
+      std::printf("the new tooth %d's merges: %s\n", added_tooth.label, qPrintable(merges.join(", ")));
+      CHECK(merges == expected, "the new tooth's merges are %s, not %s", qPrintable(merges.join(", ")),
+            qPrintable(expected.join(", ")));
+      menu->close();
+    }
+  }
+
+  // an undo cancelled (Esc) while it replays: the result and the history as they were
+  {
+    const std::vector<int> labels = s.labels_on_file_faces();
+    const std::size_t applied = w.applied_corrections(), size = w.history_size();
+    QApplication::setActiveWindow(&w);
+    w.undo();
+    QTest::keyClick(&w, Qt::Key_Escape);
+    CHECK(wait_idle(w), "the cancelled undo");
+    CHECK(s.segmented() && s.labels_on_file_faces() == labels, "a cancelled undo changed the labels");
+    CHECK(w.applied_corrections() == applied && w.history_size() == size, "a cancelled undo changed the history (%zu of %zu)",
+          w.applied_corrections(), w.history_size());
   }
 
   // a segmentation cancelled (Esc) while it runs: nothing left half done, then segmented again
@@ -435,7 +535,16 @@ int main(int argc, char** argv)
   }
   if(argc > 3)
   {
-    w.open_file(jaw);
+    // dropped on the window
+    QMimeData mime;
+    mime.setUrls({QUrl::fromLocalFile(jaw)});
+    const QPoint centre(w.width() / 2, w.height() / 2);
+    QDragEnterEvent enter(centre, Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&w, &enter);
+    CHECK(enter.isAccepted(), "the window does not accept a dragged file");
+    QDropEvent drop(QPointF(centre), Qt::CopyAction, &mime, Qt::LeftButton, Qt::NoModifier);
+    QApplication::sendEvent(&w, &drop);
+    CHECK(w.busy(), "a dropped file is not opened");
     CHECK(wait_idle(w), "the jaw again");
     CHECK(s.segmented() && s.labels_on_file_faces() == labels0, "the jaw after the bad files gives other labels");
   }

@@ -50,7 +50,7 @@ namespace Dental_segmentation {
 */
 struct Segmented_tooth
 {
-  int label = 0;                 ///< its face label, 1..K in arch order (0 is the gingiva)
+  int label = 0;                 ///< its face label, 1..K in arch order, teeth added by corrections after them (0 is the gingiva)
   int fdi = 0;                   ///< its FDI number (11-48), 0 for a tooth added by a correction
   Tooth_class tooth_class = Tooth_class::MOLAR; ///< its class, from the numbering
   double value = 1;              ///< its constraint value in the field (0 or 1)
@@ -303,7 +303,8 @@ public:
   /// \name Results
   /// @{
 
-  /// the teeth, in arch order (`teeth()[i].label == i + 1`)
+  /// the teeth (`teeth()[i].label == i + 1`): the detected ones in arch order, then those added by
+  /// `add_seed()` (a new tooth), in the order they were added
   const std::vector<Segmented_tooth>& teeth() const { return m_state->teeth; }
   /// the label of each face of the scan, in the order of `faces(mesh)` (0 = gingiva)
   const std::vector<int>& face_labels() const { return m_state->face_labels; }
