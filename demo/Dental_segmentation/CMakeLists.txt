@@ -39,6 +39,16 @@ if(DENTAL_SEGMENTATION_BUILD_TESTS)
                      -DTEST=$<TARGET_FILE:test_dental_segmentation_demo> -DTOOL=$<TARGET_FILE:make_synthetic_jaw>
                      -DEVAL=$<TARGET_FILE:evaluate_segmentation> -DOUT=${CMAKE_CURRENT_BINARY_DIR}/demo_test
                      -DXVFB=${DENTAL_SEGMENTATION_XVFB_RUN} -P ${CMAKE_CURRENT_SOURCE_DIR}/demo_test.cmake)
+    # the clicks' times on the 100k-face real scan, when the real scans are there (printed)
+    set(real_scan ${DENTAL_SEGMENTATION_EVAL_DIR}/tai_hsien_mesh_labeler/Example_01.ply)
+    if(EXISTS ${real_scan})
+      add_test(NAME demo_click_time_on_a_real_scan
+               COMMAND ${DENTAL_SEGMENTATION_XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+                       $<TARGET_FILE:test_dental_segmentation_demo> ${real_scan}
+                       ${CMAKE_CURRENT_BINARY_DIR}/demo_real_scan --timing-only)
+    else()
+      message(STATUS "Dental_segmentation: the demo's real-scan timing is not run (no ${real_scan})")
+    endif()
   else()
     message(STATUS "Dental_segmentation: the demo's test needs xvfb-run (Debian: xvfb xauth); not run")
   endif()

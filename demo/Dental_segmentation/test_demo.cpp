@@ -4,6 +4,7 @@
 // The demo driven with the mouse through QTest (run under xvfb-run by ctest):
 //
 //   test_dental_segmentation_demo JAW.ply OUT_DIR [BAD_FILE...]
+//   test_dental_segmentation_demo SCAN OUT_DIR --timing-only
 //
 // opens a generated jaw and waits for its segmentation; Shift + clicks a tooth's crown and removes
 // it from the menu; Shift + clicks the same spot and chooses "new tooth": the tooth's region must
@@ -35,11 +36,15 @@
 #include <QTest>
 
 #include <algorithm>
+#include <atomic>
+#include <chrono>
+#include <thread>
 #include <cmath>
 #include <cstdio>
 #include <functional>
 #include <map>
 #include <set>
+#include <string>
 
 using namespace Dental_segmentation_demo;
 
@@ -228,6 +233,39 @@ int main(int argc, char** argv)
   w.grab().save(out + "/demo_window.png");
   CHECK(w.save_all(out + "/before").isEmpty(), "save after the segmentation");
 
+  // the time from the menu choice to the redrawn labels, over clicks on each tooth's crown ("tooth
+  // NN": more seeds for it; one update() each), printed, not asserted
+  auto time_clicks = [&]() {
+    std::vector<double> total, library, drawing;
+    const std::vector<Tooth_info> teeth = s.teeth();
+    for(const Tooth_info& t : teeth)
+    {
+      const QPointF p = w.viewer()->project(t.anchor);
+      if(!click_and_choose(w, QPoint(int(std::lround(p.x())), int(std::lround(p.y()))), QString("tooth_%1").arg(t.label)))
+        continue;
+      CHECK(wait_idle(w) && wait_for([&]() { return w.last_correction_ms() >= 0; }, 10), "tooth %d's click", t.label);
+      total.push_back(w.last_correction_ms());
+      library.push_back(w.last_update_ms());
+      drawing.push_back(w.last_draw_ms());
+    }
+    CHECK(total.size() == teeth.size(), "%zu of %zu clicks made a correction", total.size(), teeth.size());
+    auto median = [](std::vector<double> v) {
+      std::sort(v.begin(), v.end());
+      return v.empty() ? 0. : v[v.size() / 2];
+    };
+    std::printf("%zu clicks on %zu faces, from the menu to the labels drawn: median %.1f ms, worst %.1f ms "
+                "(the library: median %.1f ms; the drawing: median %.1f ms)\n",
+                total.size(), s.number_of_faces(), median(total), total.empty() ? 0. : *std::max_element(total.begin(), total.end()),
+                median(library), median(drawing));
+  };
+  if(argc == 4 && std::string(argv[3]) == "--timing-only")
+  {
+    // a real scan (no generator's labels to check against): the clicks' times only
+    time_clicks();
+    std::printf("%s\n", failures == 0 ? "all checks passed" : "SOME CHECKS FAILED");
+    return failures == 0 ? 0 : 1;
+  }
+
   // the tooth: a premolar or canine in the middle of the list, clicked at its number's pixel
   // (straight above its region's centre in the occlusal view)
   const Tooth_info tooth = teeth0[teeth0.size() / 2 - 2];
@@ -406,31 +444,7 @@ int main(int argc, char** argv)
     }
   }
 
-  // the time from the menu choice to the redrawn labels, over clicks on each tooth's crown ("tooth
-  // NN": more seeds for it; one update() each), printed, not asserted
-  {
-    std::vector<double> total, library, drawing;
-    const std::vector<Tooth_info> teeth = s.teeth();
-    for(const Tooth_info& t : teeth)
-    {
-      const QPointF p = w.viewer()->project(t.anchor);
-      if(!click_and_choose(w, QPoint(int(std::lround(p.x())), int(std::lround(p.y()))), QString("tooth_%1").arg(t.label)))
-        continue;
-      CHECK(wait_idle(w) && wait_for([&]() { return w.last_correction_ms() >= 0; }, 10), "tooth %d's click", t.label);
-      total.push_back(w.last_correction_ms());
-      library.push_back(w.last_update_ms());
-      drawing.push_back(w.last_draw_ms());
-    }
-    CHECK(total.size() == teeth.size(), "%zu of %zu clicks made a correction", total.size(), teeth.size());
-    auto median = [](std::vector<double> v) {
-      std::sort(v.begin(), v.end());
-      return v.empty() ? 0. : v[v.size() / 2];
-    };
-    std::printf("%zu clicks on %zu faces, from the menu to the labels drawn: median %.1f ms, worst %.1f ms "
-                "(the library: median %.1f ms; the drawing: median %.1f ms)\n",
-                total.size(), s.number_of_faces(), median(total), total.empty() ? 0. : *std::max_element(total.begin(), total.end()),
-                median(library), median(drawing));
-  }
+  time_clicks();
 
   // merge the second tooth into the first (the two last molars of one side): one region, the
   // union of the two; undo: the two again
@@ -511,6 +525,34 @@ int main(int argc, char** argv)
     std::printf("cancelled: %s\n", cancelled ? "yes (not segmented, no correction to undo)" : "no (it had ended)");
     CHECK(cancelled, "Esc did not cancel the segmentation");
     CHECK(w.history_size() == 0 && s.teeth().empty(), "a cancelled segmentation left teeth or corrections");
+  }
+
+  // a window closed while it segments: it stops its worker at the next stage and waits for it
+  // (a watchdog ends the test if that hangs)
+  {
+    std::atomic<bool> gone{false};
+    std::thread watchdog([&]() {
+      for(int k = 0; k < 600 && !gone; ++k)
+        std::this_thread::sleep_for(std::chrono::milliseconds(100));
+      if(!gone)
+      {
+        std::printf("FAILED: a window closed while it segmented did not close within 60 s\n");
+        std::fflush(stdout);
+        std::_Exit(3);
+      }
+    });
+    Main_window* other = new Main_window;
+    other->show();
+    other->open_file(jaw);
+    QTest::qWait(300);
+    const bool was_busy = other->busy();
+    QElapsedTimer t;
+    t.start();
+    other->close();
+    delete other;
+    gone = true;
+    watchdog.join();
+    std::printf("a window closed while it %s: gone in %.0f ms\n", was_busy ? "segmented" : "was idle", double(t.elapsed()));
   }
 
   // bad files: a dialog with the library's message, no crash; then the jaw again
