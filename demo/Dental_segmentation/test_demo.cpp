@@ -326,8 +326,11 @@ int main(int argc, char** argv)
   w.viewer()->grabFramebuffer().save(out + "/demo_new_tooth.png");
 
   // undo: the removal is back; redo: the tooth
+  QElapsedTimer undo_timer;
+  undo_timer.start();
   w.undo();
   CHECK(wait_idle(w), "undo did not end");
+  std::printf("undo (a new segmentation and one correction replayed): %.2f s\n", 1e-3 * double(undo_timer.elapsed()));
   CHECK(s.labels_on_file_faces() == removed, "undo does not give the labels after the removal");
   CHECK(w.applied_corrections() == 1 && w.history_size() == 2, "history %zu of %zu", w.applied_corrections(), w.history_size());
   const QString removed_base = out + "/removed";
