@@ -306,6 +306,16 @@ public:
     std::lock_guard<std::mutex> lock(m_lock);
     m_s->remove_seeds(m_s->nearest_vertex(p), radius);
   }
+  DS::Segmentation<Mesh>::Seeds seeds() const
+  {
+    std::lock_guard<std::mutex> lock(m_lock);
+    return m_s->seeds();
+  }
+  void set_seeds(const DS::Segmentation<Mesh>::Seeds& seeds)
+  {
+    std::lock_guard<std::mutex> lock(m_lock);
+    m_s->set_seeds(seeds);
+  }
   void merge_teeth(int keep, int other)
   {
     std::lock_guard<std::mutex> lock(m_lock);
@@ -407,6 +417,10 @@ PYBIND11_MODULE(_dental_segmentation, m)
                std::to_string(t.confidence).substr(0, 4) + ">";
       });
 
+  py::class_<DS::Segmentation<Mesh>::Seeds>(m, "Seeds",
+                                            "A segmentation's constraints (seeds of the teeth and the gingiva), "
+                                            "from Segmentation.seeds(), for Segmentation.set_seeds() (undo, redo).")
+      .def_property_readonly("number_of_teeth", &DS::Segmentation<Mesh>::Seeds::number_of_teeth);
   py::class_<Py_segmentation>(m, "Segmentation",
                               "A segmented scan; corrections with add_seed() / remove_seeds(), then update().")
       .def_property_readonly("face_labels", &Py_segmentation::face_labels,
@@ -423,6 +437,10 @@ PYBIND11_MODULE(_dental_segmentation, m)
       .def("remove_seeds", &Py_segmentation::remove_seeds, py::arg("point"), py::arg("radius"),
            "removes the constraints within `radius` mm of the vertex nearest to `point` (a tooth left without seeds "
            "is dropped at update())")
+      .def("seeds", &Py_segmentation::seeds,
+           "the current constraints (a copy), to give back to set_seeds() later: undo and redo")
+      .def("set_seeds", &Py_segmentation::set_seeds, py::arg("seeds"),
+           "gives back constraints taken by seeds() from this segmentation; call update() (the labels of then)")
       .def("merge_teeth", &Py_segmentation::merge_teeth, py::arg("keep"), py::arg("other"),
            "merges tooth `other` into tooth `keep` (labels 1..K); the teeth beyond `other` take the opposite field "
            "value, so that neighbours still differ; call update() (`other` is dropped then)")

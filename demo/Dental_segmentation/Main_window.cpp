@@ -154,7 +154,7 @@ Main_window::Main_window(QWidget* parent) : QMainWindow(parent), m_session(new S
     if(!f.isEmpty() && !m_viewer->grabFramebuffer().save(f))
       show_error("Screenshot", f + ": cannot write");
   });
-  file->addAction("Segment a&gain", this, [this]() {
+  QAction* again = file->addAction("Segment a&gain", this, [this]() {
     if(m_busy || !m_session->has_scan())
       return;
     run("segmenting", int(stages().size()) - 1, [this](const Scan_session::Progress& p) { m_session->segment(p); },
@@ -164,6 +164,7 @@ Main_window::Main_window(QWidget* parent) : QMainWindow(parent), m_session(new S
           refresh(false);
         });
   }, QKeySequence("Ctrl+R"));
+  again->setObjectName("segment_again");
   file->addSeparator();
   file->addAction("&Quit", this, &QWidget::close, QKeySequence::Quit);
 
@@ -273,7 +274,7 @@ void Main_window::run(const QString& what, int steps, Work work, std::function<v
       m_progress->hide();
       m_cancel->hide();
       const bool ok = error.isEmpty() && !cancelled;
-      const bool broken = m_correcting && !ok && !m_session->consistent();
+      const bool broken = !ok && m_session->segmented() && !m_session->consistent();
       m_correcting = false;
       if(ok)
         done();
@@ -404,16 +405,18 @@ void Main_window::correct(const Correction& c)
 
 void Main_window::undo()
 {
-  if(m_busy || m_applied == 0)
+  if(m_busy || m_applied == 0 || !m_session->segmented())
     return;
-  const std::vector<Correction> keep(m_history.begin(), m_history.begin() + std::ptrdiff_t(m_applied - 1));
-  // segmented again, the corrections before the last one applied again: the result they gave
-  run("undo", int(stages().size()) - 1 + int(keep.size()),
-      [this, keep](const Scan_session::Progress& p) { m_session->replay(keep, p); },
-      [this]() {
+  // the seeds kept before the last correction, given back: one update()
+  auto seconds = std::make_shared<double>(0.);
+  run("undo", 1, [this, seconds](const Scan_session::Progress&) { *seconds = m_session->undo(); },
+      [this, seconds]() {
         --m_applied;
         refresh(false);
-        m_status->setText(QString("undone: %1 correction(s) left, %2 to redo").arg(m_applied).arg(m_history.size() - m_applied));
+        m_status->setText(QString("undone in %1 ms: %2 correction(s) left, %3 to redo")
+                              .arg(1e3 * *seconds, 0, 'f', 0)
+                              .arg(m_applied)
+                              .arg(m_history.size() - m_applied));
       });
 }
 
@@ -422,12 +425,19 @@ void Main_window::redo()
   if(m_busy || m_applied >= m_history.size() || !m_session->segmented())
     return;
   const Correction c = m_history[m_applied];
+  auto seconds = std::make_shared<double>(0.);
   run("redo " + QString::fromStdString(c.describe()), 1,
-      [this, c](const Scan_session::Progress&) { m_session->apply(c); },
-      [this]() {
+      [this, c, seconds](const Scan_session::Progress&) {
+        // the seeds kept after it, else (after a restoring replay) the correction again
+        *seconds = m_session->can_redo() ? m_session->redo() : m_session->apply(c);
+      },
+      [this, seconds]() {
         ++m_applied;
         refresh(false);
-        m_status->setText(QString("redone: %1 correction(s), %2 to redo").arg(m_applied).arg(m_history.size() - m_applied));
+        m_status->setText(QString("redone in %1 ms: %2 correction(s), %3 to redo")
+                              .arg(1e3 * *seconds, 0, 'f', 0)
+                              .arg(m_applied)
+                              .arg(m_history.size() - m_applied));
       });
 }
 

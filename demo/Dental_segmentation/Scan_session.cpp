@@ -92,6 +92,10 @@ struct Scan_session::Impl
   std::vector<Tooth_info> teeth;
   std::vector<std::pair<std::string, double> > times, pending_times;
   bool consistent = true; // false when a correction changed the seeds but its update() failed
+  // the seeds after 0, 1, ... corrections of the current line (undone ones included), and where
+  // the result is on it
+  std::vector<Segmentation::Seeds> checkpoints;
+  std::size_t position = 0;
   std::unique_ptr<Tree> tree;
   std::unique_ptr<Kd_tree> kd;
   Progress current_progress;
@@ -244,6 +248,29 @@ struct Scan_session::Impl
       consistent = false;
       throw;
     }
+    // the corrections undone before are gone
+    checkpoints.resize(position + 1);
+    checkpoints.push_back(s->seeds());
+    ++position;
+    take_result();
+  }
+
+  // the result after `to` corrections of the current line, from the seeds kept then
+  void go_to(std::size_t to)
+  {
+    if(!s || to >= checkpoints.size())
+      throw std::runtime_error(to < position ? "nothing to undo" : "nothing to redo");
+    try
+    {
+      s->set_seeds(checkpoints[to]);
+      s->update();
+    }
+    catch(const std::exception& e)
+    {
+      consistent = false;
+      throw Broken(e.what());
+    }
+    position = to;
     take_result();
   }
 
@@ -399,6 +426,8 @@ struct Scan_session::Impl
     std::unique_ptr<Segmentation> fresh = new_segmentation(progress);
     s = std::move(fresh);
     consistent = true;
+    checkpoints.assign(1, s->seeds());
+    position = 0;
     times.erase(std::remove_if(times.begin(), times.end(), [](const auto& t) { return t.first != "read"; }), times.end());
     times.insert(times.end(), pending_times.begin(), pending_times.end());
     take_result();
@@ -408,17 +437,21 @@ struct Scan_session::Impl
   {
     std::unique_ptr<Segmentation> fresh = new_segmentation(progress);
     std::vector<std::pair<std::string, double> > t = pending_times;
+    std::vector<Segmentation::Seeds> kept{fresh->seeds()};
     for(const Correction& c : corrections)
     {
       CGAL::Real_timer timer;
       timer.start();
       apply_to(*fresh, c);
+      kept.push_back(fresh->seeds());
       t.emplace_back("correction", timer.time());
       if(progress && !progress("correction", timer.time()))
         throw Cancelled();
     }
     s = std::move(fresh);
     consistent = true;
+    checkpoints = std::move(kept);
+    position = checkpoints.size() - 1;
     times = t;
     take_result();
   }
@@ -492,6 +525,26 @@ void Scan_session::replay(const std::vector<Correction>& corrections, const Prog
 }
 
 bool Scan_session::consistent() const { return m->consistent; }
+
+double Scan_session::undo()
+{
+  CGAL::Real_timer t;
+  t.start();
+  if(m->position == 0)
+    throw std::runtime_error("nothing to undo");
+  m->go_to(m->position - 1);
+  return t.time();
+}
+
+double Scan_session::redo()
+{
+  CGAL::Real_timer t;
+  t.start();
+  m->go_to(m->position + 1);
+  return t.time();
+}
+
+bool Scan_session::can_redo() const { return m->s && m->position + 1 < m->checkpoints.size(); }
 
 std::vector<int> Scan_session::neighbours(int label) const
 {

@@ -85,8 +85,8 @@ public:
   /// current result is kept then)
   void segment(const Progress& progress = Progress());
   /// segments again and applies `corrections` in order, each followed by `update()`, as they were
-  /// first applied: the result is the one they gave (undo). On a cancel or an error the current
-  /// result is kept.
+  /// first applied: the result is the one they gave (to restore a result whose update() failed).
+  /// On a cancel or an error the current result is kept.
   void replay(const std::vector<Correction>& corrections, const Progress& progress = Progress());
   /// applies one correction and updates the labels; returns the seconds the library took.
   /// Throws std::runtime_error when it cannot be applied: when the correction is wrong (a tooth
@@ -95,6 +95,13 @@ public:
   /// `segment()` or `replay()`.
   double apply(const Correction& c);
   bool consistent() const;
+  /// the result before the last correction applied, and after the next one undone, from the
+  /// library's seeds kept after each (`Segmentation::seeds()`, `set_seeds()`): one update() each.
+  /// Return the seconds; throw std::runtime_error when there is nothing to undo or redo, or when
+  /// the update() failed (then `consistent()` is false)
+  double undo();
+  double redo();
+  bool can_redo() const;
 
   bool has_scan() const;
   bool segmented() const;

@@ -330,7 +330,8 @@ int main(int argc, char** argv)
   undo_timer.start();
   w.undo();
   CHECK(wait_idle(w), "undo did not end");
-  std::printf("undo (a new segmentation and one correction replayed): %.2f s\n", 1e-3 * double(undo_timer.elapsed()));
+  std::printf("undo (the seeds kept before the new tooth given back, one update()): %.0f ms\n",
+              double(undo_timer.elapsed()));
   CHECK(s.labels_on_file_faces() == removed, "undo does not give the labels after the removal");
   CHECK(w.applied_corrections() == 1 && w.history_size() == 2, "history %zu of %zu", w.applied_corrections(), w.history_size());
   const QString removed_base = out + "/removed";
@@ -504,17 +505,28 @@ int main(int argc, char** argv)
     }
   }
 
-  // an undo cancelled (Esc) while it replays: the result and the history as they were
+  // "Segment again" cancelled (Esc) while it runs: the result and the history as they were
   {
     const std::vector<int> labels = s.labels_on_file_faces();
     const std::size_t applied = w.applied_corrections(), size = w.history_size();
     QApplication::setActiveWindow(&w);
-    w.undo();
+    QAction* again = w.findChild<QAction*>("segment_again");
+    CHECK(again != nullptr, "no Segment again");
+    if(again)
+      again->trigger();
+    CHECK(w.busy(), "Segment again did not start");
     QTest::keyClick(&w, Qt::Key_Escape);
-    CHECK(wait_idle(w), "the cancelled undo");
-    CHECK(s.segmented() && s.labels_on_file_faces() == labels, "a cancelled undo changed the labels");
-    CHECK(w.applied_corrections() == applied && w.history_size() == size, "a cancelled undo changed the history (%zu of %zu)",
-          w.applied_corrections(), w.history_size());
+    CHECK(wait_idle(w), "the cancelled segmentation");
+    CHECK(s.segmented() && s.labels_on_file_faces() == labels, "a cancelled Segment again changed the labels");
+    CHECK(w.applied_corrections() == applied && w.history_size() == size,
+          "a cancelled Segment again changed the history (%zu of %zu)", w.applied_corrections(), w.history_size());
+    // and undo, redo go on from there
+    w.undo();
+    CHECK(wait_idle(w), "undo after the cancel");
+    CHECK(w.applied_corrections() == applied - 1, "undo after the cancel");
+    w.redo();
+    CHECK(wait_idle(w), "redo after the cancel");
+    CHECK(s.labels_on_file_faces() == labels, "undo and redo after the cancel do not give the labels back");
   }
 
   // a segmentation cancelled (Esc) while it runs: nothing left half done, then segmented again

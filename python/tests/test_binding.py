@@ -114,6 +114,20 @@ def test_two_teeth_merged(jaw):
         s.merge_teeth(2, 2)
 
 
+def test_undo_with_seeds(jaw):
+    vertices, faces, _, _ = jaw
+    s = ds.segment_teeth(vertices, faces)
+    first = s.face_labels.copy()
+    kept = s.seeds()
+    assert kept.number_of_teeth == len(s.teeth)
+    s.merge_teeth(4, 5)
+    s.update()
+    assert not np.array_equal(s.face_labels, first)
+    s.set_seeds(kept)
+    s.update()
+    assert np.array_equal(s.face_labels, first)
+
+
 def test_bad_arrays_raise_input_error(jaw):
     vertices, faces, _, _ = jaw
     nan = vertices.copy()

@@ -407,6 +407,48 @@ TEST(SegmentTeeth, MergeTwoTeeth)
   EXPECT_THROW(s.merge_teeth(1, int(K)), DS::Parameter_error);
 }
 
+// undo and redo with seeds() / set_seeds(): after three corrections, the constraints taken before
+// each give back its labels and teeth, in any order; another segmentation's are refused
+TEST(SegmentTeeth, SeedsGiveBackAnEarlierResult)
+{
+  const DS::Synthetic_jaw g = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 312);
+  DS::Segmentation<Mesh> s(g.mesh);
+  ASSERT_GE(s.teeth().size(), 12u);
+  std::vector<DS::Segmentation<Mesh>::Seeds> seeds{s.seeds()};
+  std::vector<std::vector<int> > labels{s.face_labels()};
+  std::vector<std::size_t> teeth{s.teeth().size()};
+  // a removal (gingiva seeds on tooth 5's seeds), a new tooth there, a merge
+  const std::vector<Point> t5 = s.teeth()[4].seed_points;
+  for(const Point& p : t5)
+    s.add_seed(s.nearest_vertex(p), 0);
+  s.update();
+  seeds.push_back(s.seeds());
+  labels.push_back(s.face_labels());
+  teeth.push_back(s.teeth().size());
+  s.add_seed(s.nearest_vertex(t5.front()), int(s.teeth().size()) + 1);
+  s.update();
+  seeds.push_back(s.seeds());
+  labels.push_back(s.face_labels());
+  teeth.push_back(s.teeth().size());
+  s.merge_teeth(1, 2);
+  s.update();
+  seeds.push_back(s.seeds());
+  labels.push_back(s.face_labels());
+  teeth.push_back(s.teeth().size());
+  EXPECT_EQ(teeth[1], teeth[0] - 1);
+  EXPECT_EQ(teeth[3], teeth[2] - 1);
+  for(std::size_t k : {2u, 0u, 3u, 1u, 0u})
+  {
+    s.set_seeds(seeds[k]);
+    s.update();
+    EXPECT_EQ(s.teeth().size(), teeth[k]) << "state " << k;
+    EXPECT_EQ(s.face_labels(), labels[k]) << "state " << k;
+  }
+  const DS::Synthetic_jaw other = posed_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 313);
+  DS::Segmentation<Mesh> t(other.mesh);
+  EXPECT_THROW(s.set_seeds(t.seeds()), DS::Parameter_error);
+}
+
 // the gum farther than gingiva_distance from every tooth's seeds is at 0.5: on a generated upper
 // jaw the palate is (most of it; none with gingiva_distance(0)), the teeth are the same, and a
 // field value there is exactly 0.5

@@ -583,6 +583,58 @@ public:
     m_state->boundary_cache.forget_teeth();
     update();
   }
+
+private:
+  struct Tooth_record;
+
+public:
+  /*!
+    The field's constraints as the corrections left them: each tooth's seeds, FDI number, class and
+    value, and the gingiva's seeds (the user's, and the gum far from every tooth). Copyable, a few
+    bytes per constrained vertex: an application keeps one after each correction and gives it back
+    to `set_seeds()` to undo or redo.
+  */
+  class Seeds
+  {
+  public:
+    /// the number of teeth (including any left without seeds, dropped at the next `update()`)
+    std::size_t number_of_teeth() const { return m_records.size(); }
+
+  private:
+    friend class Segmentation;
+    std::vector<Tooth_record> m_records;
+    std::vector<std::size_t> m_gingiva, m_distant;
+    std::size_t m_vertices = 0; // of the kept mesh, to check they are this segmentation's
+  };
+
+  /// the current constraints (the corrections given since the last `update()` included)
+  Seeds seeds() const
+  {
+    Seeds out;
+    out.m_records = m_state->records;
+    out.m_gingiva = m_state->gingiva_seeds;
+    out.m_distant = m_state->distant_gingiva;
+    out.m_vertices = m_state->cut.mesh.number_of_vertices();
+    return out;
+  }
+
+  /*!
+    gives back constraints taken by `seeds()` from this segmentation: the teeth, their labels and
+    values and the gingiva's seeds are those of then. Takes effect at `update()`, which gives the
+    labels a fresh extraction gives with them (those they gave then, when the corrections since
+    have not changed the scan), factoring again only as a correction would (with CHOLMOD, when more
+    than 2000 vertices changed constraint): an undo that costs one correction.
+    \throws Parameter_error when `s` is of another segmentation (another number of kept vertices).
+  */
+  void set_seeds(const Seeds& s)
+  {
+    if(s.m_vertices != m_state->cut.mesh.number_of_vertices())
+      throw Parameter_error("Segmentation::set_seeds(): the seeds are of another segmentation");
+    m_state->records = s.m_records;
+    m_state->gingiva_seeds = s.m_gingiva;
+    m_state->distant_gingiva = s.m_distant;
+    m_state->constraints_changed = true;
+  }
   /// @}
 
 private:
