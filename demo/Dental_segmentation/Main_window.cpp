@@ -441,13 +441,23 @@ void Main_window::redo()
       });
 }
 
+namespace {
+
+// the three outputs of a segmented scan; the number of tooth meshes written
+std::size_t save_outputs(const Scan_session& session, const QString& base)
+{
+  session.save_labeled_ply((base + ".ply").toStdString());
+  session.save_teeth3ds_json((base + ".json").toStdString());
+  return session.save_tooth_meshes((base + "_teeth").toStdString());
+}
+
+} // namespace
+
 QString Main_window::save_all(const QString& base)
 {
   try
   {
-    m_session->save_labeled_ply((base + ".ply").toStdString());
-    m_session->save_teeth3ds_json((base + ".json").toStdString());
-    const std::size_t n = m_session->save_tooth_meshes((base + "_teeth").toStdString());
+    const std::size_t n = save_outputs(*m_session, base);
     m_status->setText(QString("wrote %1.ply, %1.json and %2 tooth meshes in %1_teeth/").arg(base).arg(n));
   }
   catch(const std::exception& e)
@@ -468,9 +478,10 @@ void Main_window::save_dialog()
     return;
   if(f.endsWith(".ply", Qt::CaseInsensitive))
     f.chop(4);
-  const QString error = save_all(f);
-  if(!error.isEmpty())
-    show_error("Save", error);
+  // on the worker: closing the tooth meshes (hole filling, fairing) takes a second or two at 100k faces
+  auto n = std::make_shared<std::size_t>(0);
+  run("saving " + QFileInfo(f).fileName(), 1, [this, f, n](const Scan_session::Progress&) { *n = save_outputs(*m_session, f); },
+      [this, f, n]() { m_status->setText(QString("wrote %1.ply, %1.json and %2 tooth meshes in %1_teeth/").arg(f).arg(*n)); });
 }
 
 std::array<float, 3> Main_window::tooth_colour(const Tooth_info& t)

@@ -42,7 +42,8 @@ public:
   void correct(const Correction& c);
   void undo();
   void redo();
-  /// writes BASE.ply, BASE.json and BASE_teeth/ (the labelled PLY, the Teeth3DS labels, the tooth meshes)
+  /// writes BASE.ply, BASE.json and BASE_teeth/ (the labelled PLY, the Teeth3DS labels, the tooth
+  /// meshes), on this thread (File / Save does it on the worker); returns the error, empty on success
   QString save_all(const QString& base);
 
   bool busy() const { return m_busy; }
