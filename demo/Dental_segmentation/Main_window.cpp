@@ -16,6 +16,7 @@
 #include <QMessageBox>
 #include <QMimeData>
 #include <QProgressBar>
+#include <QSignalBlocker>
 #include <QPushButton>
 #include <QStatusBar>
 #include <QTableWidget>
@@ -122,6 +123,19 @@ Main_window::Main_window(QWidget* parent) : QMainWindow(parent), m_session(new S
     pick.label = m_session->teeth()[std::size_t(row)].label;
     pick.point = m_session->teeth()[std::size_t(row)].anchor;
     correction_menu(pick, {})->popup(m_table->viewport()->mapToGlobal(p));
+  });
+  // a tooth selected in the list is lit on the scan
+  connect(m_table, &QTableWidget::itemSelectionChanged, this, [this]() {
+    const QList<QTableWidgetItem*> items = m_table->selectedItems();
+    const int row = items.isEmpty() ? -1 : items.front()->row();
+    const int label = row >= 0 && !m_busy && std::size_t(row) < m_session->teeth().size()
+                          ? m_session->teeth()[std::size_t(row)].label
+                          : 0;
+    if(label != m_highlight)
+    {
+      m_highlight = label;
+      refresh_colours();
+    }
   });
   QDockWidget* dock = new QDockWidget("Teeth", this);
   dock->setObjectName("teeth_dock");
@@ -514,7 +528,13 @@ void Main_window::refresh_colours()
   }
   std::vector<std::array<float, 3> > colour(1, label_colour(0));
   for(const Tooth_info& t : m_session->teeth())
-    colour.push_back(tooth_colour(t));
+  {
+    std::array<float, 3> c = tooth_colour(t);
+    if(t.label == m_highlight)
+      for(float& x : c)
+        x = 0.45f * x + 0.55f; // towards white
+    colour.push_back(c);
+  }
   const std::vector<int>& labels = m_session->face_labels();
   std::vector<float> corners(9 * labels.size());
   float* c = corners.data();
@@ -570,6 +590,16 @@ void Main_window::fill_table()
   m_table_dirty = false;
   const std::vector<Tooth_info>& teeth = m_session->teeth();
   m_table->setUpdatesEnabled(false);
+  {
+    // refilling the list clears its selection, and the lit tooth with it
+    const QSignalBlocker block(m_table);
+    m_table->clearSelection();
+  }
+  if(m_highlight != 0)
+  {
+    m_highlight = 0;
+    refresh_colours();
+  }
   m_table->setRowCount(int(teeth.size()));
   for(std::size_t i = 0; i < teeth.size(); ++i)
   {

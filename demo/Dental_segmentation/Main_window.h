@@ -60,6 +60,10 @@ public:
   double last_draw_ms() const { return m_last_draw_ms; }
   /// a tooth's colour on the scan and in the list (by FDI number; RGB in [0, 1])
   static std::array<float, 3> tooth_colour(const Tooth_info& t);
+  /// the tooth selected in the list and lit on the scan (0: none)
+  int highlighted() const { return m_highlight; }
+  /// the list of teeth
+  QTableWidget* teeth_table() { return m_table; }
   /// the last error shown in a dialog
   const QString& last_error() const { return m_last_error; }
   /// the correction menu for a pick (also what Shift + click opens)
@@ -109,6 +113,7 @@ private:
   bool m_timing = false;
   double m_last_correction_ms = -1, m_last_update_ms = -1, m_last_draw_ms = -1;
   bool m_table_dirty = false;
+  int m_highlight = 0; // the tooth selected in the list, lit on the scan (0: none)
   bool m_colours_pending = false; // asked for while the worker had the session
   QString m_last_error;
   std::string m_shown_file; // the scan the viewer shows

@@ -33,6 +33,7 @@
 #include <QUrl>
 #include <QDragEnterEvent>
 #include <QDropEvent>
+#include <QTableWidget>
 #include <QTest>
 
 #include <algorithm>
@@ -406,6 +407,25 @@ int main(int argc, char** argv)
     CHECK(red > 2000 && blue > 2000, "the field's picture has %zu red and %zu blue pixels", red, blue);
     field->trigger();
   }
+  // a tooth selected in the list is lit on the scan (brighter), and unlit when the selection goes
+  {
+    QTest::qWait(150); // the list is filled after the frame
+    const QImage plain = w.viewer()->grabFramebuffer();
+    w.teeth_table()->setCurrentCell(2, 0);
+    CHECK(w.highlighted() == s.teeth()[2].label, "selecting row 3 lights tooth %d", w.highlighted());
+    QTest::qWait(50);
+    const QImage lit = w.viewer()->grabFramebuffer();
+    std::size_t changed = 0;
+    for(int y = 0; y < lit.height(); ++y)
+      for(int x = 0; x < lit.width(); ++x)
+        changed += lit.pixel(x, y) != plain.pixel(x, y);
+    std::printf("tooth %d lit from the list: %zu pixels changed\n", w.highlighted(), changed);
+    CHECK(changed > 500, "lighting a tooth changed %zu pixels", changed);
+    lit.save(out + "/demo_selected.png");
+    w.teeth_table()->clearSelection();
+    CHECK(w.highlighted() == 0, "the light stays after the selection went");
+  }
+
   // the help overlay, on the window's picture
   if(QAction* help = action("help"))
   {
