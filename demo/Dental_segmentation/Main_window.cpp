@@ -289,30 +289,25 @@ void Main_window::run(const QString& what, int steps, Work work, std::function<v
       m_cancel->hide();
       const bool ok = error.isEmpty() && !cancelled;
       const bool broken = !ok && m_session->segmented() && !m_session->consistent();
-      m_correcting = false;
       if(ok)
         done();
-      else if(cancelled)
-      {
-        m_status->setText(what + ": cancelled");
-        if(!m_session->segmented())
-        {
-          m_history.clear();
-          m_applied = 0;
-          refresh(m_shown_file != m_session->file());
-          m_status->setText(what + ": cancelled; the scan is not segmented (Ctrl+R segments it)");
-        }
-      }
       else
       {
-        if(!m_session->segmented())
+        // a scan read but not segmented (its segmentation cancelled or failed): no corrections
+        const bool unsegmented = !m_session->segmented();
+        if(unsegmented)
         {
           m_history.clear();
           m_applied = 0;
           refresh(m_shown_file != m_session->file());
         }
-        m_status->setText(what + ": failed");
-        show_error(what, error);
+        if(cancelled)
+          m_status->setText(what + (unsegmented ? ": cancelled; the scan is not segmented (Ctrl+R segments it)" : ": cancelled"));
+        else
+        {
+          m_status->setText(what + ": failed");
+          show_error(what, error);
+        }
       }
       update_actions();
       if(!m_busy)
@@ -414,7 +409,6 @@ void Main_window::correct(const Correction& c)
         m_viewer->measure_drawing = true;
         refresh(false);
       });
-  m_correcting = true;
 }
 
 void Main_window::undo()
@@ -465,14 +459,18 @@ std::size_t save_outputs(const Scan_session& session, const QString& base)
   return session.save_tooth_meshes((base + "_teeth").toStdString());
 }
 
+QString saved_message(const QString& base, std::size_t teeth)
+{
+  return QString("wrote %1.ply, %1.json and %2 tooth meshes in %1_teeth/").arg(base).arg(teeth);
+}
+
 } // namespace
 
 QString Main_window::save_all(const QString& base)
 {
   try
   {
-    const std::size_t n = save_outputs(*m_session, base);
-    m_status->setText(QString("wrote %1.ply, %1.json and %2 tooth meshes in %1_teeth/").arg(base).arg(n));
+    m_status->setText(saved_message(base, save_outputs(*m_session, base)));
   }
   catch(const std::exception& e)
   {
@@ -495,7 +493,7 @@ void Main_window::save_dialog()
   // on the worker: closing the tooth meshes (hole filling, fairing) takes a second or two at 100k faces
   auto n = std::make_shared<std::size_t>(0);
   run("saving " + QFileInfo(f).fileName(), 1, [this, f, n](const Scan_session::Progress&) { *n = save_outputs(*m_session, f); },
-      [this, f, n]() { m_status->setText(QString("wrote %1.ply, %1.json and %2 tooth meshes in %1_teeth/").arg(f).arg(*n)); });
+      [this, f, n]() { m_status->setText(saved_message(f, *n)); });
 }
 
 std::array<float, 3> Main_window::tooth_colour(const Tooth_info& t)

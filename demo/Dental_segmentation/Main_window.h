@@ -106,7 +106,6 @@ private:
   std::atomic<bool> m_cancelled{false};
   bool m_busy = false;
   unsigned m_job = 0;
-  bool m_correcting = false; // the job is a new correction
   std::vector<Correction> m_history; // every correction given, undone ones after m_applied
   std::size_t m_applied = 0;
   QElapsedTimer m_click;

@@ -88,9 +88,8 @@ struct Scan_session::Impl
   std::unique_ptr<DS::IO::Scan<Mesh> > scan;
   std::unique_ptr<Segmentation> s;
   std::vector<float> positions, normals;
-  std::vector<int> labels;
+  std::vector<int> no_labels; // all 0, one per face: the labels before a segmentation
   std::vector<Tooth_info> teeth;
-  std::vector<std::pair<std::string, double> > times, pending_times;
   bool consistent = true; // false when a correction changed the seeds but its update() failed
   // the seeds after 0, 1, ... corrections of the current line (undone ones included), and where
   // the result is on it
@@ -102,10 +101,12 @@ struct Scan_session::Impl
   Point_3 centre = Point_3(0, 0, 0);
   double radius = 1;
 
+  const std::vector<int>& labels() const { return s ? s->face_labels() : no_labels; }
+
   void clear_result()
   {
     s.reset();
-    labels.assign(scan ? std::size_t(scan->mesh.number_of_faces()) : 0, 0);
+    no_labels.assign(scan ? std::size_t(scan->mesh.number_of_faces()) : 0, 0);
     teeth.clear();
   }
 
@@ -277,7 +278,7 @@ struct Scan_session::Impl
   void take_result()
   {
     const Mesh& mesh = scan->mesh;
-    labels = s->face_labels();
+    const std::vector<int>& labels = s->face_labels();
     teeth.clear();
     const Vector_3 up = s->detection().frame.up;
     const std::size_t K = s->teeth().size();
@@ -308,7 +309,6 @@ struct Scan_session::Impl
       info.confidence = t.confidence;
       info.from_seeds = t.isoloops.method != "isoloop";
       const std::size_t l = std::size_t(t.label);
-      info.faces = count[l];
       Vector_3 c = count[l] > 0 ? sum[l] / double(3 * count[l]) : Vector_3(0, 0, 0);
       if(count[l] == 0 && !t.seed_points.empty())
       {
@@ -331,7 +331,7 @@ struct Scan_session::Impl
     auto position = [](int fdi) { const int q = fdi / 10, d = fdi % 10; return (q == 1 || q == 4) ? d : -d; };
     auto upper = [](int fdi) { return fdi / 10 == 1 || fdi / 10 == 2; };
     auto number = [](int position, bool up) {
-      return position > 0 ? (up ? 10 : 40) + position : (up ? 20 : 30) - position;
+      return DS::fdi_number(up ? DS::Jaw::UPPER : DS::Jaw::LOWER, position > 0, std::abs(position));
     };
     for(Tooth_info& t : teeth)
     {
@@ -384,10 +384,8 @@ struct Scan_session::Impl
   {
     if(!scan)
       throw std::runtime_error("no scan is open");
-    pending_times.clear();
     current_progress = progress;
     const std::function<void(const std::string&, double)> report = [this](const std::string& stage, double seconds) {
-      pending_times.emplace_back(stage, seconds);
       if(current_progress && !current_progress(stage, seconds))
         throw Cancelled();
     };
@@ -428,15 +426,12 @@ struct Scan_session::Impl
     consistent = true;
     checkpoints.assign(1, s->seeds());
     position = 0;
-    times.erase(std::remove_if(times.begin(), times.end(), [](const auto& t) { return t.first != "read"; }), times.end());
-    times.insert(times.end(), pending_times.begin(), pending_times.end());
     take_result();
   }
 
   void replay(const std::vector<Correction>& corrections, const Progress& progress)
   {
     std::unique_ptr<Segmentation> fresh = new_segmentation(progress);
-    std::vector<std::pair<std::string, double> > t = pending_times;
     std::vector<Segmentation::Seeds> kept{fresh->seeds()};
     for(const Correction& c : corrections)
     {
@@ -444,7 +439,6 @@ struct Scan_session::Impl
       timer.start();
       apply_to(*fresh, c);
       kept.push_back(fresh->seeds());
-      t.emplace_back("correction", timer.time());
       if(progress && !progress("correction", timer.time()))
         throw Cancelled();
     }
@@ -452,7 +446,6 @@ struct Scan_session::Impl
     consistent = true;
     checkpoints = std::move(kept);
     position = checkpoints.size() - 1;
-    times = t;
     take_result();
   }
 };
@@ -480,7 +473,6 @@ void Scan_session::open(const std::string& file, const Progress& progress)
     throw std::runtime_error(file + ": no faces");
   std::unique_ptr<Impl> n(new Impl);
   n->file = file;
-  n->times.emplace_back("read", scan->times.read + scan->times.repair + scan->times.mesh);
   n->positions.reserve(9 * mesh.number_of_faces());
   n->normals.reserve(9 * mesh.number_of_faces());
   CGAL::Bbox_3 box;
@@ -506,14 +498,13 @@ void Scan_session::open(const std::string& file, const Progress& progress)
                                              CGAL::square(box.zmax() - box.zmin())));
   n->scan = std::move(scan);
   n->tree.reset(new Tree(faces(n->scan->mesh).first, faces(n->scan->mesh).second, n->scan->mesh));
-  n->tree->accelerate_distance_queries();
   const Mesh& kept = n->scan->mesh;
   n->kd.reset(new Kd_tree(kept.vertices().begin(), kept.vertices().end(), Kd_tree::Splitter(),
                           Search_traits(kept.points())));
   n->kd->build();
   n->clear_result();
   m = std::move(n);
-  if(progress && !progress("read", m->times.front().second))
+  if(progress && !progress("read", m->scan->times.read + m->scan->times.repair + m->scan->times.mesh))
     throw Cancelled();
 }
 
@@ -588,10 +579,7 @@ double Scan_session::apply(const Correction& c)
   {
     throw std::runtime_error(e.what());
   }
-  const double seconds = t.time();
-  m->times.clear();
-  m->times.emplace_back("update", seconds);
-  return seconds;
+  return t.time();
 }
 
 bool Scan_session::has_scan() const { return bool(m->scan); }
@@ -616,11 +604,10 @@ std::vector<std::string> Scan_session::warnings() const
   return m->s ? m->s->warnings() : std::vector<std::string>();
 }
 
-const std::vector<std::pair<std::string, double> >& Scan_session::times() const { return m->times; }
 std::size_t Scan_session::number_of_faces() const { return m->scan ? m->scan->mesh.number_of_faces() : 0; }
 const std::vector<float>& Scan_session::corner_positions() const { return m->positions; }
 const std::vector<float>& Scan_session::corner_normals() const { return m->normals; }
-const std::vector<int>& Scan_session::face_labels() const { return m->labels; }
+const std::vector<int>& Scan_session::face_labels() const { return m->labels(); }
 const std::vector<Tooth_info>& Scan_session::teeth() const { return m->teeth; }
 
 std::vector<float> Scan_session::field_colours() const
@@ -720,7 +707,8 @@ Pick Scan_session::pick(const Point& origin, const Point& direction) const
   out.hit = true;
   out.point = to_point(*p);
   const std::size_t f = std::size_t(hit->second);
-  out.label = f < m->labels.size() ? m->labels[f] : 0;
+  const std::vector<int>& labels = m->labels();
+  out.label = f < labels.size() ? labels[f] : 0;
   return out;
 }
 
@@ -728,7 +716,7 @@ std::vector<int> Scan_session::labels_on_file_faces() const
 {
   if(!m->scan)
     return {};
-  return m->scan->labels_on_input_faces(CGAL::make_property_map(m->labels));
+  return m->scan->labels_on_input_faces(CGAL::make_property_map(m->labels()));
 }
 
 std::vector<int> Scan_session::file_labels() const { return m->scan ? m->scan->input.face_labels : std::vector<int>(); }
@@ -775,7 +763,7 @@ std::size_t Scan_session::save_tooth_meshes(const std::string& dir) const
   std::filesystem::create_directories(dir, error);
   if(error)
     throw std::runtime_error(dir + ": cannot create the folder (" + error.message() + ")");
-  const std::vector<DS::Tooth_mesh> teeth = DS::extract_tooth_meshes(m->scan->mesh, CGAL::make_property_map(m->labels));
+  const std::vector<DS::Tooth_mesh> teeth = DS::extract_tooth_meshes(m->scan->mesh, CGAL::make_property_map(m->labels()));
   for(const DS::Tooth_mesh& t : teeth)
   {
     const Tooth_info& info = m->teeth[std::size_t(t.label - 1)];

@@ -38,7 +38,6 @@ struct Tooth_info
   double confidence = 0;     // in [0, 1]
   bool from_seeds = false;   // no valid isoloop: the tooth is its seed patch
   Point anchor{};            // where its number is drawn: the top of its region, a little above
-  std::size_t faces = 0;     // faces of the scan's mesh in its region
 };
 
 /// one correction, as the user gave it (points on the surface, labels of the result it was given on)
@@ -109,8 +108,6 @@ public:
   /// one line: faces, what the repair did, and the result's teeth and jaw
   std::string summary() const;
   std::vector<std::string> warnings() const;
-  /// times of the last run, by stage name ("read", "detection", ..., "update")
-  const std::vector<std::pair<std::string, double> >& times() const;
 
   // ---- what the viewer draws: the repaired mesh's faces, three corners each ----
   std::size_t number_of_faces() const;

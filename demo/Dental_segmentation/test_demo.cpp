@@ -89,12 +89,20 @@ bool wait_idle(Main_window& w, double seconds = 300)
   return wait_for([&]() { return !w.busy(); }, seconds);
 }
 
+// the popup menu a Shift + click or a stroke opened, waited for (null after 10 s)
+QMenu* wait_for_menu()
+{
+  QMenu* menu = nullptr;
+  wait_for([&]() { return (menu = qobject_cast<QMenu*>(QApplication::activePopupWidget())) != nullptr; }, 10);
+  return menu;
+}
+
 // Shift + click at a pixel of the viewer, then the action `name` of the menu that opens
 bool click_and_choose(Main_window& w, const QPoint& pixel, const QString& name)
 {
   QTest::mouseClick(w.viewer(), Qt::LeftButton, Qt::ShiftModifier, pixel);
-  QMenu* menu = nullptr;
-  if(!wait_for([&]() { return (menu = qobject_cast<QMenu*>(QApplication::activePopupWidget())) != nullptr; }, 10))
+  QMenu* menu = wait_for_menu();
+  if(menu == nullptr)
   {
     std::printf("no menu opened at (%d, %d)\n", pixel.x(), pixel.y());
     return false;
@@ -450,9 +458,8 @@ int main(int argc, char** argv)
       QApplication::sendEvent(w.viewer(), &move);
     }
     QTest::mouseRelease(w.viewer(), Qt::LeftButton, Qt::ShiftModifier, b);
-    QMenu* menu = nullptr;
-    CHECK(wait_for([&]() { return (menu = qobject_cast<QMenu*>(QApplication::activePopupWidget())) != nullptr; }, 10),
-          "no menu after a stroke");
+    QMenu* menu = wait_for_menu();
+    CHECK(menu != nullptr, "no menu after a stroke");
     if(menu)
     {
       QAction* tooth_action = menu->findChild<QAction*>(QString("tooth_%1").arg(new_label));
@@ -506,9 +513,8 @@ int main(int argc, char** argv)
     }
     const QPointF p = w.viewer()->project(added_tooth.anchor);
     QTest::mouseClick(w.viewer(), Qt::LeftButton, Qt::ShiftModifier, QPoint(int(std::lround(p.x())), int(std::lround(p.y()))));
-    QMenu* menu = nullptr;
-    CHECK(wait_for([&]() { return (menu = qobject_cast<QMenu*>(QApplication::activePopupWidget())) != nullptr; }, 10),
-          "no menu on the new tooth");
+    QMenu* menu = wait_for_menu();
+    CHECK(menu != nullptr, "no menu on the new tooth");
     if(menu)
     {
       QStringList merges;
