@@ -16,6 +16,7 @@
 #include <CGAL/Dental_segmentation/Synthetic_jaw.h>
 #include <CGAL/Dental_segmentation/segment_teeth.h>
 #include "benchmark_floor.h"
+#include "../../examples/Dental_segmentation/process_memory.h"
 
 #include <CLI/CLI.hpp>
 
@@ -348,6 +349,8 @@ int run_folder(const std::string& executable, const std::string& folder, int rep
 
 int main(int argc, char** argv)
 {
+  // the allocator of segment_teeth, for the floor, the method and the whole command alike
+  Dental_segmentation_examples::use_fast_allocation(argv);
   CLI::App app{"The whole segment_teeth command and the method, per stage, as ratios to a floor measured in the same run."};
   std::vector<std::size_t> faces;
   std::vector<std::string> files;

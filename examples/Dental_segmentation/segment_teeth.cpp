@@ -25,6 +25,7 @@
 #include <CGAL/Dental_segmentation/tooth_meshes.h>
 #include "batch.h"
 #include "figure_overlay.h"
+#include "process_memory.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/Color.h>
@@ -365,6 +366,7 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
 
 int main(int argc, char** argv)
 {
+  Dental_segmentation_examples::use_fast_allocation(argv); // (process_memory.h)
   CLI::App app{"Segment a dental scan into the gingiva and its teeth (Liao et al. 2015, harmonic fields); "
                "with several scans or a folder, segment them all (batch mode)."};
   std::vector<std::string> inputs;
