@@ -56,6 +56,13 @@ if(UNIX)
             ${CMAKE_CURRENT_BINARY_DIR}/batch_mode)
 endif()
 
+# segment_teeth's allocator settings change its speed, not its results.
+if(UNIX)
+  add_test(NAME segment_teeth_allocator_settings
+    COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/allocator_settings.sh $<TARGET_FILE:segment_teeth> $<TARGET_FILE:make_synthetic_jaw>
+            ${CMAKE_CURRENT_BINARY_DIR}/allocator_settings)
+endif()
+
 # The doc builds without warnings.
 find_program(DOXYGEN_EXECUTABLE doxygen)
 add_test(NAME doc_builds_without_warnings
