@@ -267,7 +267,14 @@ public:
       m_state->gingiva_seeds.push_back(std::size_t(v));
     find_distant_gingiva();
     apply_constraints();
-    m_state->field->precompute();
+    // when parallel, what the boundaries need of the mesh alone is prepared while the field is
+    // factored (on one core: the other was idle), and counts in the factorisation's time
+    if(m_state->options.parallel)
+      internal::parallel_invoke(
+          true, [&] { m_state->field->precompute(); },
+          [&] { internal::prepare_boundary_cache(m_state->cut.mesh, m_state->options, m_state->boundary_cache); });
+    else
+      m_state->field->precompute();
     m_state->times.factor = laplacian_seconds + timer.time();
     report("field factorisation", m_state->times.factor);
     solve_and_extract();

@@ -176,6 +176,12 @@ struct Boundary_cache
   std::size_t computed_families = 0, computed_refinements = 0;
 };
 
+// what `extract_tooth_boundaries()` needs of `mesh` alone, whatever the field: its areas,
+// centroids, connectivity and (with a refinement) edge costs, into `cache`, unless it holds them
+// already for this mesh and these options. It may run while the field is factored.
+CGAL_DENTAL_SEGMENTATION_DECL void prepare_boundary_cache(const Gingiva_cut::Mesh& mesh, const Boundary_options& options,
+                                                         Boundary_cache& cache);
+
 // `field` and `seeds` are by vertex index of `mesh`, `values` the teeth's constraint values (0 or
 // 1). Fills one `Tooth_boundary` per tooth and returns the kept faces' labels (0 = gingiva, t + 1
 // = tooth t): a face belongs to a tooth when two or three of its vertices are in the tooth's

@@ -718,31 +718,11 @@ inline bool family_holds(const Boundary_cache::Family& fam, std::size_t t, const
 
 } // namespace boundaries
 
-CGAL_DENTAL_SEGMENTATION_DECL std::vector<int>
-extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double>& field,
-                         const std::vector<std::vector<std::size_t> >& seeds, const std::vector<double>& values,
-                         const Boundary_options& o, std::vector<Tooth_boundary>& boundaries, Boundary_cache* cache)
+CGAL_DENTAL_SEGMENTATION_DECL void prepare_boundary_cache(const Gingiva_cut::Mesh& mesh, const Boundary_options& o,
+                                                         Boundary_cache& C)
 {
   using namespace boundaries;
-  const std::size_t nv = mesh.number_of_vertices(), nf = mesh.number_of_faces(), T = seeds.size();
-  if(mesh.has_garbage() || field.size() != nv || values.size() != T)
-    throw Parameter_error("extract_tooth_boundaries(): the field, seeds and values do not match the mesh");
-  if(o.isoline_count < 2 || o.isoline_count > 1000)
-    throw Parameter_error("isoline_count must be in [2, 1000]");
-  if(!(o.boundary_level > 0.5 && o.boundary_level < 1.))
-    throw Parameter_error("boundary_level must be in (0.5, 1)");
-  if(!(o.refinement_band >= 0 && o.refinement_band <= 1e3))
-    throw Parameter_error("refinement_band must be in [0, 1000] mm");
-  if(!(o.refinement_curvature > 0 && o.refinement_curvature <= 1e6))
-    throw Parameter_error("refinement_curvature must be positive (1/mm)");
-  if(!(o.refinement_field >= 0 && o.refinement_field <= 1e6))
-    throw Parameter_error("refinement_field_weight must be non-negative");
-  for(const auto& st : seeds)
-    for(std::size_t v : st)
-      if(v >= nv)
-        throw Parameter_error("extract_tooth_boundaries(): a seed is not a vertex of the mesh");
-  Boundary_cache local_cache;
-  Boundary_cache& C = cache != nullptr ? *cache : local_cache;
+  const std::size_t nv = mesh.number_of_vertices(), nf = mesh.number_of_faces();
   if(C.mesh != static_cast<const void*>(&mesh) || C.vertices != nv || C.faces != nf || !(C.options == o))
   {
     // a new mesh (or new options): its areas and centroids, and nothing kept from a last call
@@ -803,6 +783,40 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
       C.incident_start[std::size_t(v) + 1] = std::uint32_t(C.incident.size());
     }
   }
+  if(o.refinement_band > 0 &&
+     (C.cut_cost.size() != mesh.number_of_edges() || C.cut_cost_curvature != o.refinement_curvature))
+  {
+    C.cut_cost = edge_cut_costs(mesh, C.centroid, o.refinement_curvature);
+    C.cut_cost_curvature = o.refinement_curvature;
+  }
+}
+
+CGAL_DENTAL_SEGMENTATION_DECL std::vector<int>
+extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double>& field,
+                         const std::vector<std::vector<std::size_t> >& seeds, const std::vector<double>& values,
+                         const Boundary_options& o, std::vector<Tooth_boundary>& boundaries, Boundary_cache* cache)
+{
+  using namespace boundaries;
+  const std::size_t nv = mesh.number_of_vertices(), nf = mesh.number_of_faces(), T = seeds.size();
+  if(mesh.has_garbage() || field.size() != nv || values.size() != T)
+    throw Parameter_error("extract_tooth_boundaries(): the field, seeds and values do not match the mesh");
+  if(o.isoline_count < 2 || o.isoline_count > 1000)
+    throw Parameter_error("isoline_count must be in [2, 1000]");
+  if(!(o.boundary_level > 0.5 && o.boundary_level < 1.))
+    throw Parameter_error("boundary_level must be in (0.5, 1)");
+  if(!(o.refinement_band >= 0 && o.refinement_band <= 1e3))
+    throw Parameter_error("refinement_band must be in [0, 1000] mm");
+  if(!(o.refinement_curvature > 0 && o.refinement_curvature <= 1e6))
+    throw Parameter_error("refinement_curvature must be positive (1/mm)");
+  if(!(o.refinement_field >= 0 && o.refinement_field <= 1e6))
+    throw Parameter_error("refinement_field_weight must be non-negative");
+  for(const auto& st : seeds)
+    for(std::size_t v : st)
+      if(v >= nv)
+        throw Parameter_error("extract_tooth_boundaries(): a seed is not a vertex of the mesh");
+  Boundary_cache local_cache;
+  Boundary_cache& C = cache != nullptr ? *cache : local_cache;
+  prepare_boundary_cache(mesh, o, C);
   const int K = o.isoline_count;
   std::vector<double> level(static_cast<std::size_t>(K));
   for(int k = 0; k < K; ++k)
