@@ -11,7 +11,7 @@ import sys
 import tempfile
 import time
 
-from distributed import Client, LocalCluster
+from distributed import Client
 
 from dental_segmentation import batch
 
@@ -34,8 +34,7 @@ def main():
             out = os.path.join(tmp, "dask")
             shutil.rmtree(out, ignore_errors=True)
             t0 = time.perf_counter()
-            with LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                              dashboard_address=None) as cluster, Client(cluster) as client:
+            with batch.local_cluster(workers) as cluster, Client(cluster) as client:
                 client.wait_for_workers(workers)
                 t1 = time.perf_counter()
                 s = batch.run([scans], out, client)

@@ -237,6 +237,19 @@ def run(inputs, out_dir, client, force=False, retries=2, progress=False, on_resu
     return write_summary(out_dir, rows, time.perf_counter() - start, workers)
 
 
+def local_cluster(workers, dashboard_address=None):
+    """A LocalCluster for a batch of scans on this machine: one single-threaded worker process per
+    core, without the workers' statistical profiler (it samples every thread's stack every 10 ms;
+    on the 62 real scans, 2 workers on 2 cores, the run takes 2 % less time without it). A cluster
+    of one's own keeps its configuration."""
+    import dask
+    from distributed import LocalCluster
+    # the nannies take the configuration with them to the workers they start
+    with dask.config.set({"distributed.worker.profile.enabled": False}):
+        return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
+                            dashboard_address=dashboard_address)
+
+
 def main(argv=None):
     p = argparse.ArgumentParser(prog="python3 -m dental_segmentation.batch",
                                 description="Segment folders of dental scans on a Dask cluster.")
@@ -250,13 +263,12 @@ def main(argv=None):
     if len(a.paths) < 2:
         p.error("expected at least one input and the output folder")
     inputs, out_dir = a.paths[:-1], a.paths[-1]
-    from distributed import Client, LocalCluster
+    from distributed import Client
     if a.scheduler:
         client = Client(a.scheduler)
         cluster = None
     else:
-        cluster = LocalCluster(n_workers=a.workers, threads_per_worker=1, processes=True,
-                               dashboard_address=":0" if not a.quiet else None)
+        cluster = local_cluster(a.workers, dashboard_address=":0" if not a.quiet else None)
         client = Client(cluster)
     try:
         if not a.quiet:

@@ -54,10 +54,12 @@ def parts(d):
 
 
 def test_a_killed_worker_changes_nothing(work):
-    from distributed import Client, LocalCluster
+    from distributed import Client
     out = os.path.join(work, "dask")
-    with LocalCluster(n_workers=2, threads_per_worker=1, processes=True, dashboard_address=None) as cluster, \
-            Client(cluster) as client:
+    # the batch's own cluster (its workers started with the batch's configuration)
+    with batch.local_cluster(2) as cluster, Client(cluster) as client:
+        assert not client.run(lambda: __import__("dask").config.get("distributed.worker.profile.enabled")) \
+            .get(next(iter(client.scheduler_info()["workers"])))
         killed = []
 
         def on_result(row):
