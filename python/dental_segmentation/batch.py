@@ -242,12 +242,10 @@ def local_cluster(workers, dashboard_address=None):
     core, without the workers' statistical profiler (it samples every thread's stack every 10 ms;
     on the 62 real scans, 2 workers on 2 cores, the run takes 2 % less time without it). A cluster
     of one's own keeps its configuration."""
-    import dask
     from distributed import LocalCluster
-    # the nannies take the configuration with them to the workers they start
-    with dask.config.set({"distributed.worker.profile.enabled": False}):
-        return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True,
-                            dashboard_address=dashboard_address)
+    # given to each nanny, which gives it to every worker it starts, a restarted one too
+    return LocalCluster(n_workers=workers, threads_per_worker=1, processes=True, dashboard_address=dashboard_address,
+                        config={"distributed.worker.profile.enabled": False})
 
 
 def main(argv=None):

@@ -58,8 +58,10 @@ def test_a_killed_worker_changes_nothing(work):
     out = os.path.join(work, "dask")
     # the batch's own cluster (its workers started with the batch's configuration)
     with batch.local_cluster(2) as cluster, Client(cluster) as client:
-        assert not client.run(lambda: __import__("dask").config.get("distributed.worker.profile.enabled")) \
-            .get(next(iter(client.scheduler_info()["workers"])))
+        def profiling():
+            import dask
+            return dask.config.get("distributed.worker.profile.enabled")
+        assert list(client.run(profiling).values()) == [False, False]
         killed = []
 
         def on_result(row):
@@ -75,6 +77,8 @@ def test_a_killed_worker_changes_nothing(work):
         assert s["ok"] == 10 and s["failed"] == 0, s
         assert same_outputs(os.path.join(work, "sequential"), out) == 20
         assert not parts(out)
+        client.wait_for_workers(2)
+        assert list(client.run(profiling).values()) == [False, False]  # the restarted worker's too
         # run again: everything skipped
         again = batch.run([os.path.join(work, "in")], out, client)
         assert again["skipped"] == 10

@@ -928,11 +928,7 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
   C.computed_refinements = 0;
   if(o.refinement_band > 0)
   {
-    if(C.cut_cost.size() != mesh.number_of_edges() || C.cut_cost_curvature != o.refinement_curvature)
-    {
-      C.cut_cost = edge_cut_costs(mesh, C.centroid, o.refinement_curvature);
-      C.cut_cost_curvature = o.refinement_curvature;
-    }
+    // (the edge costs are prepare_boundary_cache()'s)
     // a label of the last call in today's numbering (-1: that tooth is gone)
     const auto renumbered = [&](int l) {
       if(l == 0)
