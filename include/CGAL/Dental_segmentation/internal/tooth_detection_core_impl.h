@@ -1286,16 +1286,22 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
   // which interval a vertex is in, through the rotated spokes at both ends
   std::vector<int> owner(s.p.size(), -1);
   std::vector<double> margin(teeth.size());
+  // (the spokes' slopes once per interval, not per vertex)
+  std::vector<double> begin_slope(teeth.size()), end_slope(teeth.size());
   for(std::size_t k = 0; k < teeth.size(); ++k)
+  {
     margin[k] = std::max(0.6, 0.12 * (teeth[k].end - teeth[k].begin));
+    begin_slope[k] = std::tan(teeth[k].begin_angle * CGAL_PI / 180.);
+    end_slope[k] = std::tan(teeth[k].end_angle * CGAL_PI / 180.);
+  }
   for(std::size_t v = 0; v < s.p.size(); ++v)
   {
     if(!ac.valid[v] || std::abs(ac.t[v]) > T)
       continue;
     for(std::size_t k = 0; k < teeth.size(); ++k)
     {
-      const double ub = ac.s[v] - ac.t[v] * std::tan(teeth[k].begin_angle * CGAL_PI / 180.);
-      const double ue = ac.s[v] - ac.t[v] * std::tan(teeth[k].end_angle * CGAL_PI / 180.);
+      const double ub = ac.s[v] - ac.t[v] * begin_slope[k];
+      const double ue = ac.s[v] - ac.t[v] * end_slope[k];
       if(ub >= teeth[k].begin + margin[k] && ue <= teeth[k].end - margin[k])
       {
         owner[v] = int(k);
@@ -1311,6 +1317,11 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
     const double pe = t.end_prominence > 0 ? t.end_prominence : 1.;
     return clamp01(std::min(pb, pe) / 1.0);
   };
+  // the vertices of each interval, in increasing order
+  std::vector<std::vector<std::size_t> > vertices_of(teeth.size());
+  for(std::size_t v = 0; v < s.p.size(); ++v)
+    if(owner[v] >= 0)
+      vertices_of[std::size_t(owner[v])].push_back(v);
   // the feature points of each interval
   std::vector<std::vector<std::size_t> > features_of(teeth.size());
   for(std::size_t i = 0; i < features.size(); ++i)
@@ -1369,8 +1380,8 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
       }
     }
     std::vector<std::size_t> members;
-    for(std::size_t v = 0; v < s.p.size(); ++v)
-      if(owner[v] == int(k) && ac.s[v] >= f_lo && ac.s[v] <= f_hi)
+    for(std::size_t v : vertices_of[k])
+      if(ac.s[v] >= f_lo && ac.s[v] <= f_hi)
       {
         members.push_back(v);
         if(features_of[k].empty() && ac.h[v] > top)
