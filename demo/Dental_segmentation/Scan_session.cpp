@@ -759,27 +759,17 @@ std::size_t Scan_session::save_tooth_meshes(const std::string& dir) const
 {
   if(!m->s)
     throw std::runtime_error("nothing to save: the scan is not segmented");
-  std::error_code error;
-  std::filesystem::create_directories(dir, error);
-  if(error)
-    throw std::runtime_error(dir + ": cannot create the folder (" + error.message() + ")");
   const std::vector<DS::Tooth_mesh> teeth = DS::extract_tooth_meshes(m->scan->mesh, CGAL::make_property_map(m->labels()));
-  for(const DS::Tooth_mesh& t : teeth)
+  std::vector<int> fdi(m->teeth.size() + 1, 0);
+  for(const Tooth_info& tooth : m->teeth)
+    fdi[std::size_t(tooth.label)] = tooth.fdi > 0 ? tooth.fdi : tooth.proposed_fdi;
+  try
   {
-    const Tooth_info& info = m->teeth[std::size_t(t.label - 1)];
-    const int fdi = info.fdi > 0 ? info.fdi : info.proposed_fdi;
-    const std::string name = fdi > 0 ? "tooth_" + std::to_string(fdi) : "tooth_label" + std::to_string(t.label);
-    const std::string file = (std::filesystem::path(dir) / (name + ".ply")).string();
-    const std::string part = file + ".part";
-    {
-      std::ofstream out(part, std::ios::binary);
-      CGAL::IO::set_binary_mode(out);
-      if(!out || !CGAL::IO::write_PLY(out, t.mesh, "Dental_segmentation_demo: tooth " + std::to_string(t.label)))
-        throw std::runtime_error(file + ": cannot write");
-    }
-    std::filesystem::rename(part, file, error);
-    if(error)
-      throw std::runtime_error(file + ": cannot write (" + error.message() + ")");
+    DS::IO::write_tooth_meshes(dir, teeth, fdi, "Dental_segmentation_demo");
+  }
+  catch(const DS::Error& e)
+  {
+    throw std::runtime_error(e.what());
   }
   return teeth.size();
 }

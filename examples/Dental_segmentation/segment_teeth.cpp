@@ -136,21 +136,26 @@ std::size_t write_tooth_meshes(const std::string& final_dir, const Mesh& mesh, c
   CGAL::Real_timer timer;
   timer.start();
   const std::vector<DS::Tooth_mesh> teeth = DS::extract_tooth_meshes(mesh, CGAL::make_property_map(s.face_labels()));
-  std::size_t open = 0;
-  for(const DS::Tooth_mesh& t : teeth)
+  std::vector<int> fdi(s.teeth().size() + 1, 0);
+  for(const auto& tooth : s.teeth())
+    fdi[std::size_t(tooth.label)] = tooth.fdi;
+  std::vector<std::string> files;
+  try
   {
-    const int fdi = s.teeth()[std::size_t(t.label - 1)].fdi;
-    const std::string name = fdi > 0 ? "tooth_" + std::to_string(fdi) : "tooth_label" + std::to_string(t.label);
-    const std::string file = (std::filesystem::path(dir) / (name + ".ply")).string();
-    std::ofstream out(file, std::ios::binary);
-    CGAL::IO::set_binary_mode(out);
-    if(!out || !CGAL::IO::write_PLY(out, t.mesh, "segment_teeth --teeth-dir: tooth " + std::to_string(t.label) +
-                                                     (fdi > 0 ? " (FDI " + std::to_string(fdi) + ")" : "")))
-      throw Failure{UNREADABLE, file + ": cannot write"};
+    files = DS::IO::write_tooth_meshes(dir, teeth, fdi, "segment_teeth --teeth-dir");
+  }
+  catch(const DS::Error& e)
+  {
+    throw Failure{UNREADABLE, e.what()};
+  }
+  std::size_t open = 0;
+  for(std::size_t i = 0; i < teeth.size(); ++i)
+  {
+    const DS::Tooth_mesh& t = teeth[i];
     open += t.closed ? 0 : 1;
     if(!quiet)
       std::printf("wrote %s: %zu faces from the scan, %zu left out, %zu hole(s) filled (%zu faired), %s, %.1f mm3\n",
-                  file.c_str(), t.scan_faces, t.dropped_faces, t.holes, t.faired_holes,
+                  files[i].c_str(), t.scan_faces, t.dropped_faces, t.holes, t.faired_holes,
                   t.closed ? "closed" : "NOT closed", t.volume);
   }
   if(whole)

@@ -7,6 +7,7 @@
 
 #include <CGAL/boost/graph/generators.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 
@@ -14,6 +15,8 @@
 
 #include <algorithm>
 #include <cmath>
+#include <filesystem>
+#include <fstream>
 #include <iostream>
 #include <limits>
 #include <map>
@@ -224,6 +227,37 @@ TEST(SegmentTeeth, ClosedToothMeshes)
   EXPECT_TRUE(DS::extract_tooth_meshes(g.mesh, CGAL::make_property_map(none)).empty());
   std::vector<int> wrong(3, 1);
   EXPECT_THROW(DS::internal::tooth_meshes_core(DS::IO::triangle_soup_of_mesh(g.mesh), wrong, true), DS::Parameter_error);
+
+  // written: one file per tooth, named by FDI number (a label without one by its label), each a
+  // closed mesh as it was; no temporary file left; a folder that cannot be made is an Error
+  const std::filesystem::path dir = std::filesystem::temp_directory_path() / "dental_segmentation_tooth_meshes";
+  std::filesystem::remove_all(dir);
+  std::vector<int> fdi(s.teeth().size() + 1, 0);
+  for(const auto& tooth : s.teeth())
+    fdi[std::size_t(tooth.label)] = tooth.label == 2 ? 0 : tooth.fdi;
+  const std::vector<std::string> files = DS::IO::write_tooth_meshes((dir / "teeth").string(), teeth, fdi, "test");
+  ASSERT_EQ(files.size(), teeth.size());
+  for(std::size_t t = 0; t < teeth.size(); ++t)
+  {
+    const std::string name = t == 1 ? "tooth_label2.ply" : "tooth_" + std::to_string(s.teeth()[t].fdi) + ".ply";
+    EXPECT_EQ(std::filesystem::path(files[t]).filename().string(), name);
+    DS::Tooth_mesh::Mesh back;
+    ASSERT_TRUE(CGAL::IO::read_polygon_mesh(files[t], back)) << files[t];
+    EXPECT_EQ(back.number_of_faces(), teeth[t].mesh.number_of_faces());
+    EXPECT_TRUE(CGAL::is_closed(back));
+  }
+  std::size_t entries = 0;
+  for(const auto& e : std::filesystem::directory_iterator(dir / "teeth"))
+  {
+    ++entries;
+    EXPECT_EQ(e.path().extension(), ".ply") << e.path();
+  }
+  EXPECT_EQ(entries, teeth.size());
+  {
+    std::ofstream((dir / "a_file").string()) << "x";
+  }
+  EXPECT_THROW(DS::IO::write_tooth_meshes((dir / "a_file" / "teeth").string(), teeth, fdi, "test"), DS::Error);
+  std::filesystem::remove_all(dir);
 }
 
 // the exact cut along the isoloops: the kept mesh with its edges split on each tooth's chosen

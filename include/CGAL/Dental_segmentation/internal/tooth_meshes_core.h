@@ -20,6 +20,7 @@
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/Surface_mesh.h>
 
+#include <string>
 #include <vector>
 
 namespace CGAL {
@@ -42,6 +43,29 @@ struct Tooth_mesh
   bool closed = false;            ///< `true` when no border is left
   double volume = 0;              ///< mm³, when closed (0 otherwise)
 };
+
+namespace IO {
+
+/*!
+  \ingroup PkgDentalSegmentationBoundaries
+  \brief writes each tooth of `teeth` (from `extract_tooth_meshes()`) into `folder` as a binary PLY,
+  named `tooth_<FDI>.ply` by its FDI number (`fdi_of_label[label]`, 0 or beyond the vector: none)
+  or else `tooth_label<label>.ply`.
+
+  The folder is created when missing. Each file is written whole, under a temporary name first
+  and then renamed, so that an interrupted call leaves no half-written file.
+  \param folder the folder
+  \param teeth the tooth meshes
+  \param fdi_of_label the FDI number of each label (index 0 unused)
+  \param comment a comment line written into each file, before the tooth's label and FDI number
+  \returns the files' paths, in the order of `teeth`
+  \throws Error when the folder cannot be created or a file cannot be written
+*/
+CGAL_DENTAL_SEGMENTATION_DECL std::vector<std::string>
+write_tooth_meshes(const std::string& folder, const std::vector<Tooth_mesh>& teeth, const std::vector<int>& fdi_of_label,
+                   const std::string& comment);
+
+} // namespace IO
 
 namespace internal {
 

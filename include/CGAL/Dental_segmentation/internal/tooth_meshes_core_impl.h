@@ -19,8 +19,12 @@
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/triangulate_hole.h>
 #include <CGAL/boost/graph/helpers.h>
+#include <CGAL/Surface_mesh/IO/PLY.h>
 
 #include <algorithm>
+#include <filesystem>
+#include <fstream>
+#include <system_error>
 #include <iterator>
 
 namespace CGAL {
@@ -103,6 +107,52 @@ tooth_meshes_core(const IO::Triangle_soup& soup, const std::vector<int>& labels,
 }
 
 } // namespace internal
+
+namespace IO {
+
+CGAL_DENTAL_SEGMENTATION_DECL std::vector<std::string>
+write_tooth_meshes(const std::string& folder, const std::vector<Tooth_mesh>& teeth, const std::vector<int>& fdi_of_label,
+                   const std::string& comment)
+{
+  namespace fs = std::filesystem;
+  std::error_code error;
+  fs::create_directories(folder, error);
+  if(error)
+    throw Error(folder + ": cannot create the folder (" + error.message() + ")");
+  std::vector<std::string> files;
+  for(const Tooth_mesh& t : teeth)
+  {
+    const int fdi = t.label > 0 && std::size_t(t.label) < fdi_of_label.size() ? fdi_of_label[std::size_t(t.label)] : 0;
+    const std::string name = fdi > 0 ? "tooth_" + std::to_string(fdi) : "tooth_label" + std::to_string(t.label);
+    const std::string file = (fs::path(folder) / (name + ".ply")).string();
+    const std::string part = file + ".part";
+    bool written = false;
+    {
+      std::ofstream out(part, std::ios::binary);
+      CGAL::IO::set_binary_mode(out);
+      written = out && CGAL::IO::write_PLY(out, t.mesh,
+                                           comment + (comment.empty() ? "" : ": ") + "tooth " + std::to_string(t.label) +
+                                               (fdi > 0 ? " (FDI " + std::to_string(fdi) + ")" : "")) &&
+                out.flush();
+    }
+    if(!written)
+    {
+      fs::remove(part, error);
+      throw Error(file + ": cannot write");
+    }
+    fs::rename(part, file, error);
+    if(error)
+    {
+      const std::string why = error.message();
+      fs::remove(part, error);
+      throw Error(file + ": cannot write (" + why + ")");
+    }
+    files.push_back(file);
+  }
+  return files;
+}
+
+} // namespace IO
 } // namespace Dental_segmentation
 } // namespace CGAL
 
