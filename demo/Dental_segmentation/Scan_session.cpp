@@ -22,7 +22,6 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
-#include <fstream>
 #include <limits>
 #include <sstream>
 
@@ -51,6 +50,16 @@ Point_3 to_cgal(const Point& p) { return Point_3(p[0], p[1], p[2]); }
 // the radius within which a new tooth's click frees the user's own gingiva seeds (the crown cap's
 // radius, segment_teeth.h's seed_radius default)
 constexpr double new_tooth_clearing_radius = 2.5;
+
+// the FDI number of each label (index 0 unused), a new tooth's proposed one where it has none: what
+// the saved files are named and labelled by
+std::vector<int> fdi_of_labels(const std::vector<Tooth_info>& teeth)
+{
+  std::vector<int> fdi(teeth.size() + 1, 0);
+  for(const Tooth_info& tooth : teeth)
+    fdi[std::size_t(tooth.label)] = tooth.fdi > 0 ? tooth.fdi : tooth.proposed_fdi;
+  return fdi;
+}
 
 } // namespace
 
@@ -740,14 +749,11 @@ void Scan_session::save_teeth3ds_json(const std::string& file) const
 {
   if(!m->s)
     throw std::runtime_error("nothing to save: the scan is not segmented");
-  std::vector<int> fdi(m->teeth.size() + 1, 0);
-  for(const Tooth_info& tooth : m->teeth)
-    fdi[std::size_t(tooth.label)] = tooth.fdi > 0 ? tooth.fdi : tooth.proposed_fdi;
   try
   {
     DS::IO::write_teeth3ds_json(file, DS::IO::teeth3ds_labels_from_face_labels(
                                           m->scan->input.points.size(), m->scan->input.triangles,
-                                          labels_on_file_faces(), fdi, "", DS::to_string(m->s->detection().arch.jaw)));
+                                          labels_on_file_faces(), fdi_of_labels(m->teeth), "", DS::to_string(m->s->detection().arch.jaw)));
   }
   catch(const DS::Error& e)
   {
@@ -760,12 +766,9 @@ std::size_t Scan_session::save_tooth_meshes(const std::string& dir) const
   if(!m->s)
     throw std::runtime_error("nothing to save: the scan is not segmented");
   const std::vector<DS::Tooth_mesh> teeth = DS::extract_tooth_meshes(m->scan->mesh, CGAL::make_property_map(m->labels()));
-  std::vector<int> fdi(m->teeth.size() + 1, 0);
-  for(const Tooth_info& tooth : m->teeth)
-    fdi[std::size_t(tooth.label)] = tooth.fdi > 0 ? tooth.fdi : tooth.proposed_fdi;
   try
   {
-    DS::IO::write_tooth_meshes(dir, teeth, fdi, "Dental_segmentation_demo");
+    DS::IO::write_tooth_meshes(dir, teeth, fdi_of_labels(m->teeth), "Dental_segmentation_demo");
   }
   catch(const DS::Error& e)
   {

@@ -122,6 +122,15 @@ void write_field(const std::string& file, const Mesh& mesh, const Segmentation& 
     throw Failure{UNREADABLE, file + ": cannot write"};
 }
 
+// the FDI number of each tooth label (index 0 unused)
+std::vector<int> fdi_of_labels(const Segmentation& s)
+{
+  std::vector<int> fdi(s.teeth().size() + 1, 0);
+  for(const auto& tooth : s.teeth())
+    fdi[std::size_t(tooth.label)] = tooth.fdi;
+  return fdi;
+}
+
 // one closed mesh per tooth, named tooth_<FDI>.ply (tooth_label<k>.ply when it has no FDI number)
 // (`whole`: into DIR.part, then renamed to DIR, replacing an older DIR: the batch mode's)
 std::size_t write_tooth_meshes(const std::string& final_dir, const Mesh& mesh, const Segmentation& s, bool quiet, bool whole = false)
@@ -136,13 +145,10 @@ std::size_t write_tooth_meshes(const std::string& final_dir, const Mesh& mesh, c
   CGAL::Real_timer timer;
   timer.start();
   const std::vector<DS::Tooth_mesh> teeth = DS::extract_tooth_meshes(mesh, CGAL::make_property_map(s.face_labels()));
-  std::vector<int> fdi(s.teeth().size() + 1, 0);
-  for(const auto& tooth : s.teeth())
-    fdi[std::size_t(tooth.label)] = tooth.fdi;
   std::vector<std::string> files;
   try
   {
-    files = DS::IO::write_tooth_meshes(dir, teeth, fdi, "segment_teeth --teeth-dir");
+    files = DS::IO::write_tooth_meshes(dir, teeth, fdi_of_labels(s), "segment_teeth --teeth-dir");
   }
   catch(const DS::Error& e)
   {
@@ -307,12 +313,9 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
       }
       if(!out.json.empty())
       {
-        std::vector<int> fdi(s->teeth().size() + 1, 0);
-        for(const auto& tooth : s->teeth())
-          fdi[std::size_t(tooth.label)] = tooth.fdi;
         DS::IO::write_teeth3ds_json(
             out.json, DS::IO::teeth3ds_labels_from_face_labels(scan.input.points.size(), scan.input.triangles, labels,
-                                                                 fdi, "", result.jaw));
+                                                                 fdi_of_labels(*s), "", result.jaw));
         if(print)
           std::printf("wrote %s\n", out.json.c_str());
       }
