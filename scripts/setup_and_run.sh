@@ -12,7 +12,9 @@ build=${DENTAL_SEGMENTATION_BUILD_DIR:-build}
 cmake -S . -B "$build" -DCMAKE_BUILD_TYPE=Release -DDENTAL_SEGMENTATION_BUILD_TESTS=OFF >/dev/null
 targets="make_synthetic_jaw evaluate_segmentation segment_teeth"
 # the demo too, when Qt5 and CGAL_Qt5 were found (install_dependencies.sh installs them)
-if cmake --build "$build" --target help | grep -q "Dental_segmentation_demo$"; then
+# (grep reads the whole list: with -q it would stop at the match, make would die of the closed
+# pipe, and pipefail would call the target missing)
+if cmake --build "$build" --target help | grep "Dental_segmentation_demo$" >/dev/null; then
   targets="$targets Dental_segmentation_demo"
 fi
 cmake --build "$build" -j"$(nproc)" --target $targets
