@@ -9,6 +9,7 @@
 
 #include <iostream>
 #include <algorithm>
+#include <cmath>
 #include <cstdint>
 #include <fstream>
 #include <iterator>
@@ -373,6 +374,32 @@ TEST(LabeledMeshIO, DuplicateFacesAreLeftOut)
   EXPECT_EQ(back[3], 0); // its twin's
 }
 
+// duplicates are found among the faces of each face's smallest point; around a point with many
+// faces (a fan of 48 triangles here) that group is sorted instead of compared pairwise: the same
+// faces are left out either way, the first of each set of copies kept
+TEST(LabeledMeshIO, DuplicateFacesAroundAPointWithManyFaces)
+{
+  for(std::size_t spokes : {std::size_t(8), std::size_t(48)})
+  {
+    DS::IO::Triangle_soup s;
+    s.points.push_back({{0., 0., 0.}});
+    for(std::size_t k = 0; k < spokes; ++k)
+    {
+      const double a = 2. * CGAL_PI * double(k) / double(spokes);
+      s.points.push_back({{std::cos(a), std::sin(a), 0.}});
+    }
+    for(std::size_t k = 0; k < spokes; ++k)
+      s.triangles.push_back({{0, 1 + k, 1 + (k + 1) % spokes}});
+    s.triangles.push_back({{1 + 5 % spokes, 0, 1 + 6 % spokes}}); // a copy of face 5, turned
+    s.triangles.push_back({{0, 1, 2}});                          // and of face 0, twice
+    s.triangles.push_back({{2, 0, 1}});
+    const DS::IO::Repaired_soup r = DS::IO::repair_triangle_soup(s);
+    EXPECT_EQ(r.report.duplicate_faces, 3u) << spokes;
+    ASSERT_EQ(r.input_face.size(), spokes) << spokes;
+    for(std::size_t k = 0; k < spokes; ++k)
+      EXPECT_EQ(r.input_face[k], k) << spokes; // the originals kept, the copies left out
+  }
+}
 namespace {
 
 // a binary PLY of the square soup, written byte by byte in a chosen layout

@@ -80,7 +80,8 @@ inline std::vector<std::size_t> weld_by_position(const std::vector<std::array<do
 
 // the rows of a compressed table of the polygons' corners by point: point p's corners are
 // entries first[p] to first[p + 1] - 1 (size n + 1)
-inline std::vector<std::size_t> corner_offsets(std::size_t n, const std::vector<std::vector<std::size_t> >& polygons)
+template <typename Polygons>
+std::vector<std::size_t> corner_offsets(std::size_t n, const Polygons& polygons)
 {
   std::vector<std::size_t> first(n + 1, 0);
   for(const auto& t : polygons)
@@ -95,8 +96,10 @@ inline std::vector<std::size_t> corner_offsets(std::size_t n, const std::vector<
 // in increasing order: the two ends of a directed edge that is in more than one triangle (its
 // triangles disagree in orientation, or the edge has more than two), and the points whose
 // triangles do not form one fan (their link, the edges opposite them, is not one path or one
-// cycle). Two passes over each point's corners.
-inline std::vector<std::size_t> non_manifold_points(std::size_t n, const std::vector<std::vector<std::size_t> >& polygons)
+// cycle). Two passes over each point's corners. `Polygons`: a range of triangles, each a random-access
+// range of three point indices.
+template <typename Polygons>
+std::vector<std::size_t> non_manifold_points(std::size_t n, const Polygons& polygons)
 {
   std::vector<char> bad(n, 0);
   // the corners around each point (CSR), then each point's link: a -> b for a triangle (p, a, b)
@@ -523,6 +526,10 @@ void build_scan_mesh(const Repaired_soup& repaired, Scan<TriangleMesh>& scan)
       typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
 
   clear(scan.mesh);
+  // (room for all of it first: no reallocation as it grows; a closed mesh has 3/2 edges per face)
+  reserve(scan.mesh, static_cast<typename boost::graph_traits<TriangleMesh>::vertices_size_type>(repaired.points.size()),
+          static_cast<typename boost::graph_traits<TriangleMesh>::edges_size_type>(3 * repaired.triangles.size() / 2 + 64),
+          static_cast<typename boost::graph_traits<TriangleMesh>::faces_size_type>(repaired.triangles.size()));
   auto vpm = get(CGAL::vertex_point, scan.mesh);
   std::vector<vertex_descriptor> vertex(repaired.points.size());
   for(std::size_t i = 0; i < repaired.points.size(); ++i)

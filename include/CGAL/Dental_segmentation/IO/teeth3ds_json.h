@@ -19,6 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <charconv>
+
 #include <fstream>
 #include <map>
 #include <string>
@@ -92,6 +94,27 @@ inline Teeth3DS_labels read_teeth3ds_json(const std::string& filename)
   return out;
 }
 
+namespace internal {
+
+// `[1,2,3]`
+inline std::string json_int_array(const std::vector<int>& values)
+{
+  std::string out(values.size() * 12 + 2, ' ');
+  char* at = &out[0];
+  *at++ = '[';
+  for(std::size_t i = 0; i < values.size(); ++i)
+  {
+    if(i > 0)
+      *at++ = ',';
+    at = std::to_chars(at, &out[0] + out.size(), values[i]).ptr;
+  }
+  *at++ = ']';
+  out.resize(std::size_t(at - &out[0]));
+  return out;
+}
+
+} // namespace internal
+
 /*!
   \ingroup PkgDentalSegmentationIO
   \brief writes a Teeth3DS label file.
@@ -99,12 +122,13 @@ inline Teeth3DS_labels read_teeth3ds_json(const std::string& filename)
 */
 inline void write_teeth3ds_json(const std::string& filename, const Teeth3DS_labels& data)
 {
-  nlohmann::json j;
-  j["id_patient"] = data.id_patient;
-  j["jaw"] = data.jaw;
-  j["labels"] = data.labels;
-  j["instances"] = data.instances;
-  internal::write_whole_file(filename, j.dump() + "\n");
+  // the text of what nlohmann::json would dump, written directly (a json value per label is
+  // ten times as slow for a scan's 50k labels)
+  std::string text = "{\"id_patient\":" + nlohmann::json(data.id_patient).dump() +
+                     ",\"instances\":" + internal::json_int_array(data.instances) +
+                     ",\"jaw\":" + nlohmann::json(data.jaw).dump() +
+                     ",\"labels\":" + internal::json_int_array(data.labels) + "}\n";
+  internal::write_whole_file(filename, text);
 }
 
 /*!

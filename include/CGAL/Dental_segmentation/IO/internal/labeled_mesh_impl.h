@@ -800,18 +800,28 @@ struct Counting_orientation_visitor : public CGAL::Polygon_mesh_processing::Defa
   void polygon_orientation_reversed(std::size_t) { ++report->reoriented_faces; }
 };
 
-template <typename T>
-void put_le(std::string& out, T value)
+// writes values little-endian at `at`, which it advances (the room must be there)
+struct Little_endian_writer
 {
-  unsigned char bytes[sizeof(T)];
-  std::memcpy(bytes, &value, sizeof(T));
-  const std::uint16_t probe = 1;
-  unsigned char first = 0;
-  std::memcpy(&first, &probe, 1);
-  if(first != 1) // big-endian host
-    std::reverse(bytes, bytes + sizeof(T));
-  out.append(reinterpret_cast<const char*>(bytes), sizeof(T));
-}
+  char* at;
+  void bytes(const unsigned char* b, std::size_t n)
+  {
+    std::memcpy(at, b, n);
+    at += n;
+  }
+  template <typename T>
+  void put(T value)
+  {
+    unsigned char b[sizeof(T)];
+    std::memcpy(b, &value, sizeof(T));
+    const std::uint16_t probe = 1;
+    unsigned char first = 0;
+    std::memcpy(&first, &probe, 1);
+    if(first != 1) // big-endian host
+      std::reverse(b, b + sizeof(T));
+    bytes(b, sizeof(T));
+  }
+};
 
 // what PMP's soup orientation did on a part of a soup (in that part's indices); PMP copies its
 // visitor, so the record is kept apart
@@ -838,10 +848,10 @@ struct Local_orientation_visitor : public CGAL::Polygon_mesh_processing::Default
 // each connected piece of the part keeps the orientation that most of its edges with the rest
 // agree with. Returns false, leaving the soup as it was, when the result is still not an oriented
 // 2-manifold (then PMP must see the whole soup).
-template <typename Point>
-bool orient_around(std::vector<Point>& points, std::vector<std::vector<std::size_t> >& polygons,
-                   const std::vector<std::size_t>& bad, Repair_report& report)
+inline bool orient_around(std::vector<std::array<double, 3> >& points, std::vector<std::array<std::size_t, 3> >& polygons,
+                          const std::vector<std::size_t>& bad, Repair_report& report)
 {
+  typedef CGAL::Exact_predicates_inexact_constructions_kernel::Point_3 Point;
   const std::size_t n = points.size(), m = polygons.size();
   const std::vector<std::size_t> first = corner_offsets(n, polygons);
   std::vector<std::size_t> fill(first.begin(), first.end() - 1), star(3 * m);
@@ -885,13 +895,13 @@ bool orient_around(std::vector<Point>& points, std::vector<std::vector<std::size
       {
         local[v] = global.size();
         global.push_back(v);
-        part_points.push_back(points[v]);
+        part_points.emplace_back(points[v][0], points[v][1], points[v][2]);
       }
       t.push_back(local[v]);
     }
     part_polygons.push_back(t);
   }
-  const std::vector<std::vector<std::size_t> > before = polygons;
+  const std::vector<std::array<std::size_t, 3> > before = polygons;
   const std::size_t points_before = points.size();
   Local_orientation_record visitor;
   CGAL::Polygon_mesh_processing::orient_polygon_soup(part_points, part_polygons,
@@ -957,11 +967,49 @@ bool orient_around(std::vector<Point>& points, std::vector<std::vector<std::size
       if(vote[pieces.find_set(f)] < 0)
         std::reverse(polygons[f].begin(), polygons[f].end());
   }
-  if(!non_manifold_points(points.size(), polygons).empty())
+  // only the fans of the part's points changed: they are checked, each with all its triangles (the
+  // part's, and those around it before: a part's triangle has none of the other points)
   {
-    polygons = before;
-    points.resize(points_before);
-    return false;
+    std::vector<std::size_t> check_local(points.size(), std::size_t(-1)), sub_points;
+    std::vector<char> in_sub(m, 0);
+    std::vector<std::array<std::size_t, 3> > sub;
+    std::vector<std::size_t> checked;
+    auto add_triangle = [&](std::size_t f) {
+      if(in_sub[f])
+        return;
+      in_sub[f] = 1;
+      std::array<std::size_t, 3> t;
+      for(std::size_t k = 0; k < 3; ++k)
+      {
+        const std::size_t v = polygons[f][k];
+        if(check_local[v] == std::size_t(-1))
+        {
+          check_local[v] = sub_points.size();
+          sub_points.push_back(v);
+        }
+        t[k] = check_local[v];
+      }
+      sub.push_back(t);
+    };
+    std::vector<char> of_part(points.size(), 0);
+    for(std::size_t f : part)
+      for(std::size_t v : polygons[f])
+        of_part[v] = 1;
+    for(std::size_t f : part)
+      add_triangle(f);
+    for(std::size_t v = 0; v < points_before; ++v)
+      if(of_part[v])
+        for(std::size_t c = first[v]; c < first[v + 1]; ++c)
+          add_triangle(star[c]);
+    bool manifold = true;
+    for(std::size_t local_bad : non_manifold_points(sub_points.size(), sub))
+      manifold = manifold && !of_part[sub_points[local_bad]];
+    if(!manifold)
+    {
+      polygons = before;
+      points.resize(points_before);
+      return false;
+    }
   }
   report.non_manifold_edges += visitor.non_manifold_edges;
   for(std::size_t v : visitor.non_manifold_vertices)
@@ -1071,75 +1119,116 @@ CGAL_DENTAL_SEGMENTATION_DECL Repaired_soup repair_triangle_soup(const Triangle_
     for(std::size_t i = 0; i < soup.points.size(); ++i)
       representative[i] = i;
 
-  // 2. faces that repeat a vertex, and faces on the same three points as an earlier face, are left out
-  std::vector<std::pair<std::array<std::size_t, 3>, std::size_t> > keys; // sorted corners, face
-  keys.reserve(soup.triangles.size());
-  for(std::size_t j = 0; j < soup.triangles.size(); ++j)
+  // 2. faces that repeat a vertex, and faces on the same three points as an earlier face, are left
+  // out. The faces are grouped by their smallest point (a counting sort: a point has a few faces),
+  // so that a face is compared only with the earlier faces of its group.
+  const std::size_t nf = soup.triangles.size();
+  std::vector<std::array<std::size_t, 3> > key(nf); // sorted corners
+  std::vector<char> kept_face(nf, 0);
+  std::vector<std::size_t> group_first(soup.points.size() + 1, 0);
+  for(std::size_t j = 0; j < nf; ++j)
   {
-    std::array<std::size_t, 3> key{{representative[soup.triangles[j][0]], representative[soup.triangles[j][1]],
-                                    representative[soup.triangles[j][2]]}};
-    if(key[0] == key[1] || key[1] == key[2] || key[0] == key[2])
+    std::array<std::size_t, 3>& k = key[j];
+    k = {{representative[soup.triangles[j][0]], representative[soup.triangles[j][1]],
+          representative[soup.triangles[j][2]]}};
+    if(k[0] == k[1] || k[1] == k[2] || k[0] == k[2])
     {
       ++report.degenerate_faces;
       continue;
     }
-    std::sort(key.begin(), key.end());
-    keys.push_back({key, j});
+    std::sort(k.begin(), k.end());
+    kept_face[j] = 1;
+    ++group_first[k[0] + 1];
   }
-  std::sort(keys.begin(), keys.end());
-  std::vector<char> kept_face(soup.triangles.size(), 0);
-  for(std::size_t i = 0; i < keys.size(); ++i)
-    if(i == 0 || keys[i].first != keys[i - 1].first)
-      kept_face[keys[i].second] = 1;
-    else
-      ++report.duplicate_faces;
-  std::vector<std::vector<std::size_t> > polygons;
-  polygons.reserve(keys.size());
+  for(std::size_t i = 0; i < soup.points.size(); ++i)
+    group_first[i + 1] += group_first[i];
+  {
+    std::vector<std::size_t> fill(group_first.begin(), group_first.end() - 1), group(group_first.back());
+    for(std::size_t j = 0; j < nf; ++j) // in increasing order within each group
+      if(kept_face[j])
+        group[fill[key[j][0]]++] = j;
+    for(std::size_t g = 0; g + 1 < group_first.size(); ++g)
+    {
+      const std::size_t b = group_first[g], e = group_first[g + 1];
+      if(e - b > 32)
+      {
+        // a point with many faces (not a mesh's): sorted by key, then by face
+        std::sort(group.begin() + long(b), group.begin() + long(e), [&](std::size_t x, std::size_t y) {
+          return key[x] != key[y] ? key[x] < key[y] : x < y;
+        });
+        for(std::size_t i = b + 1; i < e; ++i)
+          if(key[group[i]] == key[group[i - 1]])
+          {
+            kept_face[group[i]] = 0;
+            ++report.duplicate_faces;
+          }
+        continue;
+      }
+      for(std::size_t i = b + 1; i < e; ++i)
+        for(std::size_t h = b; h < i; ++h)
+          if(kept_face[group[h]] && key[group[h]] == key[group[i]])
+          {
+            kept_face[group[i]] = 0;
+            ++report.duplicate_faces;
+            break;
+          }
+    }
+  }
+  std::vector<std::array<std::size_t, 3> > triangles;
+  triangles.reserve(nf);
   std::vector<std::size_t> input_face;
-  input_face.reserve(keys.size());
-  for(std::size_t j = 0; j < soup.triangles.size(); ++j)
+  input_face.reserve(nf);
+  for(std::size_t j = 0; j < nf; ++j)
     if(kept_face[j])
     {
-      polygons.push_back({representative[soup.triangles[j][0]], representative[soup.triangles[j][1]],
-                          representative[soup.triangles[j][2]]});
+      triangles.push_back({{representative[soup.triangles[j][0]], representative[soup.triangles[j][1]],
+                            representative[soup.triangles[j][2]]}});
       input_face.push_back(j);
     }
+  std::vector<std::array<std::size_t, 3> >().swap(key);
 
   // 3. unused points are left out, the others keep their order
   std::vector<std::size_t> new_index(soup.points.size(), std::size_t(-1));
-  for(const auto& p : polygons)
-    for(std::size_t v : p)
+  for(const auto& t : triangles)
+    for(std::size_t v : t)
       new_index[v] = 0;
-  std::vector<Point> points;
-  points.reserve(soup.points.size());
+  out.points.reserve(soup.points.size());
   for(std::size_t i = 0; i < soup.points.size(); ++i)
     if(new_index[i] == 0)
     {
-      new_index[i] = points.size();
-      points.emplace_back(soup.points[i][0], soup.points[i][1], soup.points[i][2]);
+      new_index[i] = out.points.size();
+      out.points.push_back(soup.points[i]);
     }
     else if(representative[i] == i)
       ++report.unused_points;
-  for(auto& p : polygons)
-    for(std::size_t& v : p)
+  for(auto& t : triangles)
+    for(std::size_t& v : t)
       v = new_index[v];
 
   // 4. orientation and non-manifold simplices: nothing to do for an oriented 2-manifold soup (the
   // common case, checked in one pass); CGAL PMP's orient_polygon_soup() around the points where it
   // is not, or on the whole soup when that is not enough
-  const std::vector<std::size_t> bad = internal::non_manifold_points(points.size(), polygons);
-  if(!bad.empty() && !internal::orient_around(points, polygons, bad, report))
+  const std::vector<std::size_t> bad = internal::non_manifold_points(out.points.size(), triangles);
+  if(!bad.empty() && !internal::orient_around(out.points, triangles, bad, report))
   {
+    std::vector<Point> points;
+    points.reserve(out.points.size());
+    for(const auto& p : out.points)
+      points.emplace_back(p[0], p[1], p[2]);
+    std::vector<std::vector<std::size_t> > polygons;
+    polygons.reserve(triangles.size());
+    for(const auto& t : triangles)
+      polygons.push_back({t[0], t[1], t[2]});
+    std::vector<std::array<std::size_t, 3> >().swap(triangles);
     internal::Counting_orientation_visitor visitor(&report);
     CGAL::Polygon_mesh_processing::orient_polygon_soup(points, polygons, CGAL::parameters::visitor(visitor));
+    out.points.clear();
+    for(const Point& p : points)
+      out.points.push_back({{p.x(), p.y(), p.z()}});
+    for(const auto& p : polygons)
+      triangles.push_back({{p[0], p[1], p[2]}});
   }
-
-  out.points.reserve(points.size());
-  for(const Point& p : points)
-    out.points.push_back({{p.x(), p.y(), p.z()}});
-  out.triangles.reserve(polygons.size());
-  for(const auto& p : polygons)
-    out.triangles.push_back({{p[0], p[1], p[2]}});
+  out.triangles = std::move(triangles);
   out.input_face = std::move(input_face);
 
   // connected components (Boost disjoint sets over the points of each face)
@@ -1150,12 +1239,12 @@ CGAL_DENTAL_SEGMENTATION_DECL Repaired_soup repair_triangle_soup(const Triangle_
       sets.union_set(t[0], t[1]);
       sets.union_set(t[0], t[2]);
     }
-    std::unordered_map<std::size_t, std::size_t> faces_of_root;
+    std::vector<std::size_t> faces_of_root(out.points.size(), 0);
     for(const auto& t : out.triangles)
-      ++faces_of_root[sets.find_set(t[0])];
-    report.connected_components = faces_of_root.size();
-    for(const auto& kv : faces_of_root)
-      report.faces_in_largest_component = std::max(report.faces_in_largest_component, kv.second);
+      if(faces_of_root[sets.find_set(t[0])]++ == 0)
+        ++report.connected_components;
+    for(std::size_t c : faces_of_root)
+      report.faces_in_largest_component = std::max(report.faces_in_largest_component, c);
   }
   return out;
 }
@@ -1177,32 +1266,42 @@ vertex_labels_from_face_labels(std::size_t number_of_points,
                                const std::vector<std::array<std::size_t, 3> >& triangles,
                                const std::vector<int>& face_labels)
 {
-  // most frequent label among a vertex's faces; ties to the smallest tooth label
-  std::vector<std::vector<std::pair<int, std::size_t> > > counts(number_of_points);
-  for(std::size_t j = 0; j < triangles.size(); ++j)
-    for(std::size_t v : triangles[j])
-    {
-      auto& c = counts[v];
-      auto it = std::find_if(c.begin(), c.end(),
-                             [&](const std::pair<int, std::size_t>& e) { return e.first == face_labels[j]; });
-      if(it == c.end())
-        c.emplace_back(face_labels[j], 1);
-      else
-        ++it->second;
-    }
+  // most frequent label among a vertex's faces; ties to the smallest tooth label. The labels of
+  // each vertex's faces side by side (a counting sort by vertex), then a vertex's few are counted.
+  std::vector<std::size_t> first(number_of_points + 1, 0);
+  for(const auto& t : triangles)
+    for(std::size_t v : t)
+      if(v < number_of_points)
+        ++first[v + 1];
+  for(std::size_t v = 0; v < number_of_points; ++v)
+    first[v + 1] += first[v];
+  std::vector<int> around(first.back());
+  {
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for(std::size_t j = 0; j < triangles.size(); ++j)
+      for(std::size_t v : triangles[j])
+        if(v < number_of_points)
+          around[fill[v]++] = face_labels[j];
+  }
   std::vector<int> result(number_of_points, 0);
   for(std::size_t v = 0; v < number_of_points; ++v)
   {
+    const auto b = around.begin() + long(first[v]), e = around.begin() + long(first[v + 1]);
+    std::sort(b, e);
     std::size_t best = 0;
-    for(const auto& e : counts[v])
+    for(auto x = b; x != e;)
     {
-      const bool better = e.second > best ||
-                          (e.second == best && e.first != 0 && (result[v] == 0 || e.first < result[v]));
-      if(better)
+      auto y = x;
+      while(y != e && *y == *x)
+        ++y;
+      const std::size_t count = std::size_t(y - x);
+      // in increasing label order: a later label wins a tie only over the gingiva
+      if(count > best || (count == best && result[v] == 0 && *x != 0))
       {
-        best = e.second;
-        result[v] = e.first;
+        best = count;
+        result[v] = *x;
       }
+      x = y;
     }
   }
   return result;
@@ -1243,32 +1342,45 @@ CGAL_DENTAL_SEGMENTATION_DECL void write_labeled_PLY(const std::string& filename
      << "property int label\n"
      << "end_header\n";
   std::string bytes = os.str();
-  bytes.reserve(bytes.size() + soup.points.size() * 31 + soup.triangles.size() * 17);
+  // the body's size, then each value copied to its place
+  std::size_t body = soup.points.size() * 31;
+  if(!polygons)
+    body += soup.triangles.size() * 17;
+  for(const auto& f : soup.polygons)
+    body += (large ? 4 : 1) + 4 * f.size() + 4;
+  std::size_t at = bytes.size();
+  bytes.resize(at + body);
+  internal::Little_endian_writer out{&bytes[0] + at};
   for(std::size_t i = 0; i < soup.points.size(); ++i)
   {
     for(double c : soup.points[i])
-      internal::put_le<double>(bytes, c);
-    internal::put_le<std::int32_t>(bytes, vertex_labels[i]);
+      out.put(c);
+    out.put(std::int32_t(vertex_labels[i]));
     const auto rgb = label_color(vertex_labels[i]);
-    bytes.append(reinterpret_cast<const char*>(rgb.data()), 3);
+    out.bytes(rgb.data(), 3);
   }
   for(std::size_t j = 0; j < soup.triangles.size() && !polygons; ++j)
   {
-    bytes.push_back(char(3));
+    const unsigned char three = 3;
+    out.bytes(&three, 1);
     for(std::size_t v : soup.triangles[j])
-      internal::put_le<std::int32_t>(bytes, static_cast<std::int32_t>(v));
-    internal::put_le<std::int32_t>(bytes, face_labels[j]);
+      out.put(static_cast<std::int32_t>(v));
+    out.put(std::int32_t(face_labels[j]));
   }
   for(std::size_t j = 0; j < soup.polygons.size(); ++j)
   {
     if(large)
-      internal::put_le<std::int32_t>(bytes, static_cast<std::int32_t>(soup.polygons[j].size()));
+      out.put(static_cast<std::int32_t>(soup.polygons[j].size()));
     else
-      bytes.push_back(char(static_cast<unsigned char>(soup.polygons[j].size())));
+    {
+      const unsigned char k = static_cast<unsigned char>(soup.polygons[j].size());
+      out.bytes(&k, 1);
+    }
     for(std::size_t v : soup.polygons[j])
-      internal::put_le<std::int32_t>(bytes, static_cast<std::int32_t>(v));
-    internal::put_le<std::int32_t>(bytes, file_labels[j]);
+      out.put(static_cast<std::int32_t>(v));
+    out.put(std::int32_t(file_labels[j]));
   }
+  CGAL_assertion(out.at == &bytes[0] + bytes.size());
   internal::write_whole_file(filename, bytes);
 }
 
