@@ -237,6 +237,7 @@ struct Prepared_surface
   std::vector<std::array<double, 3> > face_normal; // unit, by the triangles' orientation
   double total_area = 0;
   double border_length = 0;
+  bool parallel = false; // the later stages' per-vertex loops with TBB too (as prepared)
 };
 
 // (`parallel`: the per-face and per-point work with TBB, when linked; the same result)

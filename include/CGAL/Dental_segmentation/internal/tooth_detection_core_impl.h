@@ -77,6 +77,24 @@ public:
     return true;
   }
 
+  // the same for points and a query all in the plane z = 0 (the 9 cells around q there)
+  template <typename F>
+  bool for_each_near_in_plane(const std::array<double, 3>& q, const F& f) const
+  {
+    const std::int64_t cx = cell(q[0]), cy = cell(q[1]), cz = cell(0.);
+    for(std::int64_t dx = -1; dx <= 1; ++dx)
+      for(std::int64_t dy = -1; dy <= 1; ++dy)
+      {
+        const auto it = cells_.find(key(cx + dx, cy + dy, cz));
+        if(it == cells_.end())
+          continue;
+        for(std::size_t j : it->second)
+          if(!f(j))
+            return false;
+      }
+    return true;
+  }
+
 private:
   std::int64_t cell(double x) const { return std::int64_t(std::floor(x / h_)); }
   static std::uint64_t key(std::int64_t x, std::int64_t y, std::int64_t z)
@@ -272,14 +290,14 @@ inline Arch_coordinates arch_coordinates(const Prepared_surface& s, const Occlus
   for(const V2& c : curve.c)
     samples.push_back({{c[0], c[1], 0.}});
   const Point_grid grid(samples, reach);
-  for(std::size_t i = 0; i < n; ++i)
-  {
+  // (each vertex on its own: in parallel when the surface was prepared so)
+  parallel_for_index(n, s.parallel, [&](std::size_t i) {
     const V3 p = v3(s.p[i]);
     a.h[i] = (p - o).dot(up);
     const V2 q = plane_xy(p, o, e1, e2);
     std::size_t best = samples.size();
     double best_d = reach * reach;
-    grid.for_each_near({{q[0], q[1], 0.}}, [&](std::size_t k) {
+    grid.for_each_near_in_plane({{q[0], q[1], 0.}}, [&](std::size_t k) {
       const double d = (curve.c[k] - q).squaredNorm();
       if(d < best_d)
       {
@@ -289,12 +307,12 @@ inline Arch_coordinates arch_coordinates(const Prepared_surface& s, const Occlus
       return true;
     });
     if(best == samples.size())
-      continue;
+      return;
     const V2 d = q - curve.c[best];
     a.s[i] = curve.spacing * double(best) + d.dot(curve.T[best]);
     a.t[i] = d.dot(curve.N[best]);
     a.valid[i] = 1;
-  }
+  }, 1024);
   return a;
 }
 
@@ -476,6 +494,7 @@ CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arr
 {
   using namespace detection;
   Prepared_surface s;
+  s.parallel = parallel;
   s.p = in.points;
   s.tri = in.triangles;
   const std::size_t n = s.p.size();
@@ -1075,11 +1094,15 @@ inline Dental_arch fit_arch(const Prepared_surface& s, const Occlusal_frame& fra
   // which is what shows the tight contacts of incisors whose edges are level)
   std::vector<double> D(nb, nan()), H(nb, nan()), angle(nb, 0.);
   const double width_weight = o.spoke_width_weight;
-  for(int r = 0; r < o.spoke_rotations; ++r)
-  {
+  // each rotation's heights P and widths on its own (in parallel when asked), then the lowest
+  // indicator per spoke position taken over the rotations in order
+  const std::size_t rotations = std::size_t(o.spoke_rotations);
+  std::vector<std::vector<double> > P_of(rotations), width_of(rotations);
+  parallel_for_index(rotations, s.parallel, [&](std::size_t r) {
     const double deg = (double(r) - 0.5 * double(o.spoke_rotations - 1)) * o.spoke_angle_step;
-    const double tn = std::tan(deg * CGAL_PI / 180.), cs = std::cos(deg * CGAL_PI / 180.);
-    std::vector<double> P(nb, -std::numeric_limits<double>::infinity());
+    const double tn = std::tan(deg * CGAL_PI / 180.);
+    std::vector<double>& P = P_of[r];
+    P.assign(nb, -std::numeric_limits<double>::infinity());
     std::vector<long> bin(samples.size());
     for(std::size_t k = 0; k < samples.size(); ++k)
     {
@@ -1099,11 +1122,20 @@ inline Dental_arch fit_arch(const Prepared_surface& s, const Occlusal_frame& fra
         tmin[b] = std::min(tmin[b], samples[k][1]);
         tmax[b] = std::max(tmax[b], samples[k][1]);
       }
+    width_of[r].resize(nb);
+    for(std::size_t b = 0; b < nb; ++b)
+      width_of[r][b] = tmax[b] - tmin[b];
+  });
+  for(std::size_t r = 0; r < rotations; ++r)
+  {
+    const double deg = (double(r) - 0.5 * double(o.spoke_rotations - 1)) * o.spoke_angle_step;
+    const double cs = std::cos(deg * CGAL_PI / 180.);
+    const std::vector<double>& P = P_of[r];
     for(std::size_t b = 0; b < nb; ++b)
     {
       if(!std::isfinite(P[b]))
         continue;
-      const double c = P[b] + (width_weight > 0 ? width_weight * (tmax[b] - tmin[b]) / cs : 0.);
+      const double c = P[b] + (width_weight > 0 ? width_weight * width_of[r][b] / cs : 0.);
       if(std::isnan(D[b]) || c < D[b])
       {
         D[b] = c;
@@ -1294,10 +1326,9 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
     begin_slope[k] = std::tan(teeth[k].begin_angle * CGAL_PI / 180.);
     end_slope[k] = std::tan(teeth[k].end_angle * CGAL_PI / 180.);
   }
-  for(std::size_t v = 0; v < s.p.size(); ++v)
-  {
+  parallel_for_index(s.p.size(), s.parallel, [&](std::size_t v) {
     if(!ac.valid[v] || std::abs(ac.t[v]) > T)
-      continue;
+      return;
     for(std::size_t k = 0; k < teeth.size(); ++k)
     {
       const double ub = ac.s[v] - ac.t[v] * begin_slope[k];
@@ -1308,7 +1339,7 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
         break;
       }
     }
-  }
+  }, 1024);
   std::vector<Tooth_interval> seed_interval; // each seed's tooth along the arch
   std::vector<std::size_t> seed_tooth;       // and its index in arch.teeth
   // a seed's confidence: the weaker of its two interstices' prominences (an end counts 1 mm), over 1 mm
