@@ -187,10 +187,8 @@ public:
     m_state->options.parallel = parallel;
     const bool overlap = parallel && !m_state->verbose;
     // (the detection's errors come first, as in the sequential order)
-    // The field's Laplacian needs only the cut's mesh: built on the same branch, it counts in the
-    // factorisation's time.
-    double cut_seconds = 0, laplacian_seconds = 0;
-    std::exception_ptr cut_error, field_error;
+    double cut_seconds = 0;
+    std::exception_ptr cut_error;
     m_state->detection = internal::detect_teeth_and(mesh, np, overlap, [&](const Occlusal_frame& frame) {
       CGAL::Real_timer t;
       t.start();
@@ -202,18 +200,6 @@ public:
       catch(...)
       {
         cut_error = std::current_exception();
-        return;
-      }
-      t.reset();
-      try
-      {
-        m_state->field.reset(
-            new Field(m_state->cut.mesh, internal::Segmentation_weights<WeightTraits, NamedParameters>::get(np)));
-        laplacian_seconds = t.time();
-      }
-      catch(...)
-      {
-        field_error = std::current_exception(); // thrown where the field was built before
       }
     });
     {
@@ -260,12 +246,20 @@ public:
     }
     if(m_state->records.empty())
       throw Input_error("segment_teeth(): no tooth is left above the gingiva cut");
-    if(field_error)
-      std::rethrow_exception(field_error);
     alternate_values(m_state->records); // again, when a tooth was left out
     for(auto v : m_state->cut.constraint_vertices())
       m_state->gingiva_seeds.push_back(std::size_t(v));
-    find_distant_gingiva();
+    // the field's Laplacian (it counts in the factorisation's time) and the gingiva far from every
+    // tooth's seeds need only the cut's mesh and the seeds: at the same time when parallel
+    // (the Laplacian's errors first)
+    timer.reset();
+    internal::parallel_invoke(
+        overlap,
+        [&] {
+          m_state->field.reset(
+              new Field(m_state->cut.mesh, internal::Segmentation_weights<WeightTraits, NamedParameters>::get(np)));
+        },
+        [&] { find_distant_gingiva(); });
     apply_constraints();
     // when parallel, what the boundaries need of the mesh alone is prepared while the field is
     // factored (on one core: the other was idle), and counts in the factorisation's time
@@ -275,7 +269,7 @@ public:
           [&] { internal::prepare_boundary_cache(m_state->cut.mesh, m_state->options, m_state->boundary_cache); });
     else
       m_state->field->precompute();
-    m_state->times.factor = laplacian_seconds + timer.time();
+    m_state->times.factor = timer.time(); // with the Laplacian
     report("field factorisation", m_state->times.factor);
     solve_and_extract();
     // a detected tooth left without a face (its seeds inside another tooth's region: one tooth
