@@ -362,11 +362,25 @@ public:
       }
       A.makeCompressed();
     }
-    m_A = typename Solver::Matrix(A);
     m_solver = Solver();
     double D = 0;
-    if(m > 0 && !m_solver.factor(m_A, D))
-      throw Error("Harmonic_field::precompute(): the factorisation failed (the system is not positive definite)");
+    if constexpr(std::is_same<Solver, internal::Default_field_solver>::value)
+    {
+      // the matrix moved, not copied (a copy while the factor is made: a tenth of the peak memory
+      // at 1.6M faces); the factor alone solves, so that its memory goes after the factorisation
+      m_A = typename Solver::Matrix(Eigen::SparseMatrix<double>());
+      m_A.eigen_object().swap(A);
+      if(m > 0 && !m_solver.factor(m_A, D))
+        throw Error("Harmonic_field::precompute(): the factorisation failed (the system is not positive definite)");
+      m_A.eigen_object().resize(0, 0);
+      m_A.eigen_object().data().squeeze();
+    }
+    else
+    {
+      m_A = typename Solver::Matrix(A);
+      if(m > 0 && !m_solver.factor(m_A, D))
+        throw Error("Harmonic_field::precompute(): the factorisation failed (the system is not positive definite)");
+    }
     m_set_changed = false;
     m_factored = true;
     ++m_factorizations;

@@ -526,9 +526,12 @@ void build_scan_mesh(const Repaired_soup& repaired, Scan<TriangleMesh>& scan)
       typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
 
   clear(scan.mesh);
-  // (room for all of it first: no reallocation as it grows; a closed mesh has 3/2 edges per face)
+  // (room for all of it first, so that its arrays are not reallocated, twice as large, as it
+  // grows: 3/2 edges per face, and half an edge per border edge, of which a scan has far fewer
+  // than one per 25 faces; more would only grow the arrays)
   reserve(scan.mesh, static_cast<typename boost::graph_traits<TriangleMesh>::vertices_size_type>(repaired.points.size()),
-          static_cast<typename boost::graph_traits<TriangleMesh>::edges_size_type>(3 * repaired.triangles.size() / 2 + 64),
+          static_cast<typename boost::graph_traits<TriangleMesh>::edges_size_type>(3 * repaired.triangles.size() / 2 +
+                                                                                   repaired.triangles.size() / 50 + 1024),
           static_cast<typename boost::graph_traits<TriangleMesh>::faces_size_type>(repaired.triangles.size()));
   auto vpm = get(CGAL::vertex_point, scan.mesh);
   std::vector<vertex_descriptor> vertex(repaired.points.size());

@@ -154,10 +154,11 @@ struct Boundary_cache
     int side = 1;
     double level = 0;
     std::size_t own_faces = 0;                            // faces of the tooth when it started
-    std::vector<std::pair<std::size_t, int> > labels;     // face, its label then (0 gingiva, t + 1 tooth t)
-    std::vector<std::pair<std::size_t, double> > field;   // vertex, field then
-    std::vector<std::pair<std::size_t, char> > seed_code; // band face, 1 own seed, 2 another's, 3 both
-    std::vector<std::pair<std::size_t, int> > writes;     // face, its label after
+    // (32-bit indices, as the mesh arrays above: a 1.6M-face scan's records took 160 MB with 64)
+    std::vector<std::pair<std::uint32_t, int> > labels;     // face, its label then (0 gingiva, t + 1 tooth t)
+    std::vector<std::pair<std::uint32_t, double> > field;   // vertex, field then
+    std::vector<std::pair<std::uint32_t, char> > seed_code; // band face, 1 own seed, 2 another's, 3 both
+    std::vector<std::pair<std::uint32_t, int> > writes;     // face, its label after
     // the smallest |value - threshold| of the faces the band's flood tested against its threshold
     double band_margin = std::numeric_limits<double>::infinity();
   };

@@ -225,14 +225,14 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
     if(record == nullptr || w.face_stamp[f] == w.stamp)
       return;
     w.face_stamp[f] = w.stamp;
-    record->labels.emplace_back(f, label[f]);
+    record->labels.emplace_back(std::uint32_t(f), label[f]);
     for(std::size_t k = 3 * f; k < 3 * f + 3; ++k)
     {
       const std::size_t v = corner[k];
       if(w.vertex_stamp[v] != w.stamp)
       {
         w.vertex_stamp[v] = w.stamp;
-        record->field.emplace_back(v, field[v]);
+        record->field.emplace_back(std::uint32_t(v), field[v]);
       }
     }
   };
@@ -306,7 +306,7 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
     const char code = face_seed_code(corner, seed_owner, f, t);
     const bool own_seed = (code & 1) != 0, other_seed = (code & 2) != 0;
     if(record != nullptr)
-      record->seed_code.emplace_back(f, code);
+      record->seed_code.emplace_back(std::uint32_t(f), code);
     const double d = (face_psi(f) - chosen_level) / 0.1;
     cost[i][1] += o.refinement_field * C.face_area[f] * (std::max)(0., -d);
     cost[i][0] += o.refinement_field * C.face_area[f] * (std::max)(0., d);
@@ -397,7 +397,7 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
                      [](const std::pair<std::size_t, int>& a, const std::pair<std::size_t, int>& b) { return a.first < b.first; });
     for(std::size_t i = 0; i < before.size(); ++i)
       if((i == 0 || before[i].first != before[i - 1].first) && label[before[i].first] != before[i].second)
-        record->writes.emplace_back(before[i].first, label[before[i].first]);
+        record->writes.emplace_back(std::uint32_t(before[i].first), label[before[i].first]);
   }
 }
 
