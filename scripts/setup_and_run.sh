@@ -26,7 +26,10 @@ mkdir -p out
 demo="$build"/demo/Dental_segmentation/Dental_segmentation_demo
 if [ -x "$demo" ] && command -v xvfb-run >/dev/null; then
   # the demo's occlusal view of the segmented jaw, as a picture
-  xvfb-run -a -s "-screen 0 1280x1024x24" "$demo" out/example_jaw.ply --screenshot out/example_jaw_demo.png 2>/dev/null
+  # (an X authority file of its own: xvfb-run's temporary one is sometimes not removed under load,
+  # and xvfb-run then fails)
+  xvfb-run -a -f "$build"/xvfb.xauthority -s "-screen 0 1280x1024x24" "$demo" out/example_jaw.ply \
+    --screenshot out/example_jaw_demo.png 2>/dev/null
   echo "setup_and_run: the demo: $demo out/example_jaw.ply (Shift + click to correct)"
 fi
 echo "setup_and_run: view them with e.g.  f3d out/example_jaw_segmented.ply --scalars=RGB --comp=-2 --up=+Z"

@@ -43,7 +43,8 @@ if(DENTAL_SEGMENTATION_BUILD_TESTS)
     set(real_scan ${DENTAL_SEGMENTATION_EVAL_DIR}/tai_hsien_mesh_labeler/Example_01.ply)
     if(EXISTS ${real_scan})
       add_test(NAME demo_click_time_on_a_real_scan
-               COMMAND ${DENTAL_SEGMENTATION_XVFB_RUN} -a -s "-screen 0 1280x1024x24"
+               COMMAND ${DENTAL_SEGMENTATION_XVFB_RUN} -a -f ${CMAKE_CURRENT_BINARY_DIR}/demo_real_scan.xauthority
+                       -s "-screen 0 1280x1024x24"
                        $<TARGET_FILE:test_dental_segmentation_demo> ${real_scan}
                        ${CMAKE_CURRENT_BINARY_DIR}/demo_real_scan --timing-only)
     else()

@@ -21,7 +21,9 @@ execute_process(COMMAND head -c 30000 ${OUT}/jaw.ply OUTPUT_FILE ${OUT}/bad/trun
 file(MAKE_DIRECTORY ${OUT}/bad/a_folder.ply)
 set(bad ${OUT}/bad/empty.ply ${OUT}/bad/garbage.stl ${OUT}/bad/octahedron.off ${OUT}/bad/metres.off ${OUT}/bad/nan.off ${OUT}/bad/plate.off
         ${OUT}/bad/out_of_range.off ${OUT}/bad/truncated.ply ${OUT}/bad/a_folder.ply ${OUT}/bad/no_such_file.ply)
-set(x ${XVFB} -a -s "-screen 0 1280x1024x24")
+# (an X authority file of the test's own: without one, xvfb-run makes a temporary folder for it
+# and, under load, sometimes fails to remove it and exits with 5 instead of the program's code)
+set(x ${XVFB} -a -f ${OUT}/xauthority -s "-screen 0 1280x1024x24")
 
 execute_process(COMMAND ${x} ${TEST} ${OUT}/jaw.ply ${OUT}/shots ${bad} RESULT_VARIABLE rc OUTPUT_VARIABLE out ERROR_VARIABLE err)
 message("${out}")

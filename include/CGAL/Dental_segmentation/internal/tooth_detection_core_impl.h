@@ -62,10 +62,25 @@ public:
   template <typename F>
   bool for_each_near(const std::array<double, 3>& q, const F& f) const
   {
+    return for_each_in_cells(q, 1, f);
+  }
+
+  // the same for points and a query all in the plane z = 0 (the 9 cells around q there)
+  template <typename F>
+  bool for_each_near_in_plane(const std::array<double, 3>& q, const F& f) const
+  {
+    return for_each_in_cells({{q[0], q[1], 0.}}, 0, f);
+  }
+
+private:
+  // the cells within one of q's in x and y, and within `z_reach` in z
+  template <typename F>
+  bool for_each_in_cells(const std::array<double, 3>& q, std::int64_t z_reach, const F& f) const
+  {
     const std::int64_t cx = cell(q[0]), cy = cell(q[1]), cz = cell(q[2]);
     for(std::int64_t dx = -1; dx <= 1; ++dx)
       for(std::int64_t dy = -1; dy <= 1; ++dy)
-        for(std::int64_t dz = -1; dz <= 1; ++dz)
+        for(std::int64_t dz = -z_reach; dz <= z_reach; ++dz)
         {
           const auto it = cells_.find(key(cx + dx, cy + dy, cz + dz));
           if(it == cells_.end())
@@ -77,25 +92,6 @@ public:
     return true;
   }
 
-  // the same for points and a query all in the plane z = 0 (the 9 cells around q there)
-  template <typename F>
-  bool for_each_near_in_plane(const std::array<double, 3>& q, const F& f) const
-  {
-    const std::int64_t cx = cell(q[0]), cy = cell(q[1]), cz = cell(0.);
-    for(std::int64_t dx = -1; dx <= 1; ++dx)
-      for(std::int64_t dy = -1; dy <= 1; ++dy)
-      {
-        const auto it = cells_.find(key(cx + dx, cy + dy, cz));
-        if(it == cells_.end())
-          continue;
-        for(std::size_t j : it->second)
-          if(!f(j))
-            return false;
-      }
-    return true;
-  }
-
-private:
   std::int64_t cell(double x) const { return std::int64_t(std::floor(x / h_)); }
   static std::uint64_t key(std::int64_t x, std::int64_t y, std::int64_t z)
   {
