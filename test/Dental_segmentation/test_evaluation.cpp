@@ -4,7 +4,10 @@
 #include "test_helpers.h"
 
 #include <algorithm>
+#include <cmath>
+#include <limits>
 #include <numeric>
+#include <random>
 
 namespace DS = CGAL::Dental_segmentation;
 
@@ -121,4 +124,53 @@ TEST(Evaluation, MergedTeethCountOneFoundAndOneMissed)
 TEST(Evaluation, RejectsWrongSizes)
 {
   EXPECT_THROW(DS::evaluate_segmentation(jaw_soup(), truth(), {0, 1}), DS::Parameter_error);
+}
+
+// the boundary error's curve distance: with an AABB tree over long curves, the same number as the
+// smallest distance to every segment (point_segment_distance()), bit for bit
+TEST(Evaluation, CurveDistanceIsTheBruteForceOne)
+{
+  std::mt19937 random(7);
+  std::uniform_real_distribution<double> jitter(-0.3, 0.3);
+  auto wavy_loop = [&](double radius, std::size_t n, double phase) {
+    std::vector<DS::internal::Segment> c;
+    std::vector<std::array<double, 3> > p;
+    for(std::size_t i = 0; i < n; ++i)
+    {
+      const double a = 2. * CGAL_PI * double(i) / double(n) + phase;
+      p.push_back({{radius * std::cos(a) + jitter(random), radius * std::sin(a) + jitter(random), jitter(random)}});
+    }
+    for(std::size_t i = 0; i < n; ++i)
+      c.push_back({{p[i], p[(i + 1) % n]}});
+    return c;
+  };
+  auto brute_force = [](const std::vector<DS::internal::Segment>& A, const std::vector<DS::internal::Segment>& B) {
+    double sum = 0, length = 0;
+    auto dist = [&](const std::array<double, 3>& q) {
+      double best = std::numeric_limits<double>::infinity();
+      for(const auto& s : B)
+        best = std::min(best, DS::internal::point_segment_distance(q, s));
+      return best;
+    };
+    for(const auto& s : A)
+    {
+      std::array<double, 3> mid;
+      double l2 = 0;
+      for(int k = 0; k < 3; ++k)
+      {
+        mid[k] = 0.5 * (s[0][k] + s[1][k]);
+        l2 += (s[1][k] - s[0][k]) * (s[1][k] - s[0][k]);
+      }
+      const double l = std::sqrt(l2);
+      sum += l * (dist(s[0]) + 4. * dist(mid) + dist(s[1])) / 6.;
+      length += l;
+    }
+    return sum / length;
+  };
+  for(std::size_t n : {std::size_t(10), std::size_t(40), std::size_t(400), std::size_t(3000)})
+  {
+    const auto A = wavy_loop(5., n, 0.), B = wavy_loop(5.2, n + 7, 0.01);
+    EXPECT_EQ(DS::internal::mean_curve_distance(A, B), brute_force(A, B)) << n;
+    EXPECT_EQ(DS::internal::mean_curve_distance(B, A), brute_force(B, A)) << n;
+  }
 }

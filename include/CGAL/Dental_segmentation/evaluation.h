@@ -18,6 +18,11 @@
 #include <CGAL/Dental_segmentation/internal/hungarian.h>
 #include <CGAL/Dental_segmentation/internal/tooth_detection_core.h>
 
+#include <CGAL/AABB_segment_primitive.h>
+#include <CGAL/AABB_traits.h>
+#include <CGAL/AABB_tree.h>
+#include <CGAL/Bbox_3.h>
+#include <CGAL/Simple_cartesian.h>
 #include <CGAL/boost/graph/iterator.h>
 #include <CGAL/boost/graph/properties.h>
 
@@ -26,6 +31,7 @@
 #include <cmath>
 #include <limits>
 #include <map>
+#include <memory>
 #include <numeric>
 #include <unordered_map>
 #include <vector>
@@ -88,14 +94,6 @@ struct Eval_mesh
   std::vector<Edge> inner_edges;
 };
 
-struct Eval_key_hash
-{
-  std::size_t operator()(const std::pair<std::size_t, std::size_t>& k) const
-  {
-    return std::hash<std::size_t>()(k.first * 0x9E3779B97F4A7C15ull ^ k.second);
-  }
-};
-
 inline Eval_mesh make_eval_mesh(const IO::Triangle_soup& soup)
 {
   Eval_mesh m;
@@ -104,8 +102,9 @@ inline Eval_mesh make_eval_mesh(const IO::Triangle_soup& soup)
   m.centroid.resize(nf);
   // weld by position so that unwelded scans still have adjacency
   const std::vector<std::size_t> id = IO::internal::weld_by_position(soup.points);
-  std::unordered_map<std::pair<std::size_t, std::size_t>, std::vector<std::size_t>, Eval_key_hash> edge_faces;
-  edge_faces.reserve(3 * nf / 2 + 1);
+  // each face's edges (welded ends, smaller first), grouped by their smaller end (a counting
+  // sort: a point has a few edges), then by the other end; the faces of an edge in order
+  std::vector<std::size_t> first(soup.points.size() + 1, 0);
   for(std::size_t f = 0; f < nf; ++f)
   {
     const auto& t = soup.triangles[f];
@@ -120,21 +119,44 @@ inline Eval_mesh make_eval_mesh(const IO::Triangle_soup& soup)
       m.centroid[f][k] = (a[k] + b[k] + c[k]) / 3.;
     for(int k = 0; k < 3; ++k)
     {
-      std::size_t i0 = id[t[k]], i1 = id[t[(k + 1) % 3]];
-      if(i0 == i1)
-        continue;
-      if(i0 > i1)
-        std::swap(i0, i1);
-      edge_faces[{i0, i1}].push_back(f);
+      const std::size_t i0 = id[t[k]], i1 = id[t[(k + 1) % 3]];
+      if(i0 != i1)
+        ++first[std::min(i0, i1) + 1];
     }
   }
-  m.inner_edges.reserve(edge_faces.size());
-  for(const auto& kv : edge_faces)
-    for(std::size_t i = 0; i < kv.second.size(); ++i)
-      for(std::size_t j = i + 1; j < kv.second.size(); ++j)
-        m.inner_edges.push_back({kv.second[i], kv.second[j], soup.points[kv.first.first], soup.points[kv.first.second]});
+  for(std::size_t i = 0; i < soup.points.size(); ++i)
+    first[i + 1] += first[i];
+  std::vector<std::pair<std::size_t, std::size_t> > other_end_and_face(first.back()); // in face order per group
+  {
+    std::vector<std::size_t> fill(first.begin(), first.end() - 1);
+    for(std::size_t f = 0; f < nf; ++f)
+      for(int k = 0; k < 3; ++k)
+      {
+        std::size_t i0 = id[soup.triangles[f][k]], i1 = id[soup.triangles[f][(k + 1) % 3]];
+        if(i0 == i1)
+          continue;
+        if(i0 > i1)
+          std::swap(i0, i1);
+        other_end_and_face[fill[i0]++] = {i1, f};
+      }
+  }
+  for(std::size_t i0 = 0; i0 < soup.points.size(); ++i0)
+  {
+    const auto b = other_end_and_face.begin() + long(first[i0]), e = other_end_and_face.begin() + long(first[i0 + 1]);
+    std::sort(b, e);
+    for(auto x = b; x != e;)
+    {
+      auto y = x;
+      while(y != e && y->first == x->first)
+        ++y;
+      for(auto u = x; u != y; ++u)
+        for(auto w = u + 1; w != y; ++w)
+          m.inner_edges.push_back({u->second, w->second, soup.points[i0], soup.points[x->first]});
+      x = y;
+    }
+  }
   // deterministic order
-  std::sort(m.inner_edges.begin(), m.inner_edges.end(),
+  std::stable_sort(m.inner_edges.begin(), m.inner_edges.end(),
             [](const Eval_mesh::Edge& x, const Eval_mesh::Edge& y) {
               return x.a != y.a ? x.a < y.a : x.b < y.b;
             });
@@ -160,16 +182,44 @@ inline double point_segment_distance(const std::array<double, 3>& p, const Segme
   return std::sqrt(r);
 }
 
-// mean distance from curve A to curve B, length-weighted (Simpson rule on each segment)
+// mean distance from curve A to curve B, length-weighted (Simpson rule on each segment). The
+// distance from a point to B is the smallest point_segment_distance() to its segments: on a long B,
+// CGAL's AABB tree finds the nearest segment, and the minimum is taken over the segments whose
+// boxes meet the ball just larger than that distance, so that it is the same number.
 inline double mean_curve_distance(const std::vector<Segment>& A, const std::vector<Segment>& B)
 {
-  double sum = 0, length = 0;
+  typedef CGAL::Simple_cartesian<double> K;
+  typedef std::vector<K::Segment_3>::const_iterator Iterator;
+  typedef CGAL::AABB_segment_primitive<K, Iterator> Primitive;
+  typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
+  std::vector<K::Segment_3> segments;
+  std::unique_ptr<Tree> tree;
+  if(B.size() > 32)
+  {
+    for(const Segment& s : B)
+      segments.emplace_back(K::Point_3(s[0][0], s[0][1], s[0][2]), K::Point_3(s[1][0], s[1][1], s[1][2]));
+    tree.reset(new Tree(segments.begin(), segments.end()));
+    tree->accelerate_distance_queries();
+  }
+  std::vector<Tree::Primitive_id> near;
   auto dist = [&](const std::array<double, 3>& p) {
     double best = std::numeric_limits<double>::infinity();
-    for(const Segment& s : B)
-      best = std::min(best, point_segment_distance(p, s));
+    if(!tree)
+    {
+      for(const Segment& s : B)
+        best = std::min(best, point_segment_distance(p, s));
+      return best;
+    }
+    const K::Point_3 q(p[0], p[1], p[2]);
+    const double r = std::sqrt(tree->squared_distance(q)) * (1. + 1e-9) + 1e-12;
+    near.clear();
+    tree->all_intersected_primitives(CGAL::Bbox_3(p[0] - r, p[1] - r, p[2] - r, p[0] + r, p[1] + r, p[2] + r),
+                                     std::back_inserter(near));
+    for(const Iterator& it : near)
+      best = std::min(best, point_segment_distance(p, B[std::size_t(it - segments.begin())]));
     return best;
   };
+  double sum = 0, length = 0;
   for(const Segment& s : A)
   {
     std::array<double, 3> mid;
@@ -186,12 +236,16 @@ inline double mean_curve_distance(const std::vector<Segment>& A, const std::vect
   return length > 0 ? sum / length : std::numeric_limits<double>::quiet_NaN();
 }
 
-inline std::vector<Segment> boundary_of(const Eval_mesh& m, const std::vector<int>& labels, int label)
+// each label's boundary, the edges between its faces and other faces, for every label in one pass
+inline std::map<int, std::vector<Segment> > boundaries_by_label(const Eval_mesh& m, const std::vector<int>& labels)
 {
-  std::vector<Segment> out;
+  std::map<int, std::vector<Segment> > out;
   for(const auto& e : m.inner_edges)
-    if((labels[e.a] == label) != (labels[e.b] == label))
-      out.push_back({{e.p, e.q}});
+    if(labels[e.a] != labels[e.b])
+    {
+      out[labels[e.a]].push_back({{e.p, e.q}});
+      out[labels[e.b]].push_back({{e.p, e.q}});
+    }
   return out;
 }
 
@@ -305,6 +359,13 @@ inline Segmentation_scores evaluate_segmentation(const IO::Triangle_soup& mesh,
 
   double sum_iou = 0, sum_dice = 0, sum_boundary = 0, sum_centroid = 0;
   std::vector<bool> pred_used(np, false);
+  const auto ground_truth_boundaries = internal::boundaries_by_label(m, ground_truth);
+  const auto predicted_boundaries = internal::boundaries_by_label(m, predicted);
+  const std::vector<internal::Segment> no_boundary;
+  const auto boundary_of = [&](const std::map<int, std::vector<internal::Segment> >& b, int label) -> const std::vector<internal::Segment>& {
+    const auto it = b.find(label);
+    return it == b.end() ? no_boundary : it->second;
+  };
   for(std::size_t i = 0; i < ng; ++i)
   {
     Tooth_score t;
@@ -323,8 +384,8 @@ inline Segmentation_scores evaluate_segmentation(const IO::Triangle_soup& mesh,
     {
       const std::size_t jj = static_cast<std::size_t>(j);
       pred_used[jj] = true;
-      const auto gb = internal::boundary_of(m, ground_truth, t.ground_truth_label);
-      const auto pb = internal::boundary_of(m, predicted, t.predicted_label);
+      const std::vector<internal::Segment>& gb = boundary_of(ground_truth_boundaries, t.ground_truth_label);
+      const std::vector<internal::Segment>& pb = boundary_of(predicted_boundaries, t.predicted_label);
       if(!gb.empty() && !pb.empty())
         t.boundary_error = 0.5 * (internal::mean_curve_distance(gb, pb) + internal::mean_curve_distance(pb, gb));
       else
