@@ -729,10 +729,6 @@ CGAL_DENTAL_SEGMENTATION_DECL void prepare_boundary_cache(const Gingiva_cut::Mes
     const double tolerance = C.refinement_tolerance;
     C = Boundary_cache();
     C.refinement_tolerance = tolerance;
-    C.mesh = &mesh;
-    C.vertices = nv;
-    C.faces = nf;
-    C.options = o;
     C.vertex_area.assign(nv, 0.);
     C.face_area.assign(nf, 0.);
     C.centroid.resize(nf);
@@ -782,6 +778,12 @@ CGAL_DENTAL_SEGMENTATION_DECL void prepare_boundary_cache(const Gingiva_cut::Mes
       C.neighbor_start[std::size_t(v) + 1] = std::uint32_t(C.neighbor.size());
       C.incident_start[std::size_t(v) + 1] = std::uint32_t(C.incident.size());
     }
+    // the cache says whose it is only once it is whole (an allocation that fails above leaves it
+    // empty and of no mesh, so that the next call starts again)
+    C.mesh = &mesh;
+    C.vertices = nv;
+    C.faces = nf;
+    C.options = o;
   }
   if(o.refinement_band > 0 &&
      (C.cut_cost.size() != mesh.number_of_edges() || C.cut_cost_curvature != o.refinement_curvature))
