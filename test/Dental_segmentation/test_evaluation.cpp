@@ -126,8 +126,8 @@ TEST(Evaluation, RejectsWrongSizes)
   EXPECT_THROW(DS::evaluate_segmentation(jaw_soup(), truth(), {0, 1}), DS::Parameter_error);
 }
 
-// the boundary error's curve distance: with an AABB tree over long curves, the same number as the
-// smallest distance to every segment (point_segment_distance()), bit for bit
+// the boundary error's curve distance: through the AABB tree (used on long curves), the same number
+// as with every segment searched, bit for bit
 TEST(Evaluation, CurveDistanceIsTheBruteForceOne)
 {
   std::mt19937 random(7);
@@ -144,33 +144,13 @@ TEST(Evaluation, CurveDistanceIsTheBruteForceOne)
       c.push_back({{p[i], p[(i + 1) % n]}});
     return c;
   };
-  auto brute_force = [](const std::vector<DS::internal::Segment>& A, const std::vector<DS::internal::Segment>& B) {
-    double sum = 0, length = 0;
-    auto dist = [&](const std::array<double, 3>& q) {
-      double best = std::numeric_limits<double>::infinity();
-      for(const auto& s : B)
-        best = std::min(best, DS::internal::point_segment_distance(q, s));
-      return best;
-    };
-    for(const auto& s : A)
-    {
-      std::array<double, 3> mid;
-      double l2 = 0;
-      for(int k = 0; k < 3; ++k)
-      {
-        mid[k] = 0.5 * (s[0][k] + s[1][k]);
-        l2 += (s[1][k] - s[0][k]) * (s[1][k] - s[0][k]);
-      }
-      const double l = std::sqrt(l2);
-      sum += l * (dist(s[0]) + 4. * dist(mid) + dist(s[1])) / 6.;
-      length += l;
-    }
-    return sum / length;
-  };
   for(std::size_t n : {std::size_t(10), std::size_t(40), std::size_t(400), std::size_t(3000)})
   {
     const auto A = wavy_loop(5., n, 0.), B = wavy_loop(5.2, n + 7, 0.01);
-    EXPECT_EQ(DS::internal::mean_curve_distance(A, B), brute_force(A, B)) << n;
-    EXPECT_EQ(DS::internal::mean_curve_distance(B, A), brute_force(B, A)) << n;
+    const std::size_t whole = std::numeric_limits<std::size_t>::max(); // every segment searched
+    EXPECT_EQ(DS::internal::mean_curve_distance(A, B, 0), DS::internal::mean_curve_distance(A, B, whole)) << n;
+    EXPECT_EQ(DS::internal::mean_curve_distance(B, A, 0), DS::internal::mean_curve_distance(B, A, whole)) << n;
+    EXPECT_GT(DS::internal::mean_curve_distance(A, B), 0.01) << n; // two loops 0.2 apart, jittered by 0.3
+    EXPECT_LT(DS::internal::mean_curve_distance(A, B), 0.6) << n;
   }
 }

@@ -185,8 +185,10 @@ inline double point_segment_distance(const std::array<double, 3>& p, const Segme
 // mean distance from curve A to curve B, length-weighted (Simpson rule on each segment). The
 // distance from a point to B is the smallest point_segment_distance() to its segments: on a long B,
 // CGAL's AABB tree finds the nearest segment, and the minimum is taken over the segments whose
-// boxes meet the ball just larger than that distance, so that it is the same number.
-inline double mean_curve_distance(const std::vector<Segment>& A, const std::vector<Segment>& B)
+// boxes meet the ball just larger than that distance, so that it is the same number (a B of fewer
+// than `tree_from` segments is searched whole).
+inline double mean_curve_distance(const std::vector<Segment>& A, const std::vector<Segment>& B,
+                                  std::size_t tree_from = 32)
 {
   typedef CGAL::Simple_cartesian<double> K;
   typedef std::vector<K::Segment_3>::const_iterator Iterator;
@@ -194,7 +196,7 @@ inline double mean_curve_distance(const std::vector<Segment>& A, const std::vect
   typedef CGAL::AABB_tree<CGAL::AABB_traits<K, Primitive> > Tree;
   std::vector<K::Segment_3> segments;
   std::unique_ptr<Tree> tree;
-  if(B.size() > 32)
+  if(B.size() >= tree_from)
   {
     for(const Segment& s : B)
       segments.emplace_back(K::Point_3(s[0][0], s[0][1], s[0][2]), K::Point_3(s[1][0], s[1][1], s[1][2]));
