@@ -33,7 +33,6 @@
 #include <map>
 #include <memory>
 #include <numeric>
-#include <unordered_map>
 #include <vector>
 
 namespace CGAL {

@@ -1093,10 +1093,10 @@ inline Dental_arch fit_arch(const Prepared_surface& s, const Occlusal_frame& fra
   // each rotation's heights P and widths on its own (in parallel when asked), then the lowest
   // indicator per spoke position taken over the rotations in order
   const std::size_t rotations = std::size_t(o.spoke_rotations);
+  const auto degrees = [&](std::size_t r) { return (double(r) - 0.5 * double(o.spoke_rotations - 1)) * o.spoke_angle_step; };
   std::vector<std::vector<double> > P_of(rotations), width_of(rotations);
   parallel_for_index(rotations, s.parallel, [&](std::size_t r) {
-    const double deg = (double(r) - 0.5 * double(o.spoke_rotations - 1)) * o.spoke_angle_step;
-    const double tn = std::tan(deg * CGAL_PI / 180.);
+    const double tn = std::tan(degrees(r) * CGAL_PI / 180.);
     std::vector<double>& P = P_of[r];
     P.assign(nb, -std::numeric_limits<double>::infinity());
     std::vector<long> bin(samples.size());
@@ -1124,7 +1124,7 @@ inline Dental_arch fit_arch(const Prepared_surface& s, const Occlusal_frame& fra
   });
   for(std::size_t r = 0; r < rotations; ++r)
   {
-    const double deg = (double(r) - 0.5 * double(o.spoke_rotations - 1)) * o.spoke_angle_step;
+    const double deg = degrees(r);
     const double cs = std::cos(deg * CGAL_PI / 180.);
     const std::vector<double>& P = P_of[r];
     for(std::size_t b = 0; b < nb; ++b)

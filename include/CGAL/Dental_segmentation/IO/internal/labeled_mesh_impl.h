@@ -973,7 +973,6 @@ inline bool orient_around(std::vector<std::array<double, 3> >& points, std::vect
     std::vector<std::size_t> check_local(points.size(), std::size_t(-1)), sub_points;
     std::vector<char> in_sub(m, 0);
     std::vector<std::array<std::size_t, 3> > sub;
-    std::vector<std::size_t> checked;
     auto add_triangle = [&](std::size_t f) {
       if(in_sub[f])
         return;
@@ -1268,20 +1267,13 @@ vertex_labels_from_face_labels(std::size_t number_of_points,
 {
   // most frequent label among a vertex's faces; ties to the smallest tooth label. The labels of
   // each vertex's faces side by side (a counting sort by vertex), then a vertex's few are counted.
-  std::vector<std::size_t> first(number_of_points + 1, 0);
-  for(const auto& t : triangles)
-    for(std::size_t v : t)
-      if(v < number_of_points)
-        ++first[v + 1];
-  for(std::size_t v = 0; v < number_of_points; ++v)
-    first[v + 1] += first[v];
+  const std::vector<std::size_t> first = internal::corner_offsets(number_of_points, triangles);
   std::vector<int> around(first.back());
   {
     std::vector<std::size_t> fill(first.begin(), first.end() - 1);
     for(std::size_t j = 0; j < triangles.size(); ++j)
       for(std::size_t v : triangles[j])
-        if(v < number_of_points)
-          around[fill[v]++] = face_labels[j];
+        around[fill[v]++] = face_labels[j];
   }
   std::vector<int> result(number_of_points, 0);
   for(std::size_t v = 0; v < number_of_points; ++v)
