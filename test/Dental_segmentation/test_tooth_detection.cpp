@@ -362,6 +362,38 @@ TEST(ToothDetection, ArchModelLabelsMadeUpArches)
   EXPECT_EQ(I::fit_arch_model(profile_of(arch(lower, lower_cusps)), o).jaw, DS::Jaw::UPPER);
 }
 
+// crowding: the six anterior teeth of a lower arch stand at 65 % of their widths along the arch
+// (some 12 mm of crowding), two of their contacts weak (0.3 mm). The model finds all 14 teeth and
+// says how crowded; without the crowding term (its prior made narrow) it takes the narrow teeth
+// for one fewer. An aligned arch is fitted with no crowding. (Upper incisors compressed that much
+// are as narrow as lower ones: the jaw is chosen on the uncrowded widths.)
+TEST(ToothDetection, ArchModelFindsCrowdedIncisors)
+{
+  namespace I = DS::internal;
+  const double lower[] = {10.5, 11.0, 7.0, 7.0, 7.0, 5.5, 5.0, 5.0, 5.5, 7.0, 7.0, 7.0, 11.0, 10.5};
+  const int lower_cusps[] = {4, 5, 2, 1, 1, 1, 1, 1, 1, 1, 1, 2, 5, 4};
+  std::vector<Profile_crown> c;
+  for(int k = 0; k < 14; ++k)
+    c.push_back({(k >= 4 && k <= 9 ? 0.65 : 1.) * lower[k], 0., k == 4 || k == 5 ? 0.3 : 1.5, lower_cusps[k]});
+  const std::vector<int> full{-7, -6, -5, -4, -3, -2, -1, 1, 2, 3, 4, 5, 6, 7};
+  I::Arch_model_options o;
+  const I::Arch_model_fit fit = I::fit_arch_model(profile_of(c), o);
+  EXPECT_EQ(positions(fit), full);
+  EXPECT_EQ(fit.jaw, DS::Jaw::LOWER);
+  EXPECT_LT(fit.crowding, 0.8);
+  EXPECT_GT(fit.crowding, 0.7);
+  I::Arch_model_options off = o;
+  off.crowding_spread = 1e-3;
+  const I::Arch_model_fit uncrowded = I::fit_arch_model(profile_of(c), off);
+  EXPECT_DOUBLE_EQ(uncrowded.crowding, 1.);
+  EXPECT_LT(positions(uncrowded).size(), full.size());
+  // not crowded: no crowding
+  std::vector<Profile_crown> aligned;
+  for(int k = 0; k < 14; ++k)
+    aligned.push_back({lower[k], 0., 1.5, lower_cusps[k]});
+  EXPECT_DOUBLE_EQ(I::fit_arch_model(profile_of(aligned), o).crowding, 1.);
+}
+
 // no teeth: a clear Input_error, not a crash
 TEST(ToothDetection, MeshesWithoutTeethAreRejected)
 {

@@ -53,7 +53,11 @@ namespace Dental_segmentation {
     `missing_tooth_cost` per missing position (a third molar's presence costs instead); the
     midline near the middle of the arch. The jaw is the one whose best labelling costs less, a
     palate (the share of the plan area inside the arch, 8 mm away from it, that the surface
-    covers) adding evidence for an upper jaw. The result is `Dental_arch::teeth` (each with its
+    covers) adding evidence for an upper jaw. For that jaw the model then allows crowding: the
+    incisors' and canines' widths along the arch times a factor down to 0.74, with a log-normal
+    prior (`Dental_arch::anterior_crowding`); crowded teeth stand closer along the arch than
+    their crown widths, and without it a narrow crowded incisor or canine was taken for a missing
+    one. The result is `Dental_arch::teeth` (each with its
     FDI number), `Dental_arch::interstices` (the teeth's ends at a minimum or step) and the jaw.
   - **Orientation.** The midline lies between the model's two sides; anterior points from the
     middle of the chord between the crowns' ends towards it; the patient's left follows from the

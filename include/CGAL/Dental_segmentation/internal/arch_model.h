@@ -31,6 +31,9 @@
 //  - a crown's top near the occlusal plane, a gap's gum well below it, and a gap as wide as the
 //    teeth missing in it (or none: a closed space);
 //  - the midline lies in the middle of the arch;
+//  - crowding: the anterior teeth (incisors and canines) may stand closer along the arch than
+//    their widths, by a factor with a prior of its own (chosen for the jaw that the uncrowded
+//    widths choose, so that compressed upper incisors cannot pass for lower ones);
 //  - the jaw: its width table, and a palate as further evidence.
 // Plain arrays in, plain structs out; no CGAL type, so that it can be unit-tested alone.
 
@@ -55,6 +58,7 @@ struct Arch_model_options
   double crown_depth = 4.0;          // a crown reaches within this depth below the occlusal plane
   double width_measurement = 0.7;    // SD of a crown width read along the arch, beyond the population's spread
   double scale_spread = 0.08;        // SD of the log of a patient's tooth-size scale
+  double crowding_spread = 0.15;     // SD of the log of the anterior teeth's compression along the arch (crowding)
   double missing_cost = 3.0;         // a missing tooth (positions 1-7)
   double third_molar_cost = 1.0;     // a third molar that is present
   double evidence_slope = 10.0;      // per mm: the logistic slope of a minimum's prominence
@@ -136,6 +140,7 @@ struct Arch_model_fit
   double jaw_confidence = 0;      // in [0, 1]
   std::string jaw_source;         // "hint", "widths", "widths and palate"
   double scale = 1;               // the patient's tooth-size scale
+  double crowding = 1;            // the anterior teeth's widths along the arch over their crown widths (<= 1)
   double cost = 0;                // of the best labelling
   double other_jaw_cost = 0;      // of the best labelling with the other jaw's widths
   double midline = 0;             // arc length
@@ -148,6 +153,7 @@ inline double* arch_model_term(Arch_model_options& o, const std::string& name)
 {
   const std::pair<const char*, double*> terms[] = {
       {"crown_depth", &o.crown_depth}, {"width_measurement", &o.width_measurement}, {"scale_spread", &o.scale_spread},
+      {"crowding_spread", &o.crowding_spread},
       {"missing_cost", &o.missing_cost}, {"third_molar_cost", &o.third_molar_cost}, {"evidence_slope", &o.evidence_slope},
       {"evidence_half", &o.evidence_half}, {"step_slope", &o.step_slope}, {"step_half", &o.step_half},
       {"step_ceiling", &o.step_ceiling}, {"step_maximum_slope", &o.step_maximum_slope},
@@ -166,7 +172,7 @@ inline double* arch_model_term(Arch_model_options& o, const std::string& name)
 // throws Parameter_error when a term is out of range
 inline void check_arch_model_options(const Arch_model_options& o)
 {
-  const double positive[] = {o.width_measurement, o.scale_spread, o.evidence_slope, o.step_slope, o.cusp_detection,
+  const double positive[] = {o.width_measurement, o.scale_spread, o.crowding_spread, o.evidence_slope, o.step_slope, o.cusp_detection,
                              o.tissue_features, o.tooth_top_spread, o.gap_spread, o.gap_width_spread, o.midline_spread,
                              o.maximum_tooth_width, o.maximum_gap_width, o.palate_vault};
   const double non_negative[] = {o.missing_cost, o.evidence_half, o.step_half, o.tissue_cost, o.palate_weight,
@@ -289,8 +295,9 @@ struct Labelling
 // arch order. Its state is (the candidate where the last tooth ends, that tooth's slot + 1); 0 =
 // the start, before any tooth. Between two teeth lies a gap (or nothing, when they touch), whose
 // width the missing teeth between them explain, or not (a missing tooth whose space has closed).
+// `crowding` scales the expected widths (and their spreads) of the incisors and canines.
 inline Labelling best_labelling(const Arch_profile& p, const std::vector<Arch_candidate>& c, Jaw jaw, double scale,
-                                const Arch_model_options& o)
+                                const Arch_model_options& o, double crowding = 1.)
 {
   const std::size_t n = c.size();
   const double inf = std::numeric_limits<double>::infinity();
@@ -304,9 +311,10 @@ inline Labelling best_labelling(const Arch_profile& p, const std::vector<Arch_ca
   for(int k = 0; k < 16; ++k)
   {
     const int q = position_of_slot(k);
-    mu[k] = scale * typical_crown_width(jaw, q);
+    const double size = q <= 3 ? scale * crowding : scale;
+    mu[k] = size * typical_crown_width(jaw, q);
     cusps[k] = o.cusp_detection * typical_cusps(jaw, q);
-    const double sp = crown_width_spread(q) * scale;
+    const double sp = crown_width_spread(q) * size;
     sigma[k] = std::sqrt(sp * sp + o.width_measurement * o.width_measurement);
     cumulative_missing[k + 1] = cumulative_missing[k] + (q == 8 ? -o.third_molar_cost : o.missing_cost);
     cumulative_width[k + 1] = cumulative_width[k] + mu[k];
@@ -529,7 +537,8 @@ inline Arch_model_fit fit_arch_model(const Arch_profile& profile, const Arch_mod
   fit.candidates = find_candidates(profile, o);
   double best[2] = {std::numeric_limits<double>::infinity(), std::numeric_limits<double>::infinity()};
   Labelling best_labelling_of[2];
-  double best_scale[2] = {1, 1};
+  double best_scale[2] = {1, 1}, best_crowding[2] = {1, 1};
+  double uncrowded[2] = {0, 0}; // the best costs without crowding, which choose the jaw
   // a palate says upper: an inner area covered by surface (+1 at a coverage of 0.35 and more, -1
   // at 0.15 and less) that deepens into a vault (+1 at 3 mm and more, -1 at none: the flat base
   // filling a plaster cast's tongue space covers the area but is no vault); its absence says lower
@@ -566,10 +575,37 @@ inline Arch_model_fit fit_arch_model(const Arch_profile& profile, const Arch_mod
           best[jw] = v;
           best_labelling_of[jw] = l;
           best_scale[jw] = std::exp(log_scale);
+          best_crowding[jw] = 1;
         }
       }
     }
+    uncrowded[0] = best[0];
+    uncrowded[1] = best[1];
     const int win = best[1] < best[0] ? 1 : 0;
+    // crowding, in the last pass, for the jaw the uncrowded widths chose: compressions of the
+    // anterior teeth's widths down to exp(-0.3) = 0.74 (some 9 mm over the six anterior teeth of
+    // a lower arch), with the tooth sizes near the uncrowded one (the posterior teeth set it)
+    if(pass == 1)
+    {
+      const Jaw jaw = win == 1 ? Jaw::UPPER : Jaw::LOWER;
+      const int k0 = int(std::lround(std::log(best_scale[win]) / 0.04));
+      for(int ci = 1; ci <= 6; ++ci)
+        for(int k = std::max(-4, k0 - 2); k <= std::min(4, k0 + 2); ++k)
+        {
+          const double log_scale = 0.04 * double(k), log_crowding = -0.05 * double(ci);
+          Labelling l = best_labelling(p, fit.candidates, jaw, std::exp(log_scale), o, std::exp(log_crowding));
+          const double z = log_scale / o.scale_spread, zc = log_crowding / o.crowding_spread;
+          const double v = l.cost + 0.5 * z * z + 0.5 * zc * zc +
+                           (o.has_jaw_hint ? 0. : (jaw == Jaw::UPPER ? -palate : palate) * 0.5);
+          if(v < best[win])
+          {
+            best[win] = v;
+            best_labelling_of[win] = l;
+            best_scale[win] = std::exp(log_scale);
+            best_crowding[win] = std::exp(log_crowding);
+          }
+        }
+    }
     const std::vector<Arch_segment>& g = best_labelling_of[win].segments;
     const Arch_segment *first = nullptr, *last = nullptr;
     for(const Arch_segment& t : g)
@@ -593,6 +629,7 @@ inline Arch_model_fit fit_arch_model(const Arch_profile& profile, const Arch_mod
   fit.cost = best[win];
   fit.other_jaw_cost = best[1 - win];
   fit.scale = best_scale[win];
+  fit.crowding = best_crowding[win];
   fit.segments = best_labelling_of[win].segments;
   fit.midline = best_labelling_of[win].midline;
   if(o.has_jaw_hint)
@@ -602,7 +639,7 @@ inline Arch_model_fit fit_arch_model(const Arch_profile& profile, const Arch_mod
   }
   else
   {
-    fit.jaw_confidence = std::isfinite(fit.other_jaw_cost) ? std::tanh(0.5 * (fit.other_jaw_cost - fit.cost)) : 1.;
+    fit.jaw_confidence = std::isfinite(uncrowded[1 - win]) ? std::tanh(0.5 * (uncrowded[1 - win] - uncrowded[win])) : 1.;
     fit.jaw_source = profile.palate_coverage >= 0 ? "widths and palate" : "widths";
   }
   for(const Arch_segment& g : fit.segments)

@@ -135,6 +135,7 @@ struct Dental_arch
   std::vector<Interstice> interstices;  ///< in arch order: the ends of the teeth at a minimum or a step of the depth graph
   std::vector<Arch_tooth> teeth;        ///< the arch model's teeth, in arch order
   double tooth_scale = 1;               ///< the patient's tooth size the model chose, times the typical widths
+  double anterior_crowding = 1;         ///< the incisors' and canines' widths along the arch over their typical widths times `tooth_scale`: below 1 when they are crowded
   double model_cost = 0;                ///< nats: the negative log-likelihood of the model's labelling of the arch
   double other_jaw_cost = 0;            ///< nats: the same for the best labelling with the other jaw's widths
   double midline_position = 0;          ///< arc length of the midline (between the central incisors), mm
