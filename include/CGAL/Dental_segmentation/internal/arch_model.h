@@ -60,7 +60,7 @@ struct Arch_model_options
   double scale_spread = 0.08;        // SD of the log of a patient's tooth-size scale
   double crowding_spread = 0.15;     // SD of the log of the anterior teeth's compression along the arch (crowding)
   double missing_cost = 3.0;         // a missing tooth (positions 1-7)
-  double third_molar_cost = 1.0;     // a third molar that is present
+  double third_molar_cost = 1.5;     // a third molar that is present (log-odds of its absence, prevalence 18 %)
   double evidence_slope = 10.0;      // per mm: the logistic slope of a minimum's prominence
   double evidence_half = 0.25;       // mm: a minimum this prominent is as likely an interstice as not
   double step_slope = 15.0;          // per mm: the same for a step's concavity
