@@ -270,7 +270,8 @@ TEST(BadInput, BothJawsInOneFileAreRejected)
 }
 
 // a single tooth, and an arch of front teeth only with long toothless ridges: the segmentation
-// runs but warns that it is unreliable; a full arch gets no warning
+// runs but warns that it is unreliable (a low median confidence, an arch longer than any); a full
+// arch gets no warning
 TEST(BadInput, FewTeethAreFlaggedAsUnreliable)
 {
   const std::vector<std::string> full = warnings_of(plain_jaw(DS::Jaw::UPPER).mesh);
@@ -283,4 +284,5 @@ TEST(BadInput, FewTeethAreFlaggedAsUnreliable)
   const std::vector<std::string> front = warnings_of(plain_jaw(DS::Jaw::LOWER, {34, 35, 36, 37, 44, 45, 46, 47}).mesh);
   ASSERT_FALSE(front.empty());
   std::cout << "front teeth only: " << front.front() << "\n";
+  EXPECT_NE(front.back().find("unreliable"), std::string::npos);
 }

@@ -75,6 +75,12 @@ constexpr double segmentation_concavity_factor = 0.001;
 constexpr double segmentation_concavity_threshold = 0.25;
 // a segmentation whose teeth's median confidence is below this gets a warning
 constexpr double segmentation_minimum_median_confidence = 0.15;
+// mm: no dental arch is longer: 16 teeth of the upper table's widths (127 mm, internal/arch_model.h)
+// at the largest tooth size the model tries (x1.17: 149 mm), plus the 6 mm by which the curve
+// extends past its last feature points at each end. The arches of the 62 real scans and the three
+// casts measure 92-144 mm; one found along long toothless ridges (a scan of the front teeth
+// alone) 288 mm
+constexpr double segmentation_maximum_arch_length = 161.;
 
 template <typename WeightTraits, typename NamedParameters>
 struct Segmentation_weights
@@ -310,8 +316,9 @@ public:
   /// the label of each face of the scan, in the order of `faces(mesh)` (0 = gingiva)
   const std::vector<int>& face_labels() const { return m_state->face_labels; }
   /// why the automatic result may be unreliable, in words (empty when nothing looks wrong): more
-  /// teeth than an arch holds, or teeth whose median confidence is low (a scan with few teeth, an
-  /// arch with long toothless stretches, or no dental arch). Set by the constructor only.
+  /// teeth than an arch holds, teeth whose median confidence is low (a scan with few teeth, an
+  /// arch with long toothless stretches, or no dental arch), or an arch longer than any dental
+  /// arch (161 mm). Set by the constructor only.
   const std::vector<std::string>& warnings() const { return m_state->warnings; }
   /// writes the label of each face of the scan into `face_label_map` (writable, value `int`)
   template <typename FaceLabelMap>
@@ -711,6 +718,15 @@ private:
       st.warnings.push_back(std::string("the teeth's median confidence is ") + text +
                             ": the teeth and boundaries are unreliable (a scan with few teeth, long toothless "
                             "stretches, or no dental arch?)");
+    }
+    const double length = st.detection.arch.length();
+    if(length > internal::segmentation_maximum_arch_length)
+    {
+      char text[160];
+      std::snprintf(text, sizeof(text), "the dental arch found is %.0f mm long, longer than any arch (at most about %.0f mm)",
+                    length, internal::segmentation_maximum_arch_length);
+      st.warnings.push_back(std::string(text) + ": the teeth are unreliable (long toothless stretches, or more than "
+                                                "one arch?)");
     }
     if(st.verbose)
       for(const std::string& w : st.warnings)
