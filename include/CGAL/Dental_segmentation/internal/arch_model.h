@@ -530,7 +530,20 @@ inline Labelling best_labelling(const Arch_profile& p, const std::vector<Arch_ca
 
 // the model's best labelling of a profile: for each jaw (or the hinted one) and tooth-size scale,
 // one dynamic programme; the jaw whose best labelling costs less, with the palate's evidence
-inline Arch_model_fit fit_arch_model(const Arch_profile& profile, const Arch_model_options& o)
+// `for_each(n, f)` calls f(0), ..., f(n - 1), in any order or at once (the default: in order)
+struct Sequential_for_each
+{
+  template <typename F>
+  void operator()(std::size_t n, const F& f) const
+  {
+    for(std::size_t i = 0; i < n; ++i)
+      f(i);
+  }
+};
+
+template <typename ForEach = Sequential_for_each>
+Arch_model_fit fit_arch_model(const Arch_profile& profile, const Arch_model_options& o,
+                              const ForEach& for_each = ForEach())
 {
   using namespace arch_model;
   Arch_model_fit fit;
@@ -556,55 +569,70 @@ inline Arch_model_fit fit_arch_model(const Arch_profile& profile, const Arch_mod
   // typical widths of the positions missing at its ends, so that a retromolar pad or a missing
   // last molar on one side does not move it)
   Arch_profile p = profile;
+  // one dynamic programme per jaw, tooth size and crowding: independent runs, which `for_each`
+  // may run at once; the best is then taken in the runs' order, so that the result does not
+  // depend on how they ran
+  struct Run
+  {
+    int jaw = 0; // 0 lower, 1 upper
+    double log_scale = 0, log_crowding = 0;
+    Labelling labelling;
+    double cost = 0;
+  };
+  auto run_all = [&](std::vector<Run>& runs) {
+    for_each(runs.size(), [&](std::size_t r) {
+      Run& x = runs[r];
+      const Jaw jaw = x.jaw == 1 ? Jaw::UPPER : Jaw::LOWER;
+      x.labelling = best_labelling(p, fit.candidates, jaw, std::exp(x.log_scale), o, std::exp(x.log_crowding));
+      const double z = x.log_scale / o.scale_spread, zc = x.log_crowding / o.crowding_spread;
+      x.cost = x.labelling.cost + 0.5 * z * z + 0.5 * zc * zc +
+               (o.has_jaw_hint ? 0. : (jaw == Jaw::UPPER ? -palate : palate) * 0.5);
+    });
+    for(Run& x : runs)
+      if(x.cost < best[x.jaw])
+      {
+        best[x.jaw] = x.cost;
+        best_labelling_of[x.jaw] = std::move(x.labelling);
+        best_scale[x.jaw] = std::exp(x.log_scale);
+        best_crowding[x.jaw] = std::exp(x.log_crowding);
+      }
+  };
   for(int pass = 0; pass < 2; ++pass)
   {
+    std::vector<Run> runs;
     for(int jw = 0; jw < 2; ++jw)
     {
-      const Jaw jaw = jw == 0 ? Jaw::LOWER : Jaw::UPPER;
       best[jw] = std::numeric_limits<double>::infinity();
-      if(o.has_jaw_hint && jaw != o.jaw_hint)
+      if(o.has_jaw_hint && (jw == 1 ? Jaw::UPPER : Jaw::LOWER) != o.jaw_hint)
         continue;
       for(int k = -4; k <= 4; ++k)
       {
-        const double log_scale = 0.04 * double(k);
-        Labelling l = best_labelling(p, fit.candidates, jaw, std::exp(log_scale), o);
-        const double z = log_scale / o.scale_spread;
-        const double v = l.cost + 0.5 * z * z + (o.has_jaw_hint ? 0. : (jaw == Jaw::UPPER ? -palate : palate) * 0.5);
-        if(v < best[jw])
-        {
-          best[jw] = v;
-          best_labelling_of[jw] = l;
-          best_scale[jw] = std::exp(log_scale);
-          best_crowding[jw] = 1;
-        }
+        runs.emplace_back();
+        runs.back().jaw = jw;
+        runs.back().log_scale = 0.04 * double(k);
       }
     }
+    run_all(runs);
     uncrowded[0] = best[0];
     uncrowded[1] = best[1];
     const int win = best[1] < best[0] ? 1 : 0;
     // crowding, in the last pass, for the jaw the uncrowded widths chose: compressions of the
     // anterior teeth's widths down to exp(-0.3) = 0.74 (some 9 mm over the six anterior teeth of
-    // a lower arch), with the tooth sizes near the uncrowded one (the posterior teeth set it)
+    // a lower arch), with the tooth size the uncrowded fit chose and its two neighbours (the
+    // posterior teeth set it)
     if(pass == 1)
     {
-      const Jaw jaw = win == 1 ? Jaw::UPPER : Jaw::LOWER;
       const int k0 = int(std::lround(std::log(best_scale[win]) / 0.04));
+      runs.clear();
       for(int ci = 1; ci <= 6; ++ci)
-        for(int k = std::max(-4, k0 - 2); k <= std::min(4, k0 + 2); ++k)
+        for(int k = std::max(-4, k0 - 1); k <= std::min(4, k0 + 1); ++k)
         {
-          const double log_scale = 0.04 * double(k), log_crowding = -0.05 * double(ci);
-          Labelling l = best_labelling(p, fit.candidates, jaw, std::exp(log_scale), o, std::exp(log_crowding));
-          const double z = log_scale / o.scale_spread, zc = log_crowding / o.crowding_spread;
-          const double v = l.cost + 0.5 * z * z + 0.5 * zc * zc +
-                           (o.has_jaw_hint ? 0. : (jaw == Jaw::UPPER ? -palate : palate) * 0.5);
-          if(v < best[win])
-          {
-            best[win] = v;
-            best_labelling_of[win] = l;
-            best_scale[win] = std::exp(log_scale);
-            best_crowding[win] = std::exp(log_crowding);
-          }
+          runs.emplace_back();
+          runs.back().jaw = win;
+          runs.back().log_scale = 0.04 * double(k);
+          runs.back().log_crowding = -0.05 * double(ci);
         }
+      run_all(runs);
     }
     const std::vector<Arch_segment>& g = best_labelling_of[win].segments;
     const Arch_segment *first = nullptr, *last = nullptr;
