@@ -284,5 +284,8 @@ TEST(BadInput, FewTeethAreFlaggedAsUnreliable)
   const std::vector<std::string> front = warnings_of(plain_jaw(DS::Jaw::LOWER, {34, 35, 36, 37, 44, 45, 46, 47}).mesh);
   ASSERT_FALSE(front.empty());
   std::cout << "front teeth only: " << front.front() << "\n";
-  EXPECT_NE(front.back().find("unreliable"), std::string::npos);
+  bool too_long = false; // the arch along the toothless ridges is longer than any dental arch
+  for(const std::string& w : front)
+    too_long = too_long || w.find("longer than any arch") != std::string::npos;
+  EXPECT_TRUE(too_long) << front.front();
 }

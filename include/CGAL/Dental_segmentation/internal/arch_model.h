@@ -142,7 +142,8 @@ struct Arch_model_fit
   double scale = 1;               // the patient's tooth-size scale
   double crowding = 1;            // the anterior teeth's widths along the arch over their crown widths (<= 1)
   double cost = 0;                // of the best labelling
-  double other_jaw_cost = 0;      // of the best labelling with the other jaw's widths
+  double other_jaw_cost = 0;      // of the best labelling with the other jaw's widths, without crowding (`cost`
+                                  // may include it; the jaw confidence compares the two jaws' uncrowded costs)
   double midline = 0;             // arc length
   std::vector<Arch_candidate> candidates;
   std::vector<Arch_segment> segments; // along the arch
@@ -529,7 +530,9 @@ inline Labelling best_labelling(const Arch_profile& p, const std::vector<Arch_ca
 } // namespace arch_model
 
 // the model's best labelling of a profile: for each jaw (or the hinted one) and tooth-size scale,
-// one dynamic programme; the jaw whose best labelling costs less, with the palate's evidence
+// one dynamic programme; the jaw whose best labelling costs less, with the palate's evidence; then,
+// for that jaw, the crowding factors with the chosen tooth size and its neighbours. `for_each`
+// (called as const) runs each pass's independent programmes
 // `for_each(n, f)` calls f(0), ..., f(n - 1), in any order or at once (the default: in order)
 struct Sequential_for_each
 {

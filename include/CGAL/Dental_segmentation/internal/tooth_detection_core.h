@@ -137,7 +137,7 @@ struct Dental_arch
   double tooth_scale = 1;               ///< the patient's tooth size the model chose, times the typical widths
   double anterior_crowding = 1;         ///< the incisors' and canines' widths along the arch over their typical widths times `tooth_scale`: below 1 when they are crowded
   double model_cost = 0;                ///< nats: the negative log-likelihood of the model's labelling of the arch
-  double other_jaw_cost = 0;            ///< nats: the same for the best labelling with the other jaw's widths
+  double other_jaw_cost = 0;            ///< nats: the same for the best labelling with the other jaw's widths, without crowding (`model_cost` includes the crowding chosen; `jaw_confidence` compares the two jaws' costs without it)
   double midline_position = 0;          ///< arc length of the midline (between the central incisors), mm
   Epick::Point_3 midline_point;         ///< the midline's point on the curve
   Epick::Vector_3 anterior;             ///< unit, in the plane: from the arch's centre towards the incisors

@@ -1197,7 +1197,7 @@ inline Dental_arch fit_arch(const Prepared_surface& s, const Occlusal_frame& fra
   mo.crown_depth = o.feature_depth;
   mo.has_jaw_hint = o.has_jaw_hint;
   mo.jaw_hint = o.jaw_hint;
-  // its dynamic programmes (2 jaws x 9 tooth sizes per pass, then 18 with crowding) on both
+  // its dynamic programmes (2 jaws x 9 tooth sizes per pass, then up to 18 with crowding) on both
   // cores when asked: when steps 1-2 run beside the gingiva cut, the cut is done by then
   const Arch_model_fit fit = fit_arch_model(profile, mo, [&](std::size_t n, const auto& f) {
     parallel_for_index(n, s.parallel, f);
