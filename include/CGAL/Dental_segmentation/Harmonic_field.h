@@ -364,22 +364,22 @@ public:
     }
     m_solver = Solver();
     double D = 0;
-    if constexpr(std::is_same<Solver, internal::Default_field_solver>::value)
+    // with the default solver the matrix is moved, not copied (a copy while the factor is made: a
+    // tenth of the peak memory at 1.6M faces), and freed once factored: the factor alone solves
+    constexpr bool default_solver = std::is_same<Solver, internal::Default_field_solver>::value;
+    if constexpr(default_solver)
     {
-      // the matrix moved, not copied (a copy while the factor is made: a tenth of the peak memory
-      // at 1.6M faces); the factor alone solves, so that its memory goes after the factorisation
       m_A = typename Solver::Matrix(Eigen::SparseMatrix<double>());
       m_A.eigen_object().swap(A);
-      if(m > 0 && !m_solver.factor(m_A, D))
-        throw Error("Harmonic_field::precompute(): the factorisation failed (the system is not positive definite)");
-      m_A.eigen_object().resize(0, 0);
-      m_A.eigen_object().data().squeeze();
     }
     else
-    {
       m_A = typename Solver::Matrix(A);
-      if(m > 0 && !m_solver.factor(m_A, D))
-        throw Error("Harmonic_field::precompute(): the factorisation failed (the system is not positive definite)");
+    if(m > 0 && !m_solver.factor(m_A, D))
+      throw Error("Harmonic_field::precompute(): the factorisation failed (the system is not positive definite)");
+    if constexpr(default_solver)
+    {
+      m_A.eigen_object().resize(0, 0);
+      m_A.eigen_object().data().squeeze();
     }
     m_set_changed = false;
     m_factored = true;

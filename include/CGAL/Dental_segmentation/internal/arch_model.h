@@ -572,6 +572,10 @@ Arch_model_fit fit_arch_model(const Arch_profile& profile, const Arch_model_opti
   // typical widths of the positions missing at its ends, so that a retromolar pad or a missing
   // last molar on one side does not move it)
   Arch_profile p = profile;
+  // the grids: tooth sizes exp(0.04 k), |k| <= 4 (0.85 to 1.17); crowding factors exp(-0.05 c),
+  // c = 1..6 (down to 0.74)
+  const int scale_steps = 4, crowding_steps = 6;
+  const double scale_step = 0.04, crowding_step = 0.05;
   // one dynamic programme per jaw, tooth size and crowding: independent runs, which `for_each`
   // may run at once; the best is then taken in the runs' order, so that the result does not
   // depend on how they ran
@@ -608,11 +612,11 @@ Arch_model_fit fit_arch_model(const Arch_profile& profile, const Arch_model_opti
       best[jw] = std::numeric_limits<double>::infinity();
       if(o.has_jaw_hint && (jw == 1 ? Jaw::UPPER : Jaw::LOWER) != o.jaw_hint)
         continue;
-      for(int k = -4; k <= 4; ++k)
+      for(int k = -scale_steps; k <= scale_steps; ++k)
       {
         runs.emplace_back();
         runs.back().jaw = jw;
-        runs.back().log_scale = 0.04 * double(k);
+        runs.back().log_scale = scale_step * double(k);
       }
     }
     run_all(runs);
@@ -625,15 +629,15 @@ Arch_model_fit fit_arch_model(const Arch_profile& profile, const Arch_model_opti
     // posterior teeth set it)
     if(pass == 1)
     {
-      const int k0 = int(std::lround(std::log(best_scale[win]) / 0.04));
+      const int k0 = int(std::lround(std::log(best_scale[win]) / scale_step));
       runs.clear();
-      for(int ci = 1; ci <= 6; ++ci)
-        for(int k = std::max(-4, k0 - 1); k <= std::min(4, k0 + 1); ++k)
+      for(int ci = 1; ci <= crowding_steps; ++ci)
+        for(int k = std::max(-scale_steps, k0 - 1); k <= std::min(scale_steps, k0 + 1); ++k)
         {
           runs.emplace_back();
           runs.back().jaw = win;
-          runs.back().log_scale = 0.04 * double(k);
-          runs.back().log_crowding = -0.05 * double(ci);
+          runs.back().log_scale = scale_step * double(k);
+          runs.back().log_crowding = -crowding_step * double(ci);
         }
       run_all(runs);
     }

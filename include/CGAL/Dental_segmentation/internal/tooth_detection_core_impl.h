@@ -1283,8 +1283,10 @@ inline Dental_arch fit_arch(const Prepared_surface& s, const Occlusal_frame& fra
     std::cerr << "dental arch: " << arch.length() << " mm, " << arch.teeth.size() << " teeth (";
     for(const Arch_tooth& t : arch.teeth)
       std::cerr << " " << t.fdi;
-    std::cerr << " ), midline at " << arch.midline_position << " mm, tooth size x" << arch.tooth_scale << (arch.anterior_crowding < 1 ? ", anterior crowding x" + std::to_string(arch.anterior_crowding).substr(0, 4) : std::string()) << ", palate "
-              << arch.palate_coverage << " (vault " << arch.palate_vault << " mm) -> " << to_string(arch.jaw) << " (" << arch.jaw_source << ", "
+    std::cerr << " ), midline at " << arch.midline_position << " mm, tooth size x" << arch.tooth_scale;
+    if(arch.anterior_crowding < 1)
+      std::cerr << ", anterior crowding x" << arch.anterior_crowding;
+    std::cerr << ", palate " << arch.palate_coverage << " (vault " << arch.palate_vault << " mm) -> " << to_string(arch.jaw) << " (" << arch.jaw_source << ", "
               << arch.jaw_confidence << "; cost " << arch.model_cost << " nats, the other jaw " << arch.other_jaw_cost << ")\n";
   }
   return arch;
