@@ -61,14 +61,83 @@ enum class Constraint_form
 
 /// \cond SKIP_IN_MANUAL
 namespace internal {
-typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<CGAL::Eigen_sparse_matrix<double>::EigenType> >
-    Default_field_solver;
-}
+// Eigen's SimplicialLDLT (lower triangle, AMD ordering) that can also factor a matrix it may
+// free: compute_and_free() orders and permutes the matrix as compute() does (the same factor, bit
+// for bit), then frees it before the factor is allocated, so that the two are never held at once
+// (at 1.6M faces: 67 MB of matrix beside 350 MB of factor)
+class Simplicial_LDLT_freeing : public Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> >
+{
+public:
+  void compute_and_free(Eigen::SparseMatrix<double>& a)
+  {
+    eigen_assert(a.rows() == a.cols());
+    const Eigen::Index size = a.cols();
+    {
+      CholMatrixType C;
+      C = a.template selfadjointView<Eigen::Lower>();
+      Eigen::AMDOrdering<StorageIndex> ordering;
+      ordering(C, m_Pinv);
+    }
+    if(m_Pinv.size() > 0)
+      m_P = m_Pinv.inverse();
+    else
+      m_P.resize(0);
+    CholMatrixType ap(size, size);
+    ap.template selfadjointView<Eigen::Upper>() = a.template selfadjointView<Eigen::Lower>().twistedBy(m_P);
+    a.resize(0, 0);
+    a.data().squeeze();
+    analyzePattern_preordered(ap, true);
+    this->template factorize_preordered<true>(ap);
+  }
+};
+
+// the default solver: a model of CGAL's `SparseLinearAlgebraWithFactorTraits_d` with the solver
+// above (as `CGAL::Eigen_solver_traits` with `Eigen::SimplicialLDLT`), and factor_and_free()
+class Default_field_solver
+{
+public:
+  typedef Simplicial_LDLT_freeing Solver;
+  typedef double NT;
+  typedef CGAL::Eigen_vector<double> Vector;
+  typedef CGAL::Eigen_sparse_matrix<double> Matrix;
+
+  Solver& solver() { return *m_solver; }
+  bool factor(const Matrix& A, NT& D)
+  {
+    D = 1;
+    m_solver->compute(A.eigen_object());
+    m_factored = m_solver->info() == Eigen::Success;
+    return m_factored;
+  }
+  // factors `A` and frees it (it is empty on return)
+  bool factor_and_free(Eigen::SparseMatrix<double>& A)
+  {
+    m_solver->compute_and_free(A);
+    m_factored = m_solver->info() == Eigen::Success;
+    return m_factored;
+  }
+  bool linear_solver(const Vector& B, Vector& X)
+  {
+    CGAL_precondition(m_factored);
+    X = m_solver->solve(B);
+    return m_solver->info() == Eigen::Success;
+  }
+  bool linear_solver(const Matrix& A, const Vector& B, Vector& X, NT& D)
+  {
+    return factor(A, D) && linear_solver(B, X);
+  }
+
+private:
+  std::shared_ptr<Solver> m_solver = std::make_shared<Solver>();
+  bool m_factored = false;
+};
+} // namespace internal
 /// \endcond
 
 /// \ingroup PkgDentalSegmentationHarmonicField
-/// The default solver of `Harmonic_field`: Eigen's `SimplicialLDLT` through
-/// `CGAL::Eigen_solver_traits`.
+/// The default solver of `Harmonic_field`: Eigen's `SimplicialLDLT` (AMD ordering), a model of
+/// CGAL's `SparseLinearAlgebraWithFactorTraits_d` as `CGAL::Eigen_solver_traits` is. `Harmonic_field`
+/// frees its system's matrix once it is permuted, before the factor is made.
 typedef internal::Default_field_solver Simplicial_LDLT_field_solver;
 
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD) || defined(DOXYGEN_RUNNING)
@@ -363,24 +432,25 @@ public:
       A.makeCompressed();
     }
     m_solver = Solver();
-    double D = 0;
-    // with the default solver the matrix is moved, not copied (a copy while the factor is made: a
-    // tenth of the peak memory at 1.6M faces), and freed once factored: the factor alone solves
+    // with the default solver the matrix is not copied and is freed once permuted, before the
+    // factor is made (held beside it, matrix and copy were a sixth of the peak memory at 1.6M
+    // faces): the factor alone solves. Another solver keeps its copy (it may refer to it).
     constexpr bool default_solver = std::is_same<Solver, internal::Default_field_solver>::value;
+    bool factored = true;
     if constexpr(default_solver)
     {
-      m_A = typename Solver::Matrix(Eigen::SparseMatrix<double>());
-      m_A.eigen_object().swap(A);
+      if(m > 0)
+        factored = m_solver.factor_and_free(A);
     }
     else
-      m_A = typename Solver::Matrix(A);
-    if(m > 0 && !m_solver.factor(m_A, D))
-      throw Error("Harmonic_field::precompute(): the factorisation failed (the system is not positive definite)");
-    if constexpr(default_solver)
     {
-      m_A.eigen_object().resize(0, 0);
-      m_A.eigen_object().data().squeeze();
+      m_A = typename Solver::Matrix(A);
+      double D = 0;
+      if(m > 0)
+        factored = m_solver.factor(m_A, D);
     }
+    if(!factored)
+      throw Error("Harmonic_field::precompute(): the factorisation failed (the system is not positive definite)");
     m_set_changed = false;
     m_factored = true;
     ++m_factorizations;
@@ -396,7 +466,9 @@ public:
   void update(VertexFieldMap field)
   {
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
-    if(updatable() && (m_updatable || (m_factored && m_set_changed)))
+    // the updatable factor once built, or to be built: from the second factorisation on (after a
+    // change of the constrained set, or when the first factor was released)
+    if(updatable() && (m_updatable || (m_factorizations > 0 && (m_set_changed || !m_factored))))
     {
       update_updatable(field);
       return;
@@ -440,6 +512,19 @@ public:
   }
   /// @}
 
+  /// frees the factorisation that `precompute()` made with the solver of `SolverTraits` (with
+  /// the default solver about 12 bytes per entry of the factor: 350 MB at 1.6M faces); the next
+  /// `update()` factors again. The factor that `Cholmod_updatable_field_solver` modifies in place,
+  /// when it is built, is kept.
+  void release_factorization()
+  {
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+    if(m_updatable)
+      return;
+#endif
+    m_solver = Solver();
+    m_factored = false;
+  }
   /// the number of vertices in components without a constraint (at the last `precompute()`).
   std::size_t number_of_unconstrained_vertices() const { return m_number_of_unconstrained; }
   /// the number of unknowns of the factored system.

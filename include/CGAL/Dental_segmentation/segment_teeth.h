@@ -268,8 +268,10 @@ public:
         [&] { find_distant_gingiva(); });
     apply_constraints();
     // when parallel, what the boundaries need of the mesh alone is prepared while the field is
-    // factored (on one core: the other was idle), and counts in the factorisation's time
-    if(m_state->options.parallel)
+    // factored (on one core: the other was idle), and counts in the factorisation's time; on a
+    // large mesh it is prepared after the factor is freed (extract_tooth_boundaries() does it),
+    // so that the two are never held at once (at 1.6M faces: 185 and 480 MB)
+    if(m_state->options.parallel && m_state->cut.mesh.number_of_vertices() <= cache_with_factor_vertices)
       internal::parallel_invoke(
           true, [&] { m_state->field->precompute(); },
           [&] { internal::prepare_boundary_cache(m_state->cut.mesh, m_state->options, m_state->boundary_cache); });
@@ -277,7 +279,7 @@ public:
       m_state->field->precompute();
     m_state->times.factor = timer.time(); // with the Laplacian
     report("field factorisation", m_state->times.factor);
-    solve_and_extract();
+    solve_and_extract(true);
     // a detected tooth left without a face (its seeds inside another tooth's region: one tooth
     // detected twice) is left out, and the field is factored and solved again
     std::vector<std::size_t> faces_of(m_state->records.size() + 1, 0);
@@ -301,7 +303,7 @@ public:
       apply_constraints();
       m_state->field->precompute();
       m_state->times.factor += timer.time();
-      solve_and_extract();
+      solve_and_extract(true);
     }
     check_plausibility();
     m_state->times.total = total.time();
@@ -358,7 +360,11 @@ public:
     }
     return nearest;
   }
-  /// the harmonic field object (its constraints and factorisation)
+  /// the harmonic field object (its constraints and factorisation). The constructor frees the
+  /// field's first factor once it has solved the field (`Harmonic_field::release_factorization()`:
+  /// a third of the peak memory at 1.6M faces): a correction changes the set of constrained
+  /// vertices, so it factors again or, with CHOLMOD, builds the factor it modifies in place
+  /// (`prepare_corrections()`), and neither needs the first.
   const Field& harmonic_field() const { return *m_state->field; }
   /// the kept mesh cut exactly along each tooth's chosen isoline (edges split where the field
   /// reaches the level, faces split along it), written to `out`; returns the label of each face
@@ -548,7 +554,8 @@ public:
   }
 
   /// solves the field for the current seeds (factoring again only when the set of constrained
-  /// vertices changed, and with the default solver not even then) and extracts the boundaries
+  /// vertices changed, and with the default solver not even then; not at all when no correction
+  /// was made since the last solve) and extracts the boundaries
   /// and labels again, for the teeth the change reaches: a tooth keeps its family of isoloops when
   /// the field is on the same side of every level at every vertex that family's flood explored
   /// and no seed there changed, and its refined boundary when the labels, seeds and level it
@@ -562,13 +569,16 @@ public:
     CGAL::Real_timer total, timer;
     total.start();
     timer.start();
-    if(m_state->constraints_changed)
+    // with no correction since the last solve, the field is the same: it is not solved again (the
+    // constructor freed its factor, so a solve would factor again)
+    const bool changed = m_state->constraints_changed;
+    if(changed)
       apply_constraints();
     if(m_state->field->number_of_constraints() == 0)
       throw Error("Segmentation::update(): no constraint left");
     const std::size_t before = m_state->field->number_of_factorizations();
     m_state->times = Times();
-    solve_and_extract();
+    solve_and_extract(false, changed);
     if(m_state->field->number_of_factorizations() != before)
     {
       // the solve included a factorisation
@@ -647,6 +657,9 @@ public:
 
 private:
   static constexpr std::size_t no_vertex = std::size_t(-1);
+  // above this many vertices of the cut's mesh (about 500k faces), the boundaries' cache of the
+  // mesh is prepared after the field's factor is freed, not while it is made
+  static constexpr std::size_t cache_with_factor_vertices = 250000;
 
   static Kept_mesh::Vertex_index kept_index(std::size_t k)
   {
@@ -933,13 +946,22 @@ private:
     }
   }
 
-  void solve_and_extract()
+  // with `release_factor`, the field's factor is freed once solved, before the boundaries (the
+  // constructor's: corrections change the set of constrained vertices, so they factor again or
+  // modify CHOLMOD's updatable factor; a third of the peak memory at 1.6M faces); without
+  // `solve`, the field of the last solve is kept (no correction since)
+  void solve_and_extract(bool release_factor = false, bool solve = true)
   {
     CGAL::Real_timer timer;
     timer.start();
     State& st = *m_state;
-    st.phi.assign(st.cut.mesh.number_of_vertices(), 0.5);
-    st.field->update(CGAL::make_property_map(st.phi));
+    if(solve)
+    {
+      st.phi.assign(st.cut.mesh.number_of_vertices(), 0.5);
+      st.field->update(CGAL::make_property_map(st.phi));
+    }
+    if(release_factor)
+      st.field->release_factorization();
     st.times.solve = timer.time();
     report("field solve", st.times.solve);
     timer.reset();
