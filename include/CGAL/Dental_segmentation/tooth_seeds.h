@@ -112,9 +112,10 @@ Teeth_detection<TriangleMesh> detect_teeth_and(const TriangleMesh& mesh, const N
   Teeth_detection<TriangleMesh> r;
   CGAL::Real_timer timer;
   timer.start();
-  const auto m = internal::mesh_arrays(mesh, np);
+  auto m = internal::mesh_arrays(mesh, np);
   const Detection_options o = internal::detection_options(np);
-  const Prepared_surface s = internal::prepare_surface(m.arrays, internal::use_parallelism(np));
+  // the arrays are moved in (only the vertices' descriptors are needed after)
+  const Prepared_surface s = internal::prepare_surface(std::move(m.arrays), internal::use_parallelism(np));
   r.time_prepare = timer.time();
   timer.reset();
   r.frame = internal::compute_occlusal_frame(s, o);

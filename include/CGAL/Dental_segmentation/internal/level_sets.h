@@ -203,6 +203,11 @@ void split_along_level(Mesh& mesh, std::vector<double>& x, double c, const OnNew
     if((xa < c && xb > c) || (xa > c && xb < c))
       crossed.push_back(h);
   }
+  // room for what the splits add, reserved at once (grown one by one, the halfedge array doubled
+  // its capacity: 150 MB at 1.6M faces): a vertex and an edge per crossed edge, and at most two
+  // faces and two edges for each of the faces on its two sides
+  mesh.reserve(mesh.num_vertices() + crossed.size(), mesh.num_edges() + 5 * crossed.size(),
+               mesh.num_faces() + 4 * crossed.size());
   for(Halfedge h : crossed)
   {
     const Vertex a = mesh.source(h), b = mesh.target(h);

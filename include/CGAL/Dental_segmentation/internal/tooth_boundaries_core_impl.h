@@ -763,8 +763,12 @@ CGAL_DENTAL_SEGMENTATION_DECL void prepare_boundary_cache(const Gingiva_cut::Mes
     }
     C.neighbor_start.assign(nv + 1, 0);
     C.incident_start.assign(nv + 1, 0);
+    // reserved whole (grown by doubling, their spare capacity was 67 MB at 1.6M faces): a
+    // vertex's neighbours are its halfedges' sources, its faces at most as many
     C.neighbor.clear();
     C.incident.clear();
+    C.neighbor.reserve(mesh.number_of_halfedges());
+    C.incident.reserve(3 * nf);
     for(Vertex v : mesh.vertices())
     {
       if(mesh.halfedge(v) != Mesh::null_halfedge()) // none around an isolated vertex

@@ -242,7 +242,8 @@ struct Prepared_surface
 };
 
 // (`parallel`: the per-face and per-point work with TBB, when linked; the same result)
-CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arrays& s, bool parallel = false);
+// (by value: a caller that needs its arrays no more moves them in, instead of holding a copy)
+CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(Surface_arrays s, bool parallel = false);
 
 CGAL_DENTAL_SEGMENTATION_DECL Occlusal_frame compute_occlusal_frame(const Prepared_surface& s,
                                                                     const Detection_options& o);

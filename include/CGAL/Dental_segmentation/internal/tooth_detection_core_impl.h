@@ -486,13 +486,13 @@ inline std::vector<Tooth_interval> tooth_intervals(const Dental_arch& arch)
 
 } // namespace detection
 
-CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(const Surface_arrays& in, bool parallel)
+CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(Surface_arrays in, bool parallel)
 {
   using namespace detection;
   Prepared_surface s;
   s.parallel = parallel;
-  s.p = in.points;
-  s.tri = in.triangles;
+  s.p = std::move(in.points);
+  s.tri = std::move(in.triangles);
   const std::size_t n = s.p.size();
   if(s.tri.empty())
     throw Input_error("tooth detection: the mesh has no faces");
@@ -1064,8 +1064,13 @@ inline Dental_arch fit_arch(const Prepared_surface& s, const Occlusal_frame& fra
   const Arch_coordinates ac = arch_coordinates(s, frame, pc, std::max(8., o.spoke_half_length + 2.));
   const double T = o.spoke_half_length;
   std::vector<std::array<double, 3> > samples; // (s, t, h) on the surface near the arch
-  for(const auto& t : s.tri)
+  // each triangle's subdivision (0: none near the arch), and the samples reserved at once (grown
+  // by doubling, they held 40 MB to spare at 1.6M faces)
+  std::vector<unsigned char> subdivision(s.tri.size(), 0);
+  std::size_t most_samples = 0;
+  for(std::size_t f = 0; f < s.tri.size(); ++f)
   {
+    const auto& t = s.tri[f];
     if(!ac.valid[t[0]] || !ac.valid[t[1]] || !ac.valid[t[2]])
       continue;
     if(std::min({std::abs(ac.t[t[0]]), std::abs(ac.t[t[1]]), std::abs(ac.t[t[2]])}) > T)
@@ -1074,6 +1079,16 @@ inline Dental_arch fit_arch(const Prepared_surface& s, const Occlusal_frame& fra
     for(int k = 0; k < 3; ++k)
       longest = std::max(longest, (v3(s.p[t[k]]) - v3(s.p[t[(k + 1) % 3]])).norm());
     const int m = std::max(1, std::min(12, int(std::ceil(longest / 0.3))));
+    subdivision[f] = static_cast<unsigned char>(m);
+    most_samples += std::size_t((m + 1) * (m + 2) / 2);
+  }
+  samples.reserve(most_samples);
+  for(std::size_t f = 0; f < s.tri.size(); ++f)
+  {
+    const auto& t = s.tri[f];
+    const int m = subdivision[f];
+    if(m == 0)
+      continue;
     for(int i = 0; i <= m; ++i)
       for(int j = 0; i + j <= m; ++j)
       {
