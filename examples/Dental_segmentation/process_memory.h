@@ -106,6 +106,22 @@ inline void use_fast_allocation(char** argv)
 #endif
 }
 
+// for the rest of a run on a large scan: gives the memory that was freed but kept for the next
+// arrays back to the system (glibc's malloc_trim()), and from then on maps blocks over 4 MiB on
+// their own and trims the heap above 64 MiB, so that a freed array leaves the process (nothing
+// elsewhere than glibc). With the thresholds above, a freed block under 32 MiB stays resident: on
+// a 1.6M-face scan the detection's and the Laplacian's arrays, some 130 MB beside the field's
+// factor, which is made next. `segment_teeth` calls it after the gingiva cut on scans of 500k
+// faces or more, where the factorisation's seconds dwarf the page faults these thresholds cost.
+inline void use_lean_allocation()
+{
+#if defined(__linux__) && defined(__GLIBC__)
+  malloc_trim(0);
+  mallopt(M_MMAP_THRESHOLD, 4 * 1024 * 1024);
+  mallopt(M_TRIM_THRESHOLD, 64 * 1024 * 1024);
+#endif
+}
+
 } // namespace Dental_segmentation_examples
 
 #endif // CGAL_DENTAL_SEGMENTATION_EXAMPLES_PROCESS_MEMORY_H

@@ -51,6 +51,9 @@ namespace {
 
 enum Exit { OK = 0, COMMAND_LINE = 1, UNREADABLE = 2, NOT_AN_ARCH = 3, NO_TEETH = 4, BAD_SEEDS = 5 };
 
+// from this many faces of the file on, freed memory is given back from the factorisation on
+constexpr std::size_t large_scan_faces = 500000;
+
 struct Failure
 {
   Exit code;
@@ -225,6 +228,10 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
     const std::function<void(const std::string&, double)> progress = [&](const std::string& stage, double seconds) {
       if(print)
         std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", stage.c_str(), 1e3 * seconds);
+      // the field's factorisation follows the cut: on a large scan, what the detection freed goes
+      // back to the system first, and so does what is freed later (process_memory.h)
+      if(stage == "gingiva cut" && result.faces >= large_scan_faces)
+        Dental_segmentation_examples::use_lean_allocation();
     };
     const CGAL::Epick::Vector_3 up_vector = r.up.size() == 3 ? CGAL::Epick::Vector_3(r.up[0], r.up[1], r.up[2])
                                                              : CGAL::Epick::Vector_3(0, 0, 0);
