@@ -323,6 +323,60 @@ TEST(HarmonicField, CholmodAgreesWithSimplicialLDLT)
 #endif
 }
 
+// the default solver frees the matrix before the factor is made, with Eigen's own ordering: the
+// field is Eigen's SimplicialLDLT's to the last bit; a released factorisation is made again by
+// the next update(), the same field again (with each solver, the updatable one included)
+TEST(HarmonicField, ReleasedFactorizationSolvesTheSame)
+{
+  const Mesh& m = test_helpers::small_jaw().mesh;
+  auto field = [&](auto solver_tag, bool release) {
+    typedef decltype(solver_tag) Solver;
+    DS::Harmonic_field<Mesh, DS::Concavity_aware_cotangent_weights<>, Solver> h(m);
+    for(Vertex v : vertices(m))
+      if(is_border(v, m))
+        h.add_constraint(v, 0.5);
+      else if(m.point(v).z() > 15.5)
+        h.add_constraint(v, m.point(v).x() < 0 ? 1. : 0.);
+    std::vector<double> f(m.number_of_vertices());
+    h.update(CGAL::make_property_map(f));
+    if(release)
+    {
+      h.release_factorization();
+      std::vector<double> again(m.number_of_vertices(), -1.);
+      h.update(CGAL::make_property_map(again));
+      EXPECT_EQ(h.number_of_factorizations(), 2u);
+      EXPECT_EQ(again, f) << "solved again after release_factorization()";
+    }
+    else
+      EXPECT_EQ(h.number_of_factorizations(), 1u);
+    return f;
+  };
+  typedef CGAL::Eigen_solver_traits<Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > > Eigen_LDLT;
+  const auto eigen = field(Eigen_LDLT(), false);
+  EXPECT_EQ(field(DS::Simplicial_LDLT_field_solver(), false), eigen);
+  EXPECT_EQ(field(DS::Simplicial_LDLT_field_solver(), true), eigen);
+  field(Eigen_LDLT(), true);
+#if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
+  // the updatable solver's first factor is SimplicialLDLT's; released, the next update() builds
+  // CHOLMOD's instead (a field equal up to rounding)
+  DS::Harmonic_field<Mesh, DS::Concavity_aware_cotangent_weights<>, DS::Cholmod_updatable_field_solver> h(m);
+  for(Vertex v : vertices(m))
+    if(is_border(v, m))
+      h.add_constraint(v, 0.5);
+    else if(m.point(v).z() > 15.5)
+      h.add_constraint(v, m.point(v).x() < 0 ? 1. : 0.);
+  std::vector<double> f(m.number_of_vertices()), g(m.number_of_vertices());
+  h.update(CGAL::make_property_map(f));
+  EXPECT_EQ(f, eigen);
+  EXPECT_FALSE(h.updates_prepared());
+  h.release_factorization();
+  h.update(CGAL::make_property_map(g));
+  EXPECT_TRUE(h.updates_prepared());
+  for(std::size_t i = 0; i < f.size(); ++i)
+    ASSERT_NEAR(f[i], g[i], 1e-9);
+#endif
+}
+
 TEST(HarmonicField, RejectsNonFiniteCoordinates)
 {
   Mesh m = equilateral_strip(2, 4);
