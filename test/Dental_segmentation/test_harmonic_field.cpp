@@ -298,6 +298,19 @@ TEST(HarmonicField, ConcavityFactorPutsTheHalfLevelOnTheCrease)
   EXPECT_GT(curvature, plain + 0.01);
 }
 
+namespace {
+// the small jaw's border at 0.5 and its crowns' tops at 1 (x < 0) or 0
+template <typename Field>
+void constrain_crowns(Field& h, const Mesh& m)
+{
+  for(Vertex v : vertices(m))
+    if(is_border(v, m))
+      h.add_constraint(v, 0.5);
+    else if(m.point(v).z() > 15.5)
+      h.add_constraint(v, m.point(v).x() < 0 ? 1. : 0.);
+}
+} // namespace
+
 TEST(HarmonicField, CholmodAgreesWithSimplicialLDLT)
 {
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
@@ -305,11 +318,7 @@ TEST(HarmonicField, CholmodAgreesWithSimplicialLDLT)
   auto solve = [&](auto solver_tag) {
     typedef decltype(solver_tag) Solver;
     DS::Harmonic_field<Mesh, DS::Concavity_aware_cotangent_weights<>, Solver> h(m);
-    for(Vertex v : vertices(m))
-      if(is_border(v, m))
-        h.add_constraint(v, 0.5);
-      else if(m.point(v).z() > 15.5)
-        h.add_constraint(v, m.point(v).x() < 0 ? 1. : 0.);
+    constrain_crowns(h, m);
     std::vector<double> f(m.number_of_vertices());
     h.update(CGAL::make_property_map(f));
     return f;
@@ -332,11 +341,7 @@ TEST(HarmonicField, ReleasedFactorizationSolvesTheSame)
   auto field = [&](auto solver_tag, bool release) {
     typedef decltype(solver_tag) Solver;
     DS::Harmonic_field<Mesh, DS::Concavity_aware_cotangent_weights<>, Solver> h(m);
-    for(Vertex v : vertices(m))
-      if(is_border(v, m))
-        h.add_constraint(v, 0.5);
-      else if(m.point(v).z() > 15.5)
-        h.add_constraint(v, m.point(v).x() < 0 ? 1. : 0.);
+    constrain_crowns(h, m);
     std::vector<double> f(m.number_of_vertices());
     h.update(CGAL::make_property_map(f));
     if(release)
@@ -360,11 +365,7 @@ TEST(HarmonicField, ReleasedFactorizationSolvesTheSame)
   // the updatable solver's first factor is SimplicialLDLT's; released, the next update() builds
   // CHOLMOD's instead (a field equal up to rounding)
   DS::Harmonic_field<Mesh, DS::Concavity_aware_cotangent_weights<>, DS::Cholmod_updatable_field_solver> h(m);
-  for(Vertex v : vertices(m))
-    if(is_border(v, m))
-      h.add_constraint(v, 0.5);
-    else if(m.point(v).z() > 15.5)
-      h.add_constraint(v, m.point(v).x() < 0 ? 1. : 0.);
+  constrain_crowns(h, m);
   std::vector<double> f(m.number_of_vertices()), g(m.number_of_vertices());
   h.update(CGAL::make_property_map(f));
   EXPECT_EQ(f, eigen);
