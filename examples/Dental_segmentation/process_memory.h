@@ -116,6 +116,9 @@ inline void use_fast_allocation(char** argv)
 inline void use_lean_allocation()
 {
 #if defined(__linux__) && defined(__GLIBC__)
+  // (not with glibc's defaults asked for, or with the user's own tunables: as use_fast_allocation())
+  if(std::getenv("DENTAL_SEGMENTATION_DEFAULT_ALLOCATOR") != nullptr || std::getenv("GLIBC_TUNABLES") != nullptr)
+    return;
   malloc_trim(0);
   mallopt(M_MMAP_THRESHOLD, 4 * 1024 * 1024);
   mallopt(M_TRIM_THRESHOLD, 64 * 1024 * 1024);

@@ -70,6 +70,13 @@ class Simplicial_LDLT_freeing : public Eigen::SimplicialLDLT<Eigen::SparseMatrix
 public:
   void compute_and_free(Eigen::SparseMatrix<double>& a)
   {
+#if EIGEN_VERSION_AT_LEAST(3, 4, 90)
+    // (the protected steps below changed their signatures after Eigen 3.4: factored as compute()
+    // does, the matrix freed after)
+    compute(a);
+    a.resize(0, 0);
+    a.data().squeeze();
+#else
     eigen_assert(a.rows() == a.cols());
     const Eigen::Index size = a.cols();
     {
@@ -88,6 +95,7 @@ public:
     a.data().squeeze();
     analyzePattern_preordered(ap, true);
     this->template factorize_preordered<true>(ap);
+#endif
   }
 };
 
@@ -156,8 +164,9 @@ typedef CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<CGAL::Eigen_sparse
 /// again: a new or removed constraint costs about a tenth of a millisecond more than a solve. For
 /// the `HARD` constraint form (with the others it factors as `Simplicial_LDLT_field_solver`
 /// does). The first factorisation is `SimplicialLDLT`'s (faster, and enough when nothing is
-/// corrected); the first change of the constrained set, or `Harmonic_field::prepare_updates()`,
-/// builds CHOLMOD's factor, which later changes modify; after `Harmonic_field::maximum_updates`
+/// corrected); the first change of the constrained set, `Harmonic_field::prepare_updates()`, or an
+/// `update()` after `Harmonic_field::release_factorization()`, builds CHOLMOD's factor, which
+/// later changes modify; after `Harmonic_field::maximum_updates`
 /// modifications it is factored again. Available with CHOLMOD, as `Cholmod_field_solver`;
 /// `Segmentation`'s default then.
 struct Cholmod_updatable_field_solver
@@ -212,8 +221,9 @@ using Factoring_solver = typename std::conditional<Is_updatable_solver<SolverTra
   \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
   \tparam WeightTraits a model of `HarmonicFieldWeights`
   \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d` whose matrix is
-          `CGAL::Eigen_sparse_matrix<double>`; the default is `CGAL::Eigen_solver_traits` with
-          Eigen's `SimplicialLDLT`
+          `CGAL::Eigen_sparse_matrix<double>`; the default is `Simplicial_LDLT_field_solver`
+          (Eigen's `SimplicialLDLT`, as `CGAL::Eigen_solver_traits` gives it, freeing the matrix
+          before the factor is made)
   \tparam VertexPointMap a readable vertex point map
 */
 template <typename TriangleMesh,
@@ -459,7 +469,7 @@ public:
   /*!
     solves for the current constraint values and writes the field into `field` (a writable vertex
     property map with value type `double`). Calls `precompute()` first when the set of
-    constrained vertices changed since the last factorisation.
+    constrained vertices changed since the last factorisation, or the factorisation was released.
     \throws Error as `precompute()`, and when the solve fails or gives a value that is not finite.
   */
   template <typename VertexFieldMap>
@@ -515,14 +525,15 @@ public:
   /// frees the factorisation that `precompute()` made with the solver of `SolverTraits` (with
   /// the default solver about 12 bytes per entry of the factor: 350 MB at 1.6M faces); the next
   /// `update()` factors again. The factor that `Cholmod_updatable_field_solver` modifies in place,
-  /// when it is built, is kept.
+  /// when it is built, is kept (and solves); so is the copy of the matrix that a solver other
+  /// than the default keeps.
   void release_factorization()
   {
+    m_solver = Solver();
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
     if(m_updatable)
       return;
 #endif
-    m_solver = Solver();
     m_factored = false;
   }
   /// the number of vertices in components without a constraint (at the last `precompute()`).

@@ -12,7 +12,7 @@
 
 /// \file segment_teeth.h
 /// The package's entry point: `segment_teeth()` and the `Segmentation` it returns, which keeps the
-/// factored field for interactive correction.
+/// field and its constraints for interactive correction.
 
 #include <CGAL/Dental_segmentation/Concavity_aware_cotangent_weights.h>
 #include <CGAL/Dental_segmentation/Error.h>
@@ -112,7 +112,8 @@ struct Segmentation_weights<Concavity_aware_cotangent_weights<ConcavityTest>, Na
 /*!
   \ingroup PkgDentalSegmentationBoundaries
   \brief The segmentation of one scan into the gingiva and its teeth, with everything each stage
-  found, and the factored harmonic field for cheap corrections.
+  found, and the harmonic field with its constraints for cheap corrections (with CHOLMOD, a
+  factor that corrections change in place: `prepare_corrections()`).
 
   The constructor runs the whole method of Liao et al. 2015 (see `segment_teeth()`). A correction
   (`add_seed()`, `remove_seeds()`) changes the constraints; `update()` then solves the field
@@ -496,7 +497,8 @@ public:
     distance from the teeth already valued (between the centroids of their seeds), takes the
     opposite of the value of its nearest valued tooth. On an arch this flips the values of the teeth
     beyond `other` and leaves the others as they were; their constraints are the same vertices,
-    so the next `update()` solves without factoring again, and redoes every tooth whose value
+    so the next `update()` changes no factor in place (with CHOLMOD's, once it is built; without
+    CHOLMOD it factors again, as after any correction), and redoes every tooth whose value
     changed.
     Takes effect at `update()`.
     \throws Parameter_error when a label is out of range, or `keep == other`.
@@ -569,16 +571,16 @@ public:
     CGAL::Real_timer total, timer;
     total.start();
     timer.start();
-    // with no correction since the last solve, the field is the same: it is not solved again (the
-    // constructor freed its factor, so a solve would factor again)
-    const bool changed = m_state->constraints_changed;
-    if(changed)
+    // with no correction since the last solve, which succeeded, the field is the same: it is not
+    // solved again (the constructor freed its factor, so a solve would factor again)
+    const bool solve = m_state->constraints_changed || !m_state->field_current;
+    if(m_state->constraints_changed)
       apply_constraints();
     if(m_state->field->number_of_constraints() == 0)
       throw Error("Segmentation::update(): no constraint left");
     const std::size_t before = m_state->field->number_of_factorizations();
     m_state->times = Times();
-    solve_and_extract(false, changed);
+    solve_and_extract(false, solve);
     if(m_state->field->number_of_factorizations() != before)
     {
       // the solve included a factorisation
@@ -699,6 +701,7 @@ private:
     std::vector<double> input_face_area; // by face of the scan, in the order of faces(mesh)
     Times times;
     bool constraints_changed = false; // by a correction, since the field's constraints were set
+    bool field_current = false;       // phi is the solve of the field's constraints (none failed since)
     bool verbose = false;
     std::function<void(const std::string&, double)> progress;
   };
@@ -957,8 +960,10 @@ private:
     State& st = *m_state;
     if(solve)
     {
+      st.field_current = false;
       st.phi.assign(st.cut.mesh.number_of_vertices(), 0.5);
       st.field->update(CGAL::make_property_map(st.phi));
+      st.field_current = true;
     }
     if(release_factor)
       st.field->release_factorization();
@@ -1121,7 +1126,8 @@ private:
   \cgalNamedParamsEnd
 
   \returns the `Segmentation`, with per tooth its label, FDI number, class, seeds, boundary,
-  area and confidence, the stages' results and times, and the factored field for corrections
+  area and confidence, the stages' results and times, and the field with its constraints for
+  corrections
   \throws Input_error when the mesh is not a usable triangle mesh or no tooth is found
   \throws Parameter_error when a parameter is out of its range
 */

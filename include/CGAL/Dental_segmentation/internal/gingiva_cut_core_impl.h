@@ -367,7 +367,7 @@ CGAL_DENTAL_SEGMENTATION_DECL void cut_gingiva_core(Gingiva_cut& cut, const Occl
     for(vertex_descriptor v : m.vertices())
       vertex_origin[v] = cut.input_vertex[v];
     std::vector<double> x(h);
-    split_along_level(m, x, c, [&](face_descriptor g, face_descriptor f) { origin[g] = origin[f]; });
+    split_along_level(m, x, c, [&](face_descriptor g, face_descriptor f) { origin[g] = origin[f]; }, true);
     std::vector<face_descriptor> below;
     for(face_descriptor f : m.faces())
     {

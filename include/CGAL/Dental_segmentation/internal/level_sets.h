@@ -184,15 +184,19 @@ level_curve_points(const Level_curve<HalfedgeDescriptor>& curve, const TriangleM
 // quadrangles this leaves along their shorter diagonal, so that every face is a triangle wholly on
 // one side (all its values >= c or all <= c). `x` gets the value c for each new vertex, and
 // `on_new_face(new_face, old_face)` is called for each face made from a face. No predicate and no
-// exact construction is used, so degenerate and self-intersecting faces are no problem.
+// exact construction is used, so degenerate and self-intersecting faces are no problem. With
+// `reserve`, the mesh makes room at once for what the split adds (for one split of a large mesh:
+// grown one by one, its halfedge array doubled, 150 MB at 1.6M faces; a caller that splits the
+// same mesh many times lets it grow by doubling).
 template <typename Mesh, typename OnNewFace>
-void split_along_level(Mesh& mesh, std::vector<double>& x, double c, const OnNewFace& on_new_face)
+void split_along_level(Mesh& mesh, std::vector<double>& x, double c, const OnNewFace& on_new_face,
+                       bool reserve = false)
 {
   typedef typename Mesh::Vertex_index Vertex;
   typedef typename Mesh::Face_index Face;
   typedef typename Mesh::Halfedge_index Halfedge;
-  x.resize(mesh.number_of_vertices(), c);
-  std::vector<char> on_level(mesh.number_of_vertices(), 0);
+  x.resize(mesh.num_vertices(), c);
+  std::vector<char> on_level(mesh.num_vertices(), 0);
   for(Vertex v : mesh.vertices())
     on_level[v] = x[v] == c ? 1 : 0;
   std::vector<Halfedge> crossed;
@@ -203,11 +207,11 @@ void split_along_level(Mesh& mesh, std::vector<double>& x, double c, const OnNew
     if((xa < c && xb > c) || (xa > c && xb < c))
       crossed.push_back(h);
   }
-  // room for what the splits add, reserved at once (grown one by one, the halfedge array doubled
-  // its capacity: 150 MB at 1.6M faces): a vertex and an edge per crossed edge, and at most two
-  // faces and two edges for each of the faces on its two sides
-  mesh.reserve(mesh.num_vertices() + crossed.size(), mesh.num_edges() + 5 * crossed.size(),
-               mesh.num_faces() + 4 * crossed.size());
+  // a vertex and an edge per crossed edge, and at most two faces and two edges for each of the
+  // faces on its two sides
+  if(reserve)
+    mesh.reserve(mesh.num_vertices() + crossed.size(), mesh.num_edges() + 5 * crossed.size(),
+                 mesh.num_faces() + 4 * crossed.size());
   for(Halfedge h : crossed)
   {
     const Vertex a = mesh.source(h), b = mesh.target(h);
