@@ -3,6 +3,7 @@
 
 #include "test_helpers.h"
 
+#include <CGAL/boost/graph/Euler_operations.h>
 #include <CGAL/boost/graph/helpers.h>
 #include <CGAL/IO/polygon_soup_io.h>
 #include <CGAL/Polygon_mesh_processing/orient_polygon_soup.h>
@@ -13,6 +14,7 @@
 #include <cstdint>
 #include <fstream>
 #include <iterator>
+#include <random>
 
 namespace DS = CGAL::Dental_segmentation;
 typedef CGAL::Surface_mesh<CGAL::Epick::Point_3> Mesh;
@@ -162,6 +164,68 @@ TEST(LabeledMeshIO, GeneratedJawRoundTrip)
   EXPECT_EQ(scan.input.face_labels, jaw.face_labels);
   for(std::size_t i = 0; i < scan.input_face.size(); ++i)
     ASSERT_EQ(scan.input_face[i], i);
+}
+
+namespace {
+// the mesh of a soup as the general path builds it, one Euler::add_face() per triangle
+Mesh mesh_by_add_face(const DS::IO::Repaired_soup& r)
+{
+  Mesh m;
+  m.reserve(Mesh::size_type(r.points.size()), Mesh::size_type(3 * r.triangles.size() / 2 + r.triangles.size() / 50 + 1024),
+            Mesh::size_type(r.triangles.size()));
+  for(const auto& q : r.points)
+    m.add_vertex(CGAL::Epick::Point_3(q[0], q[1], q[2]));
+  std::vector<Mesh::Vertex_index> f(3);
+  for(const auto& t : r.triangles)
+  {
+    for(std::size_t k = 0; k < 3; ++k)
+      f[k] = Mesh::Vertex_index(Mesh::size_type(t[k]));
+    EXPECT_NE(CGAL::Euler::add_face(f, m), Mesh::null_face());
+  }
+  return m;
+}
+} // namespace
+
+// the scan's Surface_mesh built halfedge by halfedge is the one Euler::add_face() builds, link for
+// link (the field and the boundaries go round vertices and faces from these links, so the labels
+// are the same), with the triangles in their order and shuffled; a soup that is no 2-manifold is
+// left to Euler::add_face()
+TEST(LabeledMeshIO, DirectMeshBuildIsEulerAddFaces)
+{
+  const auto& jaw = test_helpers::small_jaw();
+  DS::IO::Repaired_soup r = DS::IO::repair_triangle_soup(DS::IO::triangle_soup_of_mesh(jaw.mesh));
+  ASSERT_GT(r.triangles.size(), 1000u);
+  for(int order = 0; order < 2; ++order)
+  {
+    if(order == 1)
+      std::shuffle(r.triangles.begin(), r.triangles.end(), std::mt19937(7));
+    Mesh direct;
+    ASSERT_TRUE(DS::IO::internal::build_surface_mesh_directly(r, direct));
+    const Mesh euler = mesh_by_add_face(r);
+    ASSERT_EQ(direct.number_of_halfedges(), euler.number_of_halfedges());
+    ASSERT_EQ(direct.number_of_faces(), euler.number_of_faces());
+    EXPECT_TRUE(direct.is_valid(false));
+    std::size_t differ = 0;
+    for(auto v : euler.vertices())
+      differ += direct.halfedge(v) != euler.halfedge(v) ? 1 : 0;
+    for(auto h : euler.halfedges())
+      differ += direct.next(h) != euler.next(h) || direct.target(h) != euler.target(h) || direct.face(h) != euler.face(h) ? 1 : 0;
+    for(auto f : euler.faces())
+      differ += direct.halfedge(f) != euler.halfedge(f) ? 1 : 0;
+    EXPECT_EQ(differ, 0u) << (order == 0 ? "triangles in order" : "triangles shuffled");
+  }
+  // two triangles that share one point only: a point with two borders
+  DS::IO::Repaired_soup bowtie;
+  bowtie.points = {{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{-1, 0, 0}}, {{0, -1, 0}}};
+  bowtie.triangles = {{{0, 1, 2}}, {{0, 3, 4}}};
+  Mesh m;
+  EXPECT_FALSE(DS::IO::internal::build_surface_mesh_directly(bowtie, m));
+  // the same directed edge twice (two triangles of the same orientation over an edge)
+  DS::IO::Repaired_soup twice;
+  twice.points = {{{0, 0, 0}}, {{1, 0, 0}}, {{0, 1, 0}}, {{0, -1, 0}}};
+  twice.triangles = {{{0, 1, 2}}, {{0, 1, 3}}};
+  Mesh m2;
+  EXPECT_FALSE(DS::IO::internal::build_surface_mesh_directly(twice, m2));
 }
 
 // faces that are not triangles (a quad in OFF, a pentagon and a quad in an ASCII PLY with labels):

@@ -24,6 +24,7 @@
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/Kernel_traits.h>
 #include <CGAL/Real_timer.h>
+#include <CGAL/Surface_mesh/Surface_mesh_fwd.h>
 #include <CGAL/property_map.h>
 
 #include <algorithm>
@@ -37,6 +38,7 @@
 #include <map>
 #include <random>
 #include <string>
+#include <type_traits>
 #include <unordered_map>
 #include <vector>
 
@@ -511,6 +513,172 @@ struct Scan
   }
 };
 
+/// \cond SKIP_IN_MANUAL
+namespace internal {
+
+template <typename T>
+struct Is_surface_mesh : std::false_type
+{
+};
+template <typename P>
+struct Is_surface_mesh<CGAL::Surface_mesh<P> > : std::true_type
+{
+};
+
+// Builds the empty Surface_mesh `m` of the triangle soup `r` halfedge by halfedge (point i is
+// vertex i, triangle i face i), in a pass over the triangles' corners, instead of one
+// Euler::add_face() per triangle, which looks up each edge among its points' halfedges and
+// patches the border around them (11-13 ms at 100k faces in `segment_teeth`, this 8). The mesh is
+// the one Euler::add_face() builds, link for link: the edges in the order of the corners, each
+// face's halfedge its last corner's, a point's halfedge the one coming in on the border where it
+// has one, else the one of its last triangle's corner that comes in (the border halfedge that
+// Euler::add_face() left there before that triangle closed the fan; test
+// LabeledMeshIO.DirectMeshBuildIsEulerAddFaces). Returns false when the soup is no oriented
+// 2-manifold mesh (a corner repeated, a directed edge twice, a point with two borders or two fans
+// of triangles): then `m` must be cleared, and Euler::add_face() handles it.
+template <typename P>
+bool build_surface_mesh_directly(const Repaired_soup& r, CGAL::Surface_mesh<P>& m)
+{
+  typedef CGAL::Surface_mesh<P> Mesh;
+  typedef typename Mesh::Vertex_index Vertex;
+  typedef typename Mesh::Halfedge_index Halfedge;
+  typedef typename Mesh::Face_index Face;
+  const std::size_t n = r.points.size(), nf = r.triangles.size();
+  if(n >= std::size_t(UINT32_MAX) || 3 * nf >= std::size_t(UINT32_MAX))
+    return false;
+  // each point's corners (corner 3f + k runs from the triangle's point k to its point k + 1),
+  // grouped by the point they start from, with the points they go to side by side
+  std::vector<std::uint32_t> first(n + 1, 0);
+  for(const auto& t : r.triangles)
+    for(std::size_t k = 0; k < 3; ++k)
+    {
+      if(t[k] >= n || t[k] == t[(k + 1) % 3])
+        return false;
+      ++first[t[k] + 1];
+    }
+  for(std::size_t i = 0; i < n; ++i)
+    first[i + 1] += first[i];
+  std::vector<std::uint32_t> from(3 * nf), to(3 * nf);
+  for(std::size_t f = 0; f < nf; ++f)
+    for(std::size_t k = 0; k < 3; ++k)
+    {
+      from[3 * f + k] = std::uint32_t(r.triangles[f][k]);
+      to[3 * f + k] = std::uint32_t(r.triangles[f][(k + 1) % 3]);
+    }
+  std::vector<std::uint32_t> corners(3 * nf), corner_to(3 * nf);
+  {
+    std::vector<std::uint32_t> fill(first.begin(), first.end() - 1);
+    for(std::size_t c = 0; c < 3 * nf; ++c)
+    {
+      const std::uint32_t i = fill[from[c]]++;
+      corners[i] = std::uint32_t(c);
+      corner_to[i] = to[c];
+    }
+  }
+  auto source = [&](std::size_t c) { return std::size_t(from[c]); };
+  auto target = [&](std::size_t c) { return std::size_t(to[c]); };
+  // the corner from `a` to `b`, or none; false when there are two
+  const std::uint32_t none = std::uint32_t(-1);
+  auto corner_from_to = [&](std::size_t a, std::size_t b, std::uint32_t& found) {
+    found = none;
+    for(std::uint32_t i = first[a]; i < first[a + 1]; ++i)
+      if(corner_to[i] == b)
+      {
+        if(found != none)
+          return false;
+        found = corners[i];
+      }
+    return true;
+  };
+  typedef typename boost::graph_traits<Mesh>::vertices_size_type VS;
+  typedef typename boost::graph_traits<Mesh>::edges_size_type ES;
+  typedef typename boost::graph_traits<Mesh>::faces_size_type FS;
+  m.reserve(VS(n), ES(3 * nf / 2 + nf / 50 + 1024), FS(nf));
+  for(const auto& q : r.points)
+    m.add_vertex(P(q[0], q[1], q[2]));
+  // the edges, in the order of the corners (as Euler::add_face() makes them); a corner without a
+  // twin has a border halfedge across
+  std::vector<Halfedge> halfedge_of(3 * nf);
+  std::vector<char> made(3 * nf, 0), twinless(3 * nf, 0);
+  for(std::size_t c = 0; c < 3 * nf; ++c)
+  {
+    if(made[c])
+      continue;
+    std::uint32_t same = none, twin = none;
+    if(!corner_from_to(source(c), target(c), same) || !corner_from_to(target(c), source(c), twin))
+      return false;
+    const Halfedge h = m.add_edge(Vertex(VS(source(c))), Vertex(VS(target(c))));
+    halfedge_of[c] = h;
+    made[c] = 1;
+    if(twin != none)
+    {
+      halfedge_of[twin] = m.opposite(h);
+      made[twin] = 1;
+    }
+    else
+      twinless[c] = 1;
+  }
+  for(std::size_t f = 0; f < nf; ++f)
+  {
+    const Face face = m.add_face();
+    m.set_halfedge(face, halfedge_of[3 * f + 2]);
+    for(std::size_t k = 0; k < 3; ++k)
+    {
+      m.set_face(halfedge_of[3 * f + k], face);
+      m.set_next(halfedge_of[3 * f + k], halfedge_of[3 * f + (k + 1) % 3]);
+    }
+  }
+  // the border: at a point on it, the border halfedge that comes in (across the twinless corner
+  // that leaves it) goes on with the one that leaves (across the twinless corner that comes in);
+  // a point has at most one of each
+  std::vector<std::uint32_t> border_in(n, none), border_out(n, none);
+  for(std::size_t c = 0; c < 3 * nf; ++c)
+    if(twinless[c])
+    {
+      std::uint32_t& in = border_in[source(c)];
+      std::uint32_t& out = border_out[target(c)];
+      if(in != none || out != none)
+        return false;
+      in = std::uint32_t(c);
+      out = std::uint32_t(c);
+    }
+  for(std::size_t v = 0; v < n; ++v)
+  {
+    if((border_in[v] == none) != (border_out[v] == none))
+      return false;
+    if(border_in[v] != none)
+      m.set_next(m.opposite(halfedge_of[border_in[v]]), m.opposite(halfedge_of[border_out[v]]));
+  }
+  // each point's halfedge
+  for(std::size_t c = 0; c < 3 * nf; ++c)
+    m.set_halfedge(Vertex(VS(target(c))), halfedge_of[c]);
+  for(std::size_t v = 0; v < n; ++v)
+    if(border_in[v] != none)
+      m.set_halfedge(Vertex(VS(v)), m.opposite(halfedge_of[border_in[v]]));
+  // one fan of triangles around each point: going round it meets all its corners
+  for(std::size_t v = 0; v < n; ++v)
+  {
+    const std::size_t around = first[v + 1] - first[v];
+    if(around == 0)
+      continue;
+    const Halfedge start = m.halfedge(Vertex(VS(v)));
+    Halfedge h = start;
+    std::size_t met = 0, steps = 0;
+    do
+    {
+      if(m.face(h) != Mesh::null_face())
+        ++met;
+      h = m.opposite(m.next(h));
+    } while(h != start && met <= around && ++steps <= 2 * around + 2);
+    if(h != start || met != around)
+      return false;
+  }
+  return true;
+}
+
+} // namespace internal
+/// \endcond
+
 /*!
   \ingroup PkgDentalSegmentationIO
   \brief builds a mesh of a repaired soup, filling the face maps of `scan`.
@@ -526,6 +694,22 @@ void build_scan_mesh(const Repaired_soup& repaired, Scan<TriangleMesh>& scan)
       typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
 
   clear(scan.mesh);
+  // a Surface_mesh of an oriented 2-manifold soup (what the repair makes of a scan) is built
+  // directly; the rest, and any other mesh type, face by face
+  if constexpr(internal::Is_surface_mesh<TriangleMesh>::value)
+  {
+    if(internal::build_surface_mesh_directly(repaired, scan.mesh))
+    {
+      typedef typename boost::graph_traits<TriangleMesh>::faces_size_type FS;
+      scan.mesh_face.assign(scan.input.triangles.size(), boost::graph_traits<TriangleMesh>::null_face());
+      scan.input_face = repaired.input_face;
+      for(std::size_t i = 0; i < repaired.triangles.size(); ++i)
+        scan.mesh_face[repaired.input_face[i]] = face_descriptor(FS(i));
+      scan.report = repaired.report;
+      return;
+    }
+    clear(scan.mesh);
+  }
   // (room for all of it first, so that its arrays are not reallocated, twice as large, as it
   // grows: 3/2 edges per face, and half an edge per border edge, of which a scan has far fewer
   // than one per 25 faces; more would only grow the arrays)
