@@ -53,6 +53,14 @@ inline const char* fast_allocation_tunables()
   return "glibc.malloc.hugetlb=1:glibc.malloc.mmap_threshold=33554432:glibc.malloc.trim_threshold=1073741824";
 }
 
+// the user chose how the process allocates: glibc's defaults (DENTAL_SEGMENTATION_DEFAULT_ALLOCATOR,
+// to any value) or tunables of their own (GLIBC_TUNABLES; ours are taken out of the environment
+// once the program has started again with them)
+inline bool allocation_left_to_the_user()
+{
+  return std::getenv("DENTAL_SEGMENTATION_DEFAULT_ALLOCATOR") != nullptr || std::getenv("GLIBC_TUNABLES") != nullptr;
+}
+
 // call first in main(), before any thread is started
 inline void use_fast_allocation(char** argv)
 {
@@ -66,7 +74,7 @@ inline void use_fast_allocation(char** argv)
     unsetenv(marker);
     return;
   }
-  if(std::getenv("DENTAL_SEGMENTATION_DEFAULT_ALLOCATOR") != nullptr || std::getenv("GLIBC_TUNABLES") != nullptr)
+  if(allocation_left_to_the_user())
     return;
   std::string modes;
   {
@@ -116,8 +124,7 @@ inline void use_fast_allocation(char** argv)
 inline void use_lean_allocation()
 {
 #if defined(__linux__) && defined(__GLIBC__)
-  // (not with glibc's defaults asked for, or with the user's own tunables: as use_fast_allocation())
-  if(std::getenv("DENTAL_SEGMENTATION_DEFAULT_ALLOCATOR") != nullptr || std::getenv("GLIBC_TUNABLES") != nullptr)
+  if(allocation_left_to_the_user())
     return;
   malloc_trim(0);
   mallopt(M_MMAP_THRESHOLD, 4 * 1024 * 1024);

@@ -516,6 +516,18 @@ struct Scan
 /// \cond SKIP_IN_MANUAL
 namespace internal {
 
+// room in `mesh` for the mesh of `r` at once, so that its arrays are not reallocated, twice as
+// large, as it grows: 3/2 edges per face, and half an edge per border edge, of which a scan has
+// far fewer than one per 25 faces; more would only grow the arrays
+template <typename TriangleMesh>
+void reserve_for_soup(TriangleMesh& mesh, const Repaired_soup& r)
+{
+  typedef boost::graph_traits<TriangleMesh> GT;
+  reserve(mesh, static_cast<typename GT::vertices_size_type>(r.points.size()),
+          static_cast<typename GT::edges_size_type>(3 * r.triangles.size() / 2 + r.triangles.size() / 50 + 1024),
+          static_cast<typename GT::faces_size_type>(r.triangles.size()));
+}
+
 template <typename T>
 struct Is_surface_mesh : std::false_type
 {
@@ -591,9 +603,7 @@ bool build_surface_mesh_directly(const Repaired_soup& r, CGAL::Surface_mesh<P>& 
     return true;
   };
   typedef typename boost::graph_traits<Mesh>::vertices_size_type VS;
-  typedef typename boost::graph_traits<Mesh>::edges_size_type ES;
-  typedef typename boost::graph_traits<Mesh>::faces_size_type FS;
-  m.reserve(VS(n), ES(3 * nf / 2 + nf / 50 + 1024), FS(nf));
+  reserve_for_soup(m, r);
   for(const auto& q : r.points)
     m.add_vertex(P(q[0], q[1], q[2]));
   // the edges, in the order of the corners (as Euler::add_face() makes them); a corner without a
@@ -693,30 +703,30 @@ void build_scan_mesh(const Repaired_soup& repaired, Scan<TriangleMesh>& scan)
   typedef typename boost::property_traits<
       typename boost::property_map<TriangleMesh, CGAL::vertex_point_t>::type>::value_type Point;
 
+  // triangle i of the soup is face f of the mesh
+  scan.mesh_face.assign(scan.input.triangles.size(), boost::graph_traits<TriangleMesh>::null_face());
+  scan.input_face.clear();
+  scan.input_face.reserve(repaired.triangles.size());
+  auto is_face = [&](std::size_t i, face_descriptor f) {
+    scan.mesh_face[repaired.input_face[i]] = f;
+    scan.input_face.push_back(repaired.input_face[i]);
+  };
   clear(scan.mesh);
   // a Surface_mesh of an oriented 2-manifold soup (what the repair makes of a scan) is built
-  // directly; the rest, and any other mesh type, face by face
+  // directly, triangle i as face i; the rest, and any other mesh type, face by face
   if constexpr(internal::Is_surface_mesh<TriangleMesh>::value)
   {
     if(internal::build_surface_mesh_directly(repaired, scan.mesh))
     {
       typedef typename boost::graph_traits<TriangleMesh>::faces_size_type FS;
-      scan.mesh_face.assign(scan.input.triangles.size(), boost::graph_traits<TriangleMesh>::null_face());
-      scan.input_face = repaired.input_face;
       for(std::size_t i = 0; i < repaired.triangles.size(); ++i)
-        scan.mesh_face[repaired.input_face[i]] = face_descriptor(FS(i));
+        is_face(i, face_descriptor(FS(i)));
       scan.report = repaired.report;
       return;
     }
     clear(scan.mesh);
   }
-  // (room for all of it first, so that its arrays are not reallocated, twice as large, as it
-  // grows: 3/2 edges per face, and half an edge per border edge, of which a scan has far fewer
-  // than one per 25 faces; more would only grow the arrays)
-  reserve(scan.mesh, static_cast<typename boost::graph_traits<TriangleMesh>::vertices_size_type>(repaired.points.size()),
-          static_cast<typename boost::graph_traits<TriangleMesh>::edges_size_type>(3 * repaired.triangles.size() / 2 +
-                                                                                   repaired.triangles.size() / 50 + 1024),
-          static_cast<typename boost::graph_traits<TriangleMesh>::faces_size_type>(repaired.triangles.size()));
+  internal::reserve_for_soup(scan.mesh, repaired);
   auto vpm = get(CGAL::vertex_point, scan.mesh);
   std::vector<vertex_descriptor> vertex(repaired.points.size());
   for(std::size_t i = 0; i < repaired.points.size(); ++i)
@@ -724,9 +734,6 @@ void build_scan_mesh(const Repaired_soup& repaired, Scan<TriangleMesh>& scan)
     vertex[i] = add_vertex(scan.mesh);
     put(vpm, vertex[i], Point(repaired.points[i][0], repaired.points[i][1], repaired.points[i][2]));
   }
-  scan.mesh_face.assign(scan.input.triangles.size(), boost::graph_traits<TriangleMesh>::null_face());
-  scan.input_face.clear();
-  scan.input_face.reserve(repaired.triangles.size());
   std::vector<vertex_descriptor> face_vertices(3);
   for(std::size_t i = 0; i < repaired.triangles.size(); ++i)
   {
@@ -735,8 +742,7 @@ void build_scan_mesh(const Repaired_soup& repaired, Scan<TriangleMesh>& scan)
     face_descriptor f = CGAL::Euler::add_face(face_vertices, scan.mesh);
     if(f == boost::graph_traits<TriangleMesh>::null_face())
       throw Error("internal error: a repaired soup face could not be added to the mesh");
-    scan.mesh_face[repaired.input_face[i]] = f;
-    scan.input_face.push_back(repaired.input_face[i]);
+    is_face(i, f);
   }
   scan.report = repaired.report;
 }
