@@ -188,6 +188,7 @@ struct Run_options
   DS::internal::Arch_model_options model;
   DS::internal::Detection_options detection; // its seed_radius and seed_depth
   double gingiva_distance = 14.;
+  bool review = true;       // the result checked against the arch model (Segmentation::review())
 };
 
 // what one scan writes (empty: not written)
@@ -238,8 +239,8 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
     std::unique_ptr<Segmentation> s;
     try
     {
-      const auto np = P::gingiva_distance(r.gingiva_distance, P::refinement_band(r.refinement_band, P::progress_callback(progress, P::arch_model_options(r.model,
-                                         P::seed_radius(r.detection.seed_radius, P::seed_depth(r.detection.seed_depth))))));
+      const auto np = P::review_teeth(r.review, P::gingiva_distance(r.gingiva_distance, P::refinement_band(r.refinement_band, P::progress_callback(progress, P::arch_model_options(r.model,
+                                         P::seed_radius(r.detection.seed_radius, P::seed_depth(r.detection.seed_depth)))))));
       // the hints, when given
       if(!r.jaw.empty() && r.up.size() == 3)
         s.reset(new Segmentation(scan.mesh, P::jaw(r.jaw == "upper" ? DS::Jaw::UPPER : DS::Jaw::LOWER,
@@ -296,6 +297,11 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
                     DS::to_string(tooth.tooth_class).c_str(), tooth.value, tooth.isoloops.level, tooth.area,
                     tooth.boundary().size(), tooth.confidence,
                     tooth.isoloops.method == "isoloop" ? "" : "   (no valid isoloop: its seeds)");
+      const DS::Tooth_review& review = s->review();
+      std::printf("review (the result checked with the arch model): %zu split, %zu merged, %zu back to the gingiva\n", review.splits,
+                  review.merges, review.to_gingiva);
+      for(const std::string& c : review.changes)
+        std::printf("  %s\n", c.c_str());
       if(scan.has_labels())
       {
         const DS::Segmentation_scores sc = DS::evaluate_segmentation(scan.input, scan.input.face_labels, labels);
@@ -320,9 +326,12 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
       }
       if(!out.json.empty())
       {
-        DS::IO::write_teeth3ds_json(
-            out.json, DS::IO::teeth3ds_labels_from_face_labels(scan.input.points.size(), scan.input.triangles, labels,
-                                                                 fdi_of_labels(*s), "", result.jaw));
+        DS::IO::Teeth3DS_labels j = DS::IO::teeth3ds_labels_from_face_labels(
+            scan.input.points.size(), scan.input.triangles, labels, fdi_of_labels(*s), "", result.jaw);
+        const DS::Tooth_review& review = s->review();
+        j.extra["review"] = {{"split", review.splits}, {"merged", review.merges}, {"to_gingiva", review.to_gingiva},
+                             {"changes", review.changes}};
+        DS::IO::write_teeth3ds_json(out.json, j);
         if(print)
           std::printf("wrote %s\n", out.json.c_str());
       }
@@ -411,6 +420,9 @@ int main(int argc, char** argv)
                  "how far (mm) the refinement may move a boundary from its isoloop; 0: no refinement")
       ->check(CLI::Range(0., 1000.))
       ->capture_default_str();
+  bool no_review = false;
+  app.add_flag("--no-review", no_review,
+               "do not check the result against the arch model (no split, merge or region given back to the gingiva)");
   app.add_flag("--quiet", quiet, "print nothing but errors (in batch mode: no progress line)");
   int thread_count = 0;
   app.add_option("--threads", thread_count,
@@ -420,7 +432,7 @@ int main(int argc, char** argv)
       ->capture_default_str();
   std::vector<std::string> settings;
   app.add_option("--set", settings, "a term of the arch model, model.TERM=VALUE (internal/arch_model.h), or "
-                                    "seed_radius=MM, seed_depth=MM, gingiva_distance=MM: for experiments such as scripts/fold_out.py; repeatable");
+                                    "seed_radius=MM, seed_depth=MM, gingiva_distance=MM, review=0|1: for experiments such as scripts/fold_out.py; repeatable");
   try
   {
     app.parse(argc, argv);
@@ -429,6 +441,7 @@ int main(int argc, char** argv)
   {
     return app.exit(e) == 0 ? OK : COMMAND_LINE;
   }
+  double review_setting = no_review ? 0. : 1.;
   for(const std::string& kv : settings)
   {
     const auto eq = kv.find('=');
@@ -437,17 +450,19 @@ int main(int argc, char** argv)
                    : name.rfind("model.", 0) == 0 ? DS::internal::arch_model_term(r.model, name.substr(6))
                    : name == "seed_radius" ? &r.detection.seed_radius
                    : name == "seed_depth" ? &r.detection.seed_depth
-                   : name == "gingiva_distance" ? &r.gingiva_distance : nullptr;
+                   : name == "gingiva_distance" ? &r.gingiva_distance
+                   : name == "review" ? &review_setting : nullptr;
     char* end = nullptr;
     const double value = term ? std::strtod(kv.c_str() + eq + 1, &end) : 0.;
     if(!term || end == kv.c_str() + eq + 1 || *end != '\0')
     {
       std::cerr << "segment_teeth: --set " << kv << ": expected model.TERM=VALUE with TERM a term of the arch model, "
-                   "seed_radius=VALUE, seed_depth=VALUE or gingiva_distance=VALUE\n";
+                   "seed_radius=VALUE, seed_depth=VALUE, gingiva_distance=VALUE or review=0|1\n";
       return COMMAND_LINE;
     }
     *term = value;
   }
+  r.review = review_setting != 0.;
 
   std::error_code error;
   const bool batch = inputs.size() > 1 || jobs > 0 || std::filesystem::is_directory(inputs[0], error);

@@ -17,8 +17,9 @@ add_executable(test_dental_segmentation
   test_gingiva_cut.cpp
   test_segment_teeth.cpp
   test_invariance.cpp
-  test_bad_input.cpp)
-# Compiled as two unity files of 7 and 6 sources (in this order: about 80 s and 60 s each, against
+  test_bad_input.cpp
+  test_tooth_review.cpp)
+# Compiled as two unity files of 7 sources each (in this order: about 80 s and 60 s each, against
 # 360 s for the 13 files one by one, most of it in parsing the same headers again); so the test
 # files' helpers in their anonymous namespaces must not clash. Off for a faster rebuild of one
 # file while editing it.

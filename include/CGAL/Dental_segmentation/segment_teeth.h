@@ -21,6 +21,8 @@
 #include <CGAL/Dental_segmentation/named_parameters.h>
 #include <CGAL/Dental_segmentation/tooth_seeds.h>
 #include <CGAL/Dental_segmentation/internal/tooth_boundaries_core.h>
+#include <CGAL/Dental_segmentation/internal/tooth_review.h>
+#include <CGAL/Dental_segmentation/tooth_numbering.h>
 
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Real_timer.h>
@@ -111,6 +113,25 @@ struct Segmentation_weights<Concavity_aware_cotangent_weights<ConcavityTest>, Na
 
 /*!
   \ingroup PkgDentalSegmentationBoundaries
+  \brief What the check of the result against the arch model changed (`Segmentation::review()`):
+  after the first field, a tooth region much wider than its position allows with a concave crease
+  across it is split, two neighbouring regions with no crease between them that are together one
+  tooth are merged, and a region with no crown (most of its area below its neighbours' margins)
+  goes back to the gingiva; the field is then solved again.
+*/
+struct Tooth_review
+{
+  std::size_t splits = 0;      ///< regions split in two
+  std::size_t merges = 0;      ///< pairs of regions merged into one
+  std::size_t to_gingiva = 0;  ///< regions given back to the gingiva
+  /// one line per change: the tooth, what was measured, what was done
+  std::vector<std::string> changes;
+  /// the number of changes
+  std::size_t size() const { return splits + merges + to_gingiva; }
+};
+
+/*!
+  \ingroup PkgDentalSegmentationBoundaries
   \brief The segmentation of one scan into the gingiva and its teeth, with everything each stage
   found, and the harmonic field with its constraints for cheap corrections (with CHOLMOD, a
   factor that corrections change in place: `prepare_corrections()`).
@@ -148,6 +169,7 @@ public:
     double factor = 0;     ///< step 4: building the Laplacian and factoring it
     double solve = 0;      ///< step 4: the solve
     double boundaries = 0; ///< step 5: isoloops and labels
+    double review = 0;     ///< the check against the arch model, with the field solved again when it changed something
     double total = 0;      ///< all of it
   };
 
@@ -306,6 +328,23 @@ public:
       m_state->times.factor += timer.time();
       solve_and_extract(true);
     }
+    // the result checked against the arch model: splits, merges, regions without a crown; then
+    // the field is factored and solved again
+    if(parameters::choose_parameter(parameters::get_parameter(np, internal_np::review_teeth), true))
+    {
+      timer.reset();
+      const double factor_before = m_state->times.factor;
+      if(review_against_model())
+      {
+        find_distant_gingiva();
+        apply_constraints();
+        m_state->field->precompute();
+        m_state->times.factor = factor_before + timer.time();
+        solve_and_extract(true);
+      }
+      m_state->times.review = timer.time();
+      report("review", m_state->times.review);
+    }
     check_plausibility();
     m_state->times.total = total.time();
   }
@@ -313,6 +352,9 @@ public:
   /// \name Results
   /// @{
 
+  /// what the check of the first result against the arch model changed (nothing when
+  /// `review_teeth` is `false`)
+  const Tooth_review& review() const { return m_state->review; }
   /// the teeth (`teeth()[i].label == i + 1`): the detected ones in arch order, then those added by
   /// `add_seed()` (a new tooth), in the order they were added
   const std::vector<Segmented_tooth>& teeth() const { return m_state->teeth; }
@@ -695,6 +737,7 @@ private:
     std::vector<int> face_labels;
     std::vector<int> kept_labels; // by face of the kept mesh
     std::vector<std::string> warnings;
+    Tooth_review review;
     internal::Boundary_options options;
     // what the last extraction of the boundaries read, so that a correction redoes only what it changes
     internal::Boundary_cache boundary_cache;
@@ -894,6 +937,135 @@ private:
       if(CGAL::squared_distance(c, km.point(kept_index(s))) <= reach * reach)
         return true;
     return false;
+  }
+
+  // the check of the current result against the arch model (internal/tooth_review.h): applies
+  // its changes to the teeth's seeds and values, and says whether there were any (the field is
+  // then to be solved again)
+  bool review_against_model()
+  {
+    State& st = *m_state;
+    const Kept_mesh& km = st.cut.mesh;
+    const Occlusal_frame& frame = st.detection.frame;
+    const Dental_arch& arch = st.detection.arch;
+    std::vector<internal::Reviewed_tooth> teeth;
+    std::vector<const std::vector<std::vector<Epick::Point_3> >*> loops;
+    for(std::size_t t = 0; t < st.records.size(); ++t)
+    {
+      internal::Reviewed_tooth r;
+      r.fdi = st.records[t].fdi;
+      r.seeds = &st.records[t].seeds;
+      teeth.push_back(r);
+      loops.push_back(&st.teeth[t].isoloops.loops);
+    }
+    internal::Tooth_review_options o;
+    const std::vector<internal::Review_action> actions =
+        internal::review_teeth(km, st.kept_labels, frame, arch, teeth, loops, o);
+    if(actions.empty())
+      return false;
+    std::vector<std::pair<std::size_t, Tooth_record> > inserted; // before index, record
+    for(const internal::Review_action& a : actions)
+    {
+      if(st.verbose)
+        std::cerr << "segment_teeth: review: " << a.description << "\n";
+      Tooth_record& r = st.records[a.tooth];
+      if(a.kind == internal::Review_action::TO_GINGIVA)
+      {
+        st.gingiva_seeds.insert(st.gingiva_seeds.end(), r.seeds.begin(), r.seeds.end());
+        r.seeds.clear();
+        ++st.review.to_gingiva;
+      }
+      else if(a.kind == internal::Review_action::MERGE)
+      {
+        Tooth_record& other = st.records[a.other];
+        r.seeds.insert(r.seeds.end(), other.seeds.begin(), other.seeds.end());
+        std::sort(r.seeds.begin(), r.seeds.end());
+        r.seeds.erase(std::unique(r.seeds.begin(), r.seeds.end()), r.seeds.end());
+        other.seeds.clear();
+        ++st.review.merges;
+      }
+      else
+      {
+        // the far part's crown top: its highest vertex, and the vertices connected to it within
+        // seed_radius through the far part no lower than seed_depth below it
+        const auto far = [&](std::size_t v) {
+          const double s = internal::arc_position(arch, frame, km.point(kept_index(v)));
+          return a.far_side > 0 ? s > a.split_at : s < a.split_at;
+        };
+        std::vector<char> in_region(km.number_of_vertices(), 0);
+        for(auto f : km.faces())
+          if(st.kept_labels[std::size_t(f)] == int(a.tooth) + 1)
+            for(auto v : CGAL::vertices_around_face(km.halfedge(f), km))
+              in_region[std::size_t(v)] = 1;
+        std::size_t top = no_vertex;
+        double top_height = -std::numeric_limits<double>::infinity();
+        for(std::size_t v = 0; v < in_region.size(); ++v)
+          if(in_region[v] && frame.height(km.point(kept_index(v))) > top_height && far(v))
+          {
+            top = v;
+            top_height = frame.height(km.point(kept_index(v)));
+          }
+        std::vector<std::size_t> kept_seeds;
+        for(std::size_t v : r.seeds)
+          if(!far(v))
+            kept_seeds.push_back(v);
+        if(top == no_vertex || kept_seeds.empty())
+          continue;
+        Reached_distances d;
+        grow_distances(std::vector<std::size_t>(1, top), st.cap_radius,
+                       [&](Kept_mesh::Vertex_index u) {
+                         return in_region[std::size_t(u)] && far(std::size_t(u)) &&
+                                frame.height(km.point(u)) >= top_height - st.cap_depth;
+                       },
+                       d);
+        Tooth_record n;
+        n.fdi = split_neighbour_fdi(r.fdi, a);
+        n.tooth_class = n.fdi == 0 ? Tooth_class::MOLAR : tooth_class_of_fdi(n.fdi);
+        n.detection_confidence = r.detection_confidence;
+        for(const auto& e : d.d)
+          n.seeds.push_back(e.first);
+        std::sort(n.seeds.begin(), n.seeds.end());
+        r.seeds = kept_seeds;
+        inserted.push_back({a.far_side > 0 ? a.tooth + 1 : a.tooth, n});
+        ++st.review.splits;
+      }
+      st.review.changes.push_back(a.description);
+    }
+    // the new teeth in arch order, from the last place backwards
+    std::sort(inserted.begin(), inserted.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    for(auto& i : inserted)
+      st.records.insert(st.records.begin() + std::ptrdiff_t(i.first), i.second);
+    drop_teeth_without_seeds();
+    if(st.records.empty())
+      throw Input_error("segment_teeth(): no tooth found (the check against the arch model left none)");
+    alternate_values(st.records);
+    st.boundary_cache.forget_teeth();
+    return true;
+  }
+
+  // the FDI number of the part split off tooth `fdi`: the next position away from the midline when
+  // that part lies farther from it, the previous one (or the other side's central incisor) when
+  // nearer; 0 when that number is another tooth's or out of range
+  int split_neighbour_fdi(int fdi, const internal::Review_action& a) const
+  {
+    if(fdi < 11)
+      return 0;
+    const Dental_arch& arch = m_state->detection.arch;
+    const int quadrant = fdi / 10, position = fdi % 10;
+    const double mid = arch.midline_position;
+    const double near_end = a.far_side > 0 ? a.split_at + 1. : a.split_at - 1.;
+    const double rest_end = a.far_side > 0 ? a.split_at - 1. : a.split_at + 1.;
+    int n = 0;
+    if(std::abs(near_end - mid) > std::abs(rest_end - mid))
+      n = position < 8 ? 10 * quadrant + position + 1 : 0;
+    else if(position > 1)
+      n = 10 * quadrant + position - 1;
+    else
+      n = 10 * (quadrant % 2 == 1 ? quadrant + 1 : quadrant - 1) + 1;
+    for(const Tooth_record& r : m_state->records)
+      if(r.fdi == n)
+        return 0;
+    return n;
   }
 
   void drop_teeth_without_seeds()

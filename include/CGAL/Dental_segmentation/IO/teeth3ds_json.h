@@ -45,6 +45,9 @@ struct Teeth3DS_labels
   std::string jaw;             ///< "upper" or "lower"
   std::vector<int> labels;     ///< per vertex: FDI number, 0 = gingiva
   std::vector<int> instances;  ///< per vertex: instance id, 0 = gingiva
+  /// further keys written at the top level (`write_teeth3ds_json()`; readers of the format ignore
+  /// them), e.g. `segment_teeth`'s `"review"`; not read back
+  nlohmann::json extra = nlohmann::json::object();
 };
 
 /*!
@@ -127,7 +130,12 @@ inline void write_teeth3ds_json(const std::string& filename, const Teeth3DS_labe
   std::string text = "{\"id_patient\":" + nlohmann::json(data.id_patient).dump() +
                      ",\"instances\":" + internal::json_int_array(data.instances) +
                      ",\"jaw\":" + nlohmann::json(data.jaw).dump() +
-                     ",\"labels\":" + internal::json_int_array(data.labels) + "}\n";
+                     ",\"labels\":" + internal::json_int_array(data.labels);
+  if(data.extra.is_object())
+    for(auto it = data.extra.begin(); it != data.extra.end(); ++it)
+      if(it.key() != "id_patient" && it.key() != "instances" && it.key() != "jaw" && it.key() != "labels")
+        text += "," + nlohmann::json(it.key()).dump() + ":" + it.value().dump();
+  text += "}\n";
   internal::write_whole_file(filename, text);
 }
 

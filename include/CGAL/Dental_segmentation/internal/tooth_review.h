@@ -1,0 +1,532 @@
+// Copyright (c) 2026 The Dental_segmentation authors.
+// All rights reserved.
+//
+// This file is part of the CGAL Dental_segmentation package.
+//
+// SPDX-License-Identifier: GPL-3.0-or-later
+//
+// Author(s) : The Dental_segmentation authors
+
+#ifndef CGAL_DENTAL_SEGMENTATION_INTERNAL_TOOTH_REVIEW_H
+#define CGAL_DENTAL_SEGMENTATION_INTERNAL_TOOTH_REVIEW_H
+
+// The result checked against the arch model (issue 23, item 4): after the field, each tooth's
+// region is measured along the arch and against its neighbours, and
+//  - a region much wider than its position allows (more than `split_deviation` standard
+//    deviations above the model's width) with a concave crease across it is split at the crease;
+//  - two neighbouring regions with no concave crease between them (the curvature across their
+//    common boundary is convex or flat on average; between two teeth it is 1-16 /mm), each much
+//    narrower than its position (`merge_deviation` standard deviations) and together as wide as
+//    one tooth of either position (`fit_deviation`), are merged;
+//  - a region most of whose area lies below the margins of its neighbouring teeth (no crown: a
+//    crown stands above the neck of the teeth beside it) goes back to the gingiva.
+// Plain inputs (the kept mesh, its labels, the arch), plain actions out; the segmentation applies
+// them and solves again.
+
+#include <CGAL/Dental_segmentation/internal/arch_model.h>
+#include <CGAL/Dental_segmentation/internal/tooth_detection_core.h>
+#include <CGAL/Dental_segmentation/gingiva_cut.h>
+
+#include <CGAL/Polygon_mesh_processing/compute_normal.h>
+
+#include <algorithm>
+#include <unordered_map>
+#include <array>
+#include <cstdio>
+#include <cstdlib>
+#include <cmath>
+#include <limits>
+#include <string>
+#include <vector>
+
+namespace CGAL {
+namespace Dental_segmentation {
+namespace internal {
+
+struct Tooth_review_options
+{
+  double split_deviation = 3.0;     // SD above the expected width: a region this wide is two teeth (or more)
+  double merge_deviation = 2.0;     // SD below it: a region this narrow is part of a tooth
+  double fit_deviation = 2.0;       // SD: the union of two merged parts fits one tooth within this
+  double below_share = 0.5;         // share of a region's area below its neighbours' margins: no crown
+  double width_measurement = 0.7;   // mm: SD of a width read along the arch (the arch model's)
+  double minimum_shared_length = 1.0; // mm of common boundary for two regions to be neighbours
+  double minimum_crown_height = 1.5; // mm: a crown's highest point stands at least this much above its neighbours' margins
+};
+
+// one tooth as the review sees it
+struct Reviewed_tooth
+{
+  int fdi = 0;                                   // 0: not numbered (a tooth added by a correction)
+  const std::vector<std::size_t>* seeds = nullptr; // kept vertices
+};
+
+struct Review_action
+{
+  enum Kind
+  {
+    SPLIT,
+    MERGE,
+    TO_GINGIVA
+  };
+  Kind kind = SPLIT;
+  std::size_t tooth = 0;      // the tooth split, kept by a merge, or sent back to the gingiva
+  std::size_t other = 0;      // MERGE: the tooth merged into `tooth`
+  double split_at = 0;        // SPLIT: arc length of the crease, mm
+  int far_side = 1;           // SPLIT: +1 the part beyond split_at along the arch is new, -1 the part before
+  double width = 0;           // mm along the arch: the region's (SPLIT, TO_GINGIVA) or the union's (MERGE)
+  double deviation = 0;       // SD: the region's width against its position (the union's for MERGE)
+  double crease = 0;          // 1/mm: the mean curvature across the crease (SPLIT) or the common boundary (MERGE)
+  double below = 0;           // TO_GINGIVA: the share of its area below the neighbours' margins
+  std::string description;    // one line, for --verbose and the result
+};
+
+// what the review measured of each region (also for tests and --verbose)
+struct Region_measure
+{
+  bool present = false;
+  double begin = 0, end = 0;  // arc lengths of its extent along the arch, mm
+  double margin = 0;          // mean height of its boundary above the occlusal plane, mm
+  double area = 0;            // mm²
+  double expected = 0, spread = 0; // the model's width for its position, and its SD
+  double deviation() const { return spread > 0 ? (end - begin - expected) / spread : 0.; }
+};
+
+// the arc length along the arch of the projection of `p` onto the occlusal plane; `hint` (when
+// not null) is the curve sample nearest to the last point asked, near this one (a loop's points
+// one after the other): the search starts there and walks downhill, and gets the sample back
+inline double arc_position(const Dental_arch& arch, const Occlusal_frame& frame, const Epick::Point_3& p,
+                           std::size_t* hint = nullptr)
+{
+  const std::vector<Epick::Point_3>& c = arch.curve;
+  if(c.size() < 2)
+    return 0.;
+  const Epick::Point_3 q = p - frame.height(p) * frame.up;
+  std::size_t best = 0;
+  double d = std::numeric_limits<double>::infinity();
+  bool found = hint && *hint < c.size();
+  if(found)
+  {
+    // downhill from the hint, then a check that no sample within 4 mm is nearer
+    best = *hint;
+    d = CGAL::squared_distance(c[best], q);
+    for(bool moved = true; moved;)
+    {
+      moved = false;
+      for(std::size_t j : {best - 1, best + 1})
+        if(j < c.size())
+        {
+          const double dj = CGAL::squared_distance(c[j], q);
+          if(dj < d)
+          {
+            d = dj;
+            best = j;
+            moved = true;
+          }
+        }
+    }
+    const std::size_t window = 8;
+    for(std::size_t i = best >= window ? best - window : 0; i < (std::min)(c.size(), best + window + 1); ++i)
+      if(CGAL::squared_distance(c[i], q) < d)
+      {
+        found = false; // not a clear minimum: the whole search
+        break;
+      }
+  }
+  if(!found)
+  {
+    // every 8th sample, then the samples around the nearest of those (the curve is smooth)
+    const std::size_t stride = 8;
+    d = std::numeric_limits<double>::infinity();
+    for(std::size_t i = 0; i < c.size(); i += stride)
+    {
+      const double di = CGAL::squared_distance(c[i], q);
+      if(di < d)
+      {
+        d = di;
+        best = i;
+      }
+    }
+    const std::size_t from = best >= 2 * stride ? best - 2 * stride : 0, to = (std::min)(c.size(), best + 2 * stride + 1);
+    for(std::size_t i = from; i < to; ++i)
+    {
+      const double di = CGAL::squared_distance(c[i], q);
+      if(di < d)
+      {
+        d = di;
+        best = i;
+      }
+    }
+  }
+  if(hint)
+    *hint = best;
+  // refine on the segment towards the nearer neighbour
+  const std::size_t a = best == 0 ? 0 : (best + 1 == c.size() ? best - 1 : (CGAL::squared_distance(c[best - 1], q) <
+                                                                           CGAL::squared_distance(c[best + 1], q)
+                                                                       ? best - 1
+                                                                       : best));
+  const Epick::Vector_3 s = c[a + 1] - c[a];
+  const double l2 = s.squared_length();
+  const double u = l2 > 0 ? (std::max)(0., (std::min)(1., ((q - c[a]) * s) / l2)) : 0.;
+  return arch.spacing * (double(a) + u);
+}
+
+// the normal curvature across the kept mesh's edge e (1/mm): its dihedral angle over the distance
+// between its faces' centroids, positive on a concave edge (a valley), as the refinement's costs
+inline double crease_curvature(const Gingiva_cut::Mesh& m, Gingiva_cut::Mesh::Edge_index e)
+{
+  typedef Gingiva_cut::Mesh Mesh;
+  const Mesh::Halfedge_index h = m.halfedge(e), o = m.opposite(h);
+  if(m.is_border(h) || m.is_border(o))
+    return 0.;
+  const Mesh::Face_index f = m.face(h), g = m.face(o);
+  const Epick::Vector_3 nf = CGAL::Polygon_mesh_processing::compute_face_normal(f, m);
+  const Epick::Vector_3 ng = CGAL::Polygon_mesh_processing::compute_face_normal(g, m);
+  const Epick::Point_3& p = m.point(m.source(h));
+  double dihedral = std::acos((std::max)(-1., (std::min)(1., nf * ng)));
+  if(nf * (m.point(m.target(m.next(o))) - p) < 0)
+    dihedral = -dihedral;
+  auto centroid = [&](Mesh::Face_index x) {
+    const Mesh::Halfedge_index k = m.halfedge(x);
+    return CGAL::centroid(m.point(m.source(k)), m.point(m.target(k)), m.point(m.target(m.next(k))));
+  };
+  return dihedral / (std::max)(1e-9, std::sqrt(CGAL::squared_distance(centroid(f), centroid(g))));
+}
+
+// the checks; `labels` by kept face (0 gingiva, t + 1 tooth t), `loops` per tooth its boundary
+// loops on the kept mesh. `measures` (optional) gets what was measured per tooth. At most one
+// action per tooth; the actions are independent of each other (no tooth is in two).
+inline std::vector<Review_action>
+review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const Occlusal_frame& frame,
+             const Dental_arch& arch, const std::vector<Reviewed_tooth>& teeth,
+             const std::vector<const std::vector<std::vector<Epick::Point_3> >*>& loops,
+             const Tooth_review_options& o, std::vector<Region_measure>* measures = nullptr)
+{
+  typedef Gingiva_cut::Mesh Mesh;
+  const std::size_t K = teeth.size();
+  std::vector<Region_measure> r(K);
+  std::vector<Review_action> actions;
+  if(K == 0 || arch.curve.size() < 2)
+    return actions;
+  // extents along the arch and margins, from the boundary loops
+  for(std::size_t t = 0; t < K; ++t)
+  {
+    double lo = std::numeric_limits<double>::infinity(), hi = -lo, h = 0;
+    std::size_t n = 0;
+    for(const auto& loop : *loops[t])
+    {
+      std::size_t hint = std::size_t(-1); // the first point of each loop searched in full
+      for(const Epick::Point_3& p : loop)
+      {
+        const double s = arc_position(arch, frame, p, &hint);
+        lo = (std::min)(lo, s);
+        hi = (std::max)(hi, s);
+        h += frame.height(p);
+        ++n;
+      }
+    }
+    if(n == 0)
+      continue;
+    r[t].present = true;
+    r[t].begin = lo;
+    r[t].end = hi;
+    r[t].margin = h / double(n);
+    const int position = teeth[t].fdi % 10;
+    if(position >= 1 && position <= 8)
+    {
+      const double crowd = position <= 3 ? arch.anterior_crowding : 1.;
+      const double size = arch.tooth_scale * crowd;
+      r[t].expected = size * typical_crown_width(arch.jaw, position);
+      const double sp = crown_width_spread(position) * size;
+      r[t].spread = std::sqrt(sp * sp + o.width_measurement * o.width_measurement);
+    }
+  }
+  // the teeth in arch order (by the centroid of their seeds)
+  std::vector<double> seed_arc(K, 0.);
+  for(std::size_t t = 0; t < K; ++t)
+  {
+    Epick::Vector_3 c(0, 0, 0);
+    for(std::size_t s : *teeth[t].seeds)
+      c = c + (m.point(Mesh::Vertex_index(Mesh::size_type(s))) - CGAL::ORIGIN);
+    if(!teeth[t].seeds->empty())
+      seed_arc[t] = arc_position(arch, frame, CGAL::ORIGIN + c / double(teeth[t].seeds->size()));
+  }
+  std::vector<std::size_t> order;
+  for(std::size_t t = 0; t < K; ++t)
+    if(r[t].present)
+      order.push_back(t);
+  std::sort(order.begin(), order.end(), [&](std::size_t a, std::size_t b) { return seed_arc[a] < seed_arc[b]; });
+  // per face: area and height of its centroid
+  std::vector<double> face_area(m.number_of_faces(), 0.), face_height(m.number_of_faces(), 0.);
+  // (the teeth's faces only: the gingiva's are not read)
+  std::vector<Mesh::Face_index> tooth_faces;
+  for(Mesh::Face_index f : m.faces())
+  {
+    if(labels[f] <= 0 || std::size_t(labels[f]) > K)
+      continue;
+    tooth_faces.push_back(f);
+    const Mesh::Halfedge_index h = m.halfedge(f);
+    const Epick::Point_3 &a = m.point(m.source(h)), &b = m.point(m.target(h)), &c = m.point(m.target(m.next(h)));
+    face_area[f] = std::sqrt(CGAL::squared_area(a, b, c));
+    face_height[f] = frame.height(CGAL::centroid(a, b, c));
+    r[std::size_t(labels[f] - 1)].area += face_area[f];
+  }
+  std::vector<char> busy(K, 0);
+  // per tooth: its highest face centroid, and its area below its neighbours' mean margin (below)
+  std::vector<double> top_height(K, -std::numeric_limits<double>::infinity()), below_area(K, 0.);
+  // per tooth: the mean margin of its neighbours along the arch (its own when it has none)
+  std::vector<double> reference(K, 0.);
+  for(std::size_t i = 0; i < order.size(); ++i)
+  {
+    const std::size_t t = order[i];
+    double ref = 0;
+    int n = 0;
+    if(i > 0)
+    {
+      ref += r[order[i - 1]].margin;
+      ++n;
+    }
+    if(i + 1 < order.size())
+    {
+      ref += r[order[i + 1]].margin;
+      ++n;
+    }
+    reference[t] = n > 0 ? ref / n : r[t].margin;
+  }
+  for(Mesh::Face_index f : tooth_faces)
+    {
+      const std::size_t t = std::size_t(labels[f] - 1);
+      top_height[t] = (std::max)(top_height[t], face_height[f]);
+      if(face_height[f] < reference[t])
+        below_area[t] += face_area[f];
+    }
+  // no crown: most of the area below the neighbours' margins, and the highest point hardly above them
+  for(std::size_t i = 0; i < order.size(); ++i)
+  {
+    const std::size_t t = order[i];
+    if(order.size() < 2 || !(r[t].area > 0))
+      continue;
+    const double ref = reference[t], top = top_height[t];
+    const double share = below_area[t] / r[t].area;
+    if(share > o.below_share && top < ref + o.minimum_crown_height)
+    {
+      Review_action a;
+      a.kind = Review_action::TO_GINGIVA;
+      a.tooth = t;
+      a.width = r[t].end - r[t].begin;
+      a.deviation = r[t].deviation();
+      a.below = share;
+      char text[200];
+      std::snprintf(text, sizeof(text), "tooth %d (label %zu): %.0f %% of its %.1f mm^2 below its neighbours' margins "
+                    "(%.1f mm): no crown, back to the gingiva", teeth[t].fdi, t + 1, 100. * share, r[t].area, ref);
+      a.description = text;
+      actions.push_back(a);
+      busy[t] = 1;
+    }
+  }
+  // the edges between regions and inside regions, with their curvature across
+  std::vector<double> shared_length(K, 0.), shared_curvature(K, 0.); // by the first of a pair in `order`
+  std::vector<std::size_t> rank(K, K);
+  for(std::size_t i = 0; i < order.size(); ++i)
+    rank[order[i]] = i;
+  std::vector<std::size_t> wide;
+  for(std::size_t t : order)
+    if(!busy[t] && r[t].spread > 0 && r[t].deviation() > o.split_deviation)
+      wide.push_back(t);
+  std::vector<std::vector<std::size_t> > wide_edges(K);
+  std::vector<char> is_wide(K, 0);
+  for(std::size_t t : wide)
+    is_wide[t] = 1;
+  // each edge of the teeth's faces once: from the face with the lower index, or the only one
+  for(Mesh::Face_index f : tooth_faces)
+    for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(m.halfedge(f), m))
+  {
+    const Mesh::Halfedge_index g = m.opposite(h);
+    if(m.is_border(g))
+      continue;
+    const int a = labels[f], b = labels[m.face(g)];
+    if(b > 0 && std::size_t(b) <= K && m.face(g) < f)
+      continue; // seen from g's face
+    const Mesh::Edge_index e = m.edge(h);
+    if(a == b)
+    {
+      if(is_wide[std::size_t(a - 1)])
+        wide_edges[std::size_t(a - 1)].push_back(std::size_t(e));
+      continue;
+    }
+    if(b <= 0 || std::size_t(b) > K)
+      continue;
+      const std::size_t ta = std::size_t(a - 1), tb = std::size_t(b - 1);
+    if(rank[ta] == K || rank[tb] == K || (rank[ta] + 1 != rank[tb] && rank[tb] + 1 != rank[ta]))
+      continue;
+    const std::size_t first = rank[ta] < rank[tb] ? ta : tb;
+    const double l = std::sqrt(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h))));
+    shared_length[first] += l;
+    shared_curvature[first] += l * crease_curvature(m, e);
+  }
+
+  // merges: neighbours with no concave crease between them, each too narrow, together one tooth
+  for(std::size_t i = 0; i + 1 < order.size(); ++i)
+  {
+    const std::size_t t = order[i], u = order[i + 1];
+    if(busy[t] || busy[u] || r[t].spread <= 0 || r[u].spread <= 0 || shared_length[t] < o.minimum_shared_length)
+      continue;
+    const double crease = shared_curvature[t] / shared_length[t];
+    if(crease > 0. || r[t].deviation() > -o.merge_deviation || r[u].deviation() > -o.merge_deviation)
+      continue;
+    const double width = (std::max)(r[t].end, r[u].end) - (std::min)(r[t].begin, r[u].begin);
+    // as wide as one tooth of either position
+    const double zt = (width - r[t].expected) / r[t].spread, zu = (width - r[u].expected) / r[u].spread;
+    const double z = std::abs(zt) <= std::abs(zu) ? zt : zu;
+    if(std::abs(z) > o.fit_deviation)
+      continue;
+    Review_action a;
+    a.kind = Review_action::MERGE;
+    a.tooth = r[t].area >= r[u].area ? t : u;
+    a.other = a.tooth == t ? u : t;
+    a.width = width;
+    a.deviation = z;
+    a.crease = crease;
+    char text[240];
+    std::snprintf(text, sizeof(text), "teeth %d and %d (labels %zu, %zu): %.1f and %.1f mm wide (%.1f and %.1f SD), no "
+                  "concave crease between them (%.2f /mm), together %.1f mm (%.1f SD): merged",
+                  teeth[t].fdi, teeth[u].fdi, t + 1, u + 1, r[t].end - r[t].begin, r[u].end - r[u].begin,
+                  r[t].deviation(), r[u].deviation(), crease, width, z);
+    a.description = text;
+    actions.push_back(a);
+    busy[t] = busy[u] = 1;
+  }
+  // splits: a region too wide, at the most concave cross-section that leaves two parts each the
+  // width of a tooth (the kept one of its position, the other of the next position on its side),
+  // when the other part has a crown (as above)
+  for(std::size_t t : wide)
+  {
+    if(busy[t] || wide_edges[t].empty())
+      continue;
+    const int position = teeth[t].fdi % 10;
+    const double step = 0.5;
+    const std::size_t bins = std::size_t(std::ceil((r[t].end - r[t].begin) / step)) + 1;
+    // the cross-sections that leave two parts of a tooth's width each (the widths alone): none,
+    // and nothing else is measured
+    // (whether both fit, the kept part's and the other's deviations)
+    const auto part_widths_fit = [&](double x, int& side) -> std::array<double, 3> {
+      side = seed_arc[t] < x ? 1 : -1; // the part without the seeds is the new one
+      const double keep = side > 0 ? x - r[t].begin : r[t].end - x, far = side > 0 ? r[t].end - x : x - r[t].begin;
+      const double far_mid = x + side * far / 2, keep_mid = x - side * keep / 2;
+      const bool outwards = std::abs(far_mid - arch.midline_position) > std::abs(keep_mid - arch.midline_position);
+      const int far_position = outwards ? position + 1 : (std::max)(1, position - 1);
+      if(far_position > 8)
+        return {0., 0., 0.};
+      const double keep_z = (keep - r[t].expected) / r[t].spread;
+      const double crowd = far_position <= 3 ? arch.anterior_crowding : 1.;
+      const double size = arch.tooth_scale * crowd;
+      const double far_expected = size * typical_crown_width(arch.jaw, far_position);
+      const double sp = crown_width_spread(far_position) * size;
+      const double far_z = (far - far_expected) / std::sqrt(sp * sp + o.width_measurement * o.width_measurement);
+      return {std::abs(keep_z) <= o.fit_deviation && std::abs(far_z) <= o.fit_deviation ? 1. : 0., keep_z, far_z};
+    };
+    bool any = false;
+    for(std::size_t b = 0; b < bins && !any; ++b)
+    {
+      int side = 0;
+      any = part_widths_fit(r[t].begin + double(b) * step, side)[0] > 0;
+    }
+    if(!any)
+      continue;
+    // the arc length of the region's vertices (each searched from the last one's sample)
+    std::unordered_map<std::size_t, double> vertex_arc;
+    std::size_t hint = std::size_t(-1);
+    for(Mesh::Face_index f : tooth_faces)
+      if(labels[f] == int(t) + 1)
+        for(Mesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(f), m))
+          if(vertex_arc.find(std::size_t(v)) == vertex_arc.end())
+            vertex_arc[std::size_t(v)] = arc_position(arch, frame, m.point(v), &hint);
+    std::vector<double> length(bins, 0.), curvature(bins, 0.);
+    for(std::size_t ei : wide_edges[t])
+    {
+      const Mesh::Edge_index e(static_cast<Mesh::size_type>(ei));
+      const Mesh::Halfedge_index h = m.halfedge(e);
+      double s0 = vertex_arc[std::size_t(m.source(h))], s1 = vertex_arc[std::size_t(m.target(h))];
+      if(s0 > s1)
+        std::swap(s0, s1);
+      const double l = std::sqrt(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h))));
+      const double k = crease_curvature(m, e);
+      // the cross-sections it crosses: begin + b * step in (s0, s1]
+      const double first = std::floor((s0 - r[t].begin) / step) + 1, last = std::floor((s1 - r[t].begin) / step);
+      for(double b = (std::max)(0., first); b <= last && b < double(bins); b += 1.)
+      {
+        length[std::size_t(b)] += l;
+        curvature[std::size_t(b)] += l * k;
+      }
+    }
+    // the region's faces: arc length (of their corners' mean), height, area
+    std::vector<std::array<double, 3> > faces_of;
+    for(Mesh::Face_index f : tooth_faces)
+      if(labels[f] == int(t) + 1)
+      {
+        double a = 0;
+        for(Mesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(f), m))
+          a += vertex_arc[std::size_t(v)];
+        faces_of.push_back({a / 3., face_height[f], face_area[f]});
+      }
+    double best = 0, best_keep = 0, best_far = 0;
+    std::size_t at = bins;
+    int best_side = 1;
+    for(std::size_t b = 0; b < bins; ++b)
+    {
+      if(length[b] <= 0)
+        continue;
+      const double x = r[t].begin + double(b) * step, k = curvature[b] / length[b];
+      if(!(k > best))
+        continue;
+      int side = 0;
+      const auto fit = part_widths_fit(x, side);
+      if(!(fit[0] > 0))
+        continue;
+      const double keep_z = fit[1], far_z = fit[2];
+      // the far part's crown
+      double area = 0, below = 0, top = -std::numeric_limits<double>::infinity();
+      for(const auto& fa : faces_of)
+        if(side > 0 ? fa[0] > x : fa[0] < x)
+        {
+          area += fa[2];
+          top = (std::max)(top, fa[1]);
+          if(fa[1] < reference[t])
+            below += fa[2];
+        }
+      if(!(area > 0) || below > o.below_share * area || top < reference[t] + o.minimum_crown_height)
+        continue;
+      best = k;
+      at = b;
+      best_keep = keep_z;
+      best_far = far_z;
+      best_side = side;
+    }
+    if(at == bins)
+      continue;
+    Review_action a;
+    a.kind = Review_action::SPLIT;
+    a.tooth = t;
+    a.split_at = r[t].begin + double(at) * step;
+    a.far_side = best_side;
+    a.width = r[t].end - r[t].begin;
+    a.deviation = r[t].deviation();
+    a.crease = best;
+    char text[300];
+    std::snprintf(text, sizeof(text), "tooth %d (label %zu): %.1f mm wide along the arch (%.1f SD over %.1f mm), a "
+                  "concave crease across it (%.2f /mm) at %.1f mm leaves parts of %.1f and %.1f SD of their positions' widths: split",
+                  teeth[t].fdi, t + 1, a.width, r[t].deviation(), r[t].expected, best, a.split_at, best_keep, best_far);
+    a.description = text;
+    actions.push_back(a);
+    busy[t] = 1;
+  }
+  if(measures)
+    *measures = r;
+  return actions;
+}
+
+} // namespace internal
+} // namespace Dental_segmentation
+} // namespace CGAL
+
+#endif // CGAL_DENTAL_SEGMENTATION_INTERNAL_TOOTH_REVIEW_H
