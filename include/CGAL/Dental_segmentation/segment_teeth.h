@@ -1268,6 +1268,20 @@ private:
       \cgalParamType{`double`}
       \cgalParamDefault{14}
     \cgalParamNEnd
+    \cgalParamNBegin{review_teeth}
+      \cgalParamDescription{whether the first result is checked against the arch model and the field
+        solved again when the check changed something (`Segmentation::review()`): a region more than
+        3 standard deviations wider than its position's typical width is split at the most concave
+        cross-section that leaves two parts of a tooth's width each (within 2 SD of the kept
+        tooth's position and of the next one on the other part's side) with a crown on the new part;
+        two neighbouring regions with no concave crease between them (the mean curvature across
+        their common boundary is not concave), each more than 2 SD narrower than its position and
+        together within 2 SD of one of the two, are merged; a region more than half of whose area
+        lies below the mean margin of its neighbouring teeth and whose highest point stands less
+        than 1.5 mm above it (no crown) goes back to the gingiva}
+      \cgalParamType{`bool`}
+      \cgalParamDefault{`true`}
+    \cgalParamNEnd
     \cgalParamNBegin{up_direction}
       \cgalParamDescription{a hint: the direction from the gum towards the biting surfaces}
       \cgalParamType{`CGAL::Epick::Vector_3`}
