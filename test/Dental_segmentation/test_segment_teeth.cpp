@@ -680,7 +680,7 @@ TEST(SegmentTeeth, NamedParametersReachTheStages)
   const auto s = DS::segment_teeth(g.mesh, CGAL::make_property_map(labels),
                                    DS::parameters::progress_callback(progress, DS::parameters::isoline_count(20)));
   EXPECT_EQ(stages, (std::vector<std::string>{"detection", "gingiva cut", "field factorisation", "field solve",
-                                               "boundaries"}));
+                                               "boundaries", "review"}));
   for(const auto& t : s.teeth())
     EXPECT_EQ(t.isoloops.levels.size(), 20u);
   // plain cotangent weights through weight_traits: a different segmentation type, still labels

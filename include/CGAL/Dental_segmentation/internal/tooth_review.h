@@ -271,6 +271,15 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
     face_height[f] = frame.height(CGAL::centroid(a, b, c));
     r[std::size_t(labels[f] - 1)].area += face_area[f];
   }
+  // an action on tooth t's region, with its width and deviation
+  const auto region_action = [&](Review_action::Kind kind, std::size_t t) {
+    Review_action a;
+    a.kind = kind;
+    a.tooth = t;
+    a.width = r[t].end - r[t].begin;
+    a.deviation = r[t].deviation();
+    return a;
+  };
   std::vector<char> busy(K, 0);
   // per tooth: its highest face centroid, and its area below its neighbours' mean margin (below)
   std::vector<double> top_height(K, -std::numeric_limits<double>::infinity()), below_area(K, 0.);
@@ -310,11 +319,7 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
     const double share = below_area[t] / r[t].area;
     if(share > o.below_share && top < ref + o.minimum_crown_height)
     {
-      Review_action a;
-      a.kind = Review_action::TO_GINGIVA;
-      a.tooth = t;
-      a.width = r[t].end - r[t].begin;
-      a.deviation = r[t].deviation();
+      Review_action a = region_action(Review_action::TO_GINGIVA, t);
       a.below = share;
       char text[200];
       std::snprintf(text, sizeof(text), "tooth %d (label %zu): %.0f %% of its %.1f mm^2 below its neighbours' margins "
@@ -504,13 +509,9 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
     }
     if(at == bins)
       continue;
-    Review_action a;
-    a.kind = Review_action::SPLIT;
-    a.tooth = t;
+    Review_action a = region_action(Review_action::SPLIT, t);
     a.split_at = r[t].begin + double(at) * step;
     a.far_side = best_side;
-    a.width = r[t].end - r[t].begin;
-    a.deviation = r[t].deviation();
     a.crease = best;
     char text[300];
     std::snprintf(text, sizeof(text), "tooth %d (label %zu): %.1f mm wide along the arch (%.1f SD over %.1f mm), a "
