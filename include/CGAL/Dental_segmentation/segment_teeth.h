@@ -169,7 +169,7 @@ public:
     double factor = 0;     ///< step 4: building the Laplacian and factoring it
     double solve = 0;      ///< step 4: the solve
     double boundaries = 0; ///< step 5: isoloops and labels
-    double review = 0;     ///< the check against the arch model, with the field solved again when it changed something
+    double review = 0;     ///< the check against the arch model (when it changed something, the field's factorisation, solve and boundaries again count in theirs)
     double total = 0;      ///< all of it
   };
 
@@ -205,6 +205,7 @@ public:
       const internal::Detection_options o = internal::detection_options(np);
       m_state->cap_radius = o.seed_radius;
       m_state->cap_depth = o.seed_depth;
+      m_state->review_options.width_measurement = o.arch_model.width_measurement;
     }
     CGAL::Real_timer total, timer;
     total.start();
@@ -321,29 +322,18 @@ public:
         throw Input_error("segment_teeth(): no tooth found (no seed patch has a face of its own)");
       alternate_values(kept);
       m_state->records = std::move(kept);
-      timer.reset();
-      find_distant_gingiva();
-      apply_constraints();
-      m_state->field->precompute();
-      m_state->times.factor += timer.time();
-      solve_and_extract(true);
+      solve_again();
     }
     // the result checked against the arch model: splits, merges, regions without a crown; then
     // the field is factored and solved again
     if(parameters::choose_parameter(parameters::get_parameter(np, internal_np::review_teeth), true))
     {
       timer.reset();
-      const double factor_before = m_state->times.factor;
-      if(review_against_model())
-      {
-        find_distant_gingiva();
-        apply_constraints();
-        m_state->field->precompute();
-        m_state->times.factor = factor_before + timer.time();
-        solve_and_extract(true);
-      }
+      const bool changed = review_against_model();
       m_state->times.review = timer.time();
       report("review", m_state->times.review);
+      if(changed)
+        solve_again();
     }
     check_plausibility();
     m_state->times.total = total.time();
@@ -738,6 +728,7 @@ private:
     std::vector<int> kept_labels; // by face of the kept mesh
     std::vector<std::string> warnings;
     Tooth_review review;
+    internal::Tooth_review_options review_options; // its width measurement the arch model's
     internal::Boundary_options options;
     // what the last extraction of the boundaries read, so that a correction redoes only what it changes
     internal::Boundary_cache boundary_cache;
@@ -893,8 +884,6 @@ private:
   void add_crown_cap(std::size_t k, std::vector<std::size_t>& patch) const
   {
     const Kept_mesh& km = m_state->cut.mesh;
-    const Occlusal_frame& frame = m_state->detection.frame;
-    const double floor = frame.height(km.point(kept_index(k))) - m_state->cap_depth;
     const std::vector<int>& labels = m_state->kept_labels;
     // the label of most of k's faces (the lowest among equals)
     std::map<int, std::size_t> around;
@@ -915,11 +904,26 @@ private:
           return false;
       return true;
     };
+    const std::vector<std::size_t> cap = crown_cap(k, in_region);
+    patch.insert(patch.end(), cap.begin(), cap.end());
+  }
+
+  // the crown cap around the kept vertex k, as a detected tooth's seed patch: the vertices
+  // connected to k within cap_radius (along the mesh's edges) through vertices that `allowed`
+  // accepts and that are no lower than cap_depth below k in the occlusal frame, k included
+  template <typename Allowed>
+  std::vector<std::size_t> crown_cap(std::size_t k, const Allowed& allowed) const
+  {
+    const Kept_mesh& km = m_state->cut.mesh;
+    const Occlusal_frame& frame = m_state->detection.frame;
+    const double floor = frame.height(km.point(kept_index(k))) - m_state->cap_depth;
     Reached_distances d;
     grow_distances(std::vector<std::size_t>(1, k), m_state->cap_radius,
-                   [&](Kept_mesh::Vertex_index u) { return frame.height(km.point(u)) >= floor && in_region(u); }, d);
+                   [&](Kept_mesh::Vertex_index u) { return frame.height(km.point(u)) >= floor && allowed(u); }, d);
+    std::vector<std::size_t> cap;
     for(const auto& e : d.d)
-      patch.push_back(e.first);
+      cap.push_back(e.first);
+    return cap;
   }
 
   // whether a vertex of the distant gingiva is within gingiva_distance (straight, so at least as
@@ -958,9 +962,8 @@ private:
       teeth.push_back(r);
       loops.push_back(&st.teeth[t].isoloops.loops);
     }
-    internal::Tooth_review_options o;
     const std::vector<internal::Review_action> actions =
-        internal::review_teeth(km, st.kept_labels, frame, arch, teeth, loops, o);
+        internal::review_teeth(km, st.kept_labels, frame, arch, teeth, loops, st.review_options);
     if(actions.empty())
       return false;
     std::vector<std::pair<std::size_t, Tooth_record> > inserted; // before index, record
@@ -977,53 +980,32 @@ private:
       }
       else if(a.kind == internal::Review_action::MERGE)
       {
-        Tooth_record& other = st.records[a.other];
-        r.seeds.insert(r.seeds.end(), other.seeds.begin(), other.seeds.end());
-        std::sort(r.seeds.begin(), r.seeds.end());
-        r.seeds.erase(std::unique(r.seeds.begin(), r.seeds.end()), r.seeds.end());
-        other.seeds.clear();
+        merge_teeth(int(a.tooth) + 1, int(a.other) + 1); // (values given again below)
         ++st.review.merges;
       }
       else
       {
-        // the far part's crown top: its highest vertex, and the vertices connected to it within
-        // seed_radius through the far part no lower than seed_depth below it
-        const auto far = [&](std::size_t v) {
-          const double s = internal::arc_position(arch, frame, km.point(kept_index(v)));
-          return a.far_side > 0 ? s > a.split_at : s < a.split_at;
-        };
-        std::vector<char> in_region(km.number_of_vertices(), 0);
-        for(auto f : km.faces())
-          if(st.kept_labels[std::size_t(f)] == int(a.tooth) + 1)
-            for(auto v : CGAL::vertices_around_face(km.halfedge(f), km))
-              in_region[std::size_t(v)] = 1;
+        // the new part's crown top: its highest vertex and the crown cap around it, within the part
+        const auto in_part = [&](std::size_t v) { return std::binary_search(a.new_part.begin(), a.new_part.end(), v); };
         std::size_t top = no_vertex;
         double top_height = -std::numeric_limits<double>::infinity();
-        for(std::size_t v = 0; v < in_region.size(); ++v)
-          if(in_region[v] && frame.height(km.point(kept_index(v))) > top_height && far(v))
+        for(std::size_t v : a.new_part)
+          if(frame.height(km.point(kept_index(v))) > top_height)
           {
             top = v;
             top_height = frame.height(km.point(kept_index(v)));
           }
         std::vector<std::size_t> kept_seeds;
         for(std::size_t v : r.seeds)
-          if(!far(v))
+          if(!in_part(v))
             kept_seeds.push_back(v);
         if(top == no_vertex || kept_seeds.empty())
           continue;
-        Reached_distances d;
-        grow_distances(std::vector<std::size_t>(1, top), st.cap_radius,
-                       [&](Kept_mesh::Vertex_index u) {
-                         return in_region[std::size_t(u)] && far(std::size_t(u)) &&
-                                frame.height(km.point(u)) >= top_height - st.cap_depth;
-                       },
-                       d);
         Tooth_record n;
-        n.fdi = split_neighbour_fdi(r.fdi, a);
+        n.fdi = a.new_fdi;
         n.tooth_class = n.fdi == 0 ? Tooth_class::MOLAR : tooth_class_of_fdi(n.fdi);
         n.detection_confidence = r.detection_confidence;
-        for(const auto& e : d.d)
-          n.seeds.push_back(e.first);
+        n.seeds = crown_cap(top, [&](Kept_mesh::Vertex_index u) { return in_part(std::size_t(u)); });
         std::sort(n.seeds.begin(), n.seeds.end());
         r.seeds = kept_seeds;
         inserted.push_back({a.far_side > 0 ? a.tooth + 1 : a.tooth, n});
@@ -1043,29 +1025,17 @@ private:
     return true;
   }
 
-  // the FDI number of the part split off tooth `fdi`: the next position away from the midline when
-  // that part lies farther from it, the previous one (or the other side's central incisor) when
-  // nearer; 0 when that number is another tooth's or out of range
-  int split_neighbour_fdi(int fdi, const internal::Review_action& a) const
+  // after the teeth changed at construction: the gum far from them again, and the field factored
+  // (counted in the factorisation's time), solved and its boundaries extracted again
+  void solve_again()
   {
-    if(fdi < 11)
-      return 0;
-    const Dental_arch& arch = m_state->detection.arch;
-    const int quadrant = fdi / 10, position = fdi % 10;
-    const double mid = arch.midline_position;
-    const double near_end = a.far_side > 0 ? a.split_at + 1. : a.split_at - 1.;
-    const double rest_end = a.far_side > 0 ? a.split_at - 1. : a.split_at + 1.;
-    int n = 0;
-    if(std::abs(near_end - mid) > std::abs(rest_end - mid))
-      n = position < 8 ? 10 * quadrant + position + 1 : 0;
-    else if(position > 1)
-      n = 10 * quadrant + position - 1;
-    else
-      n = 10 * (quadrant % 2 == 1 ? quadrant + 1 : quadrant - 1) + 1;
-    for(const Tooth_record& r : m_state->records)
-      if(r.fdi == n)
-        return 0;
-    return n;
+    CGAL::Real_timer timer;
+    timer.start();
+    find_distant_gingiva();
+    apply_constraints();
+    m_state->field->precompute();
+    m_state->times.factor += timer.time();
+    solve_and_extract(true);
   }
 
   void drop_teeth_without_seeds()

@@ -203,6 +203,20 @@ inline double typical_crown_width(Jaw jaw, int position)
 // third molars, whose size varies most
 inline double crown_width_spread(int position) { return position <= 5 ? 0.5 : position <= 7 ? 0.6 : 0.9; }
 
+// the width a tooth at `position` (1..8) takes along the arch, and its SD: the typical width times
+// the patient's tooth size (and, for the incisors and canines, the crowding), give or take the
+// population's spread (scaled alike) and the measurement's
+struct Expected_width
+{
+  double mean = 0, sd = 0;
+};
+inline Expected_width expected_crown_width(Jaw jaw, int position, double scale, double crowding, double measurement)
+{
+  const double size = position <= 3 ? scale * crowding : scale;
+  const double sp = crown_width_spread(position) * size;
+  return {size * typical_crown_width(jaw, position), std::sqrt(sp * sp + measurement * measurement)};
+}
+
 // the cusps of a crown at each position (an incisor's incisal edge counts one), after Wheeler's
 // Dental Anatomy: upper premolars have two, the lower first premolar one large and one small, the
 // lower second two or three; upper molars four, the lower first molar five, the second four
@@ -312,11 +326,10 @@ inline Labelling best_labelling(const Arch_profile& p, const std::vector<Arch_ca
   for(int k = 0; k < 16; ++k)
   {
     const int q = position_of_slot(k);
-    const double size = q <= 3 ? scale * crowding : scale;
-    mu[k] = size * typical_crown_width(jaw, q);
+    const Expected_width w = expected_crown_width(jaw, q, scale, crowding, o.width_measurement);
+    mu[k] = w.mean;
+    sigma[k] = w.sd;
     cusps[k] = o.cusp_detection * typical_cusps(jaw, q);
-    const double sp = crown_width_spread(q) * size;
-    sigma[k] = std::sqrt(sp * sp + o.width_measurement * o.width_measurement);
     cumulative_missing[k + 1] = cumulative_missing[k] + (q == 8 ? -o.third_molar_cost : o.missing_cost);
     cumulative_width[k + 1] = cumulative_width[k] + mu[k];
   }

@@ -25,6 +25,20 @@ namespace CGAL {
 namespace Dental_segmentation {
 namespace internal {
 
+// the normal curvature across an edge between faces f and g (1/mm): their dihedral angle over the
+// distance between their centroids `cf` and `cg`, positive on a concave edge (a valley: the far
+// vertex `far` of g, seen from the edge's point `p`, is on the outer side of f's plane) and
+// negative on a convex one; `nf`, `ng` the faces' unit normals
+template <typename Vector, typename Point>
+double crease_curvature(const Vector& nf, const Vector& ng, const Point& p, const Point& far, const Point& cf,
+                        const Point& cg)
+{
+  double dihedral = std::acos((std::max)(-1., (std::min)(1., CGAL::to_double(nf * ng))));
+  if(CGAL::to_double(nf * (far - p)) < 0)
+    dihedral = -dihedral;
+  return dihedral / (std::max)(1e-9, std::sqrt(CGAL::to_double(CGAL::squared_distance(cf, cg))));
+}
+
 // cotangent of the angle at the vertex opposite to h in its face; +infinity for a degenerate
 // (zero-area) face, 0 for a border halfedge
 template <typename TriangleMesh, typename VertexPointMap>

@@ -11,6 +11,7 @@
 #define CGAL_DENTAL_SEGMENTATION_INTERNAL_TOOTH_BOUNDARIES_CORE_IMPL_H
 
 #include <CGAL/Dental_segmentation/internal/tooth_boundaries_core.h>
+#include <CGAL/Dental_segmentation/internal/edge_geometry.h>
 #include <CGAL/Dental_segmentation/internal/level_sets.h>
 #include <CGAL/Dental_segmentation/internal/parallel.h>
 #include <CGAL/Dental_segmentation/Error.h>
@@ -175,11 +176,8 @@ inline std::vector<double> edge_cut_costs(const Mesh& mesh, const std::vector<Ep
     const Face f = mesh.face(h), g = mesh.face(o);
     const Epick::Point_3& p = mesh.point(mesh.source(h));
     const double length = std::sqrt(CGAL::squared_distance(p, mesh.point(mesh.target(h))));
-    double dihedral = std::acos((std::max)(-1., (std::min)(1., normal[f] * normal[g])));
-    // concave when the far vertex of g is on the outer side of f's plane
-    if(normal[f] * (mesh.point(mesh.target(mesh.next(o))) - p) < 0)
-      dihedral = -dihedral;
-    const double k = dihedral / (std::max)(1e-9, std::sqrt(CGAL::squared_distance(centroid[f], centroid[g])));
+    const double k = crease_curvature(normal[f], normal[g], p, mesh.point(mesh.target(mesh.next(o))), centroid[f],
+                                      centroid[g]);
     cost[e] = length * std::exp((std::max)(-3., (std::min)(3., -k / curvature)));
   }
   return cost;

@@ -24,19 +24,19 @@
 // them and solves again.
 
 #include <CGAL/Dental_segmentation/internal/arch_model.h>
+#include <CGAL/Dental_segmentation/internal/edge_geometry.h>
 #include <CGAL/Dental_segmentation/internal/tooth_detection_core.h>
 #include <CGAL/Dental_segmentation/gingiva_cut.h>
 
 #include <CGAL/Polygon_mesh_processing/compute_normal.h>
 
 #include <algorithm>
-#include <unordered_map>
 #include <array>
-#include <cstdio>
-#include <cstdlib>
 #include <cmath>
+#include <cstdio>
 #include <limits>
 #include <string>
+#include <unordered_map>
 #include <vector>
 
 namespace CGAL {
@@ -49,7 +49,7 @@ struct Tooth_review_options
   double merge_deviation = 2.0;     // SD below it: a region this narrow is part of a tooth
   double fit_deviation = 2.0;       // SD: the union of two merged parts fits one tooth within this
   double below_share = 0.5;         // share of a region's area below its neighbours' margins: no crown
-  double width_measurement = 0.7;   // mm: SD of a width read along the arch (the arch model's)
+  double width_measurement = Arch_model_options().width_measurement; // mm: SD of a width read along the arch (give the arch model's)
   double minimum_shared_length = 1.0; // mm of common boundary for two regions to be neighbours
   double minimum_crown_height = 1.5; // mm: a crown's highest point stands at least this much above its neighbours' margins
 };
@@ -74,6 +74,8 @@ struct Review_action
   std::size_t other = 0;      // MERGE: the tooth merged into `tooth`
   double split_at = 0;        // SPLIT: arc length of the crease, mm
   int far_side = 1;           // SPLIT: +1 the part beyond split_at along the arch is new, -1 the part before
+  std::vector<std::size_t> new_part; // SPLIT: the region's kept vertices on the new part's side, sorted
+  int new_fdi = 0;            // SPLIT: the new part's FDI number (the next position on its side; 0 when another tooth's)
   double width = 0;           // mm along the arch: the region's (SPLIT, TO_GINGIVA) or the union's (MERGE)
   double deviation = 0;       // SD: the region's width against its position (the union's for MERGE)
   double crease = 0;          // 1/mm: the mean curvature across the crease (SPLIT) or the common boundary (MERGE)
@@ -171,26 +173,34 @@ inline double arc_position(const Dental_arch& arch, const Occlusal_frame& frame,
   return arch.spacing * (double(a) + u);
 }
 
-// the normal curvature across the kept mesh's edge e (1/mm): its dihedral angle over the distance
-// between its faces' centroids, positive on a concave edge (a valley), as the refinement's costs
+// the normal curvature across the kept mesh's edge e (1/mm), positive on a concave edge, as the
+// refinement's costs read it (edge_geometry.h); 0 on the border
 inline double crease_curvature(const Gingiva_cut::Mesh& m, Gingiva_cut::Mesh::Edge_index e)
 {
   typedef Gingiva_cut::Mesh Mesh;
   const Mesh::Halfedge_index h = m.halfedge(e), o = m.opposite(h);
   if(m.is_border(h) || m.is_border(o))
     return 0.;
-  const Mesh::Face_index f = m.face(h), g = m.face(o);
-  const Epick::Vector_3 nf = CGAL::Polygon_mesh_processing::compute_face_normal(f, m);
-  const Epick::Vector_3 ng = CGAL::Polygon_mesh_processing::compute_face_normal(g, m);
-  const Epick::Point_3& p = m.point(m.source(h));
-  double dihedral = std::acos((std::max)(-1., (std::min)(1., nf * ng)));
-  if(nf * (m.point(m.target(m.next(o))) - p) < 0)
-    dihedral = -dihedral;
   auto centroid = [&](Mesh::Face_index x) {
     const Mesh::Halfedge_index k = m.halfedge(x);
     return CGAL::centroid(m.point(m.source(k)), m.point(m.target(k)), m.point(m.target(m.next(k))));
   };
-  return dihedral / (std::max)(1e-9, std::sqrt(CGAL::squared_distance(centroid(f), centroid(g))));
+  const Mesh::Face_index f = m.face(h), g = m.face(o);
+  return crease_curvature(CGAL::Polygon_mesh_processing::compute_face_normal(f, m),
+                          CGAL::Polygon_mesh_processing::compute_face_normal(g, m), m.point(m.source(h)),
+                          m.point(m.target(m.next(o))), centroid(f), centroid(g));
+}
+
+// the FDI number of the tooth next to `fdi` (11-48) at `position` (its own +-1: a central
+// incisor's neighbour towards the midline is the other side's), 0 when out of range
+inline int neighbour_fdi(int fdi, int position)
+{
+  const int quadrant = fdi / 10, own = fdi % 10;
+  if(fdi < 11 || position < 1 || position > 8)
+    return 0;
+  if(own == 1 && position == 1)
+    return 10 * (quadrant % 2 == 1 ? quadrant + 1 : quadrant - 1) + 1;
+  return 10 * quadrant + position;
 }
 
 // the checks; `labels` by kept face (0 gingiva, t + 1 tooth t), `loops` per tooth its boundary
@@ -234,11 +244,10 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
     const int position = teeth[t].fdi % 10;
     if(position >= 1 && position <= 8)
     {
-      const double crowd = position <= 3 ? arch.anterior_crowding : 1.;
-      const double size = arch.tooth_scale * crowd;
-      r[t].expected = size * typical_crown_width(arch.jaw, position);
-      const double sp = crown_width_spread(position) * size;
-      r[t].spread = std::sqrt(sp * sp + o.width_measurement * o.width_measurement);
+      const Expected_width w =
+          expected_crown_width(arch.jaw, position, arch.tooth_scale, arch.anterior_crowding, o.width_measurement);
+      r[t].expected = w.mean;
+      r[t].spread = w.sd;
     }
   }
   // the teeth in arch order (by the centroid of their seeds)
@@ -303,16 +312,16 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
     reference[t] = n > 0 ? ref / n : r[t].margin;
   }
   for(Mesh::Face_index f : tooth_faces)
-    {
-      const std::size_t t = std::size_t(labels[f] - 1);
-      top_height[t] = (std::max)(top_height[t], face_height[f]);
-      if(face_height[f] < reference[t])
-        below_area[t] += face_area[f];
-    }
-  // no crown: most of the area below the neighbours' margins, and the highest point hardly above them
-  for(std::size_t i = 0; i < order.size(); ++i)
   {
-    const std::size_t t = order[i];
+    const std::size_t t = std::size_t(labels[f] - 1);
+    top_height[t] = (std::max)(top_height[t], face_height[f]);
+    if(face_height[f] < reference[t])
+      below_area[t] += face_area[f];
+  }
+  // no crown: most of the area below the neighbours' margins, and the highest point hardly above
+  // them (a tooth with no neighbour has nothing to be compared with)
+  for(std::size_t t : order)
+  {
     if(order.size() < 2 || !(r[t].area > 0))
       continue;
     const double ref = reference[t], top = top_height[t];
@@ -345,31 +354,30 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
   // each edge of the teeth's faces once: from the face with the lower index, or the only one
   for(Mesh::Face_index f : tooth_faces)
     for(Mesh::Halfedge_index h : CGAL::halfedges_around_face(m.halfedge(f), m))
-  {
-    const Mesh::Halfedge_index g = m.opposite(h);
-    if(m.is_border(g))
-      continue;
-    const int a = labels[f], b = labels[m.face(g)];
-    if(b > 0 && std::size_t(b) <= K && m.face(g) < f)
-      continue; // seen from g's face
-    const Mesh::Edge_index e = m.edge(h);
-    if(a == b)
     {
-      if(is_wide[std::size_t(a - 1)])
-        wide_edges[std::size_t(a - 1)].push_back(std::size_t(e));
-      continue;
-    }
-    if(b <= 0 || std::size_t(b) > K)
-      continue;
+      const Mesh::Halfedge_index g = m.opposite(h);
+      if(m.is_border(g))
+        continue;
+      const int a = labels[f], b = labels[m.face(g)];
+      if(b > 0 && std::size_t(b) <= K && m.face(g) < f)
+        continue; // seen from g's face
+      const Mesh::Edge_index e = m.edge(h);
+      if(a == b)
+      {
+        if(is_wide[std::size_t(a - 1)])
+          wide_edges[std::size_t(a - 1)].push_back(std::size_t(e));
+        continue;
+      }
+      if(b <= 0 || std::size_t(b) > K)
+        continue;
       const std::size_t ta = std::size_t(a - 1), tb = std::size_t(b - 1);
-    if(rank[ta] == K || rank[tb] == K || (rank[ta] + 1 != rank[tb] && rank[tb] + 1 != rank[ta]))
-      continue;
-    const std::size_t first = rank[ta] < rank[tb] ? ta : tb;
-    const double l = std::sqrt(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h))));
-    shared_length[first] += l;
-    shared_curvature[first] += l * crease_curvature(m, e);
-  }
-
+      if(rank[ta] == K || rank[tb] == K || (rank[ta] + 1 != rank[tb] && rank[tb] + 1 != rank[ta]))
+        continue;
+      const std::size_t first = rank[ta] < rank[tb] ? ta : tb;
+      const double l = std::sqrt(CGAL::squared_distance(m.point(m.source(h)), m.point(m.target(h))));
+      shared_length[first] += l;
+      shared_curvature[first] += l * crease_curvature(m, e);
+    }
   // merges: neighbours with no concave crease between them, each too narrow, together one tooth
   for(std::size_t i = 0; i + 1 < order.size(); ++i)
   {
@@ -411,31 +419,34 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
     const int position = teeth[t].fdi % 10;
     const double step = 0.5;
     const std::size_t bins = std::size_t(std::ceil((r[t].end - r[t].begin) / step)) + 1;
-    // the cross-sections that leave two parts of a tooth's width each (the widths alone): none,
-    // and nothing else is measured
-    // (whether both fit, the kept part's and the other's deviations)
-    const auto part_widths_fit = [&](double x, int& side) -> std::array<double, 3> {
-      side = seed_arc[t] < x ? 1 : -1; // the part without the seeds is the new one
-      const double keep = side > 0 ? x - r[t].begin : r[t].end - x, far = side > 0 ? r[t].end - x : x - r[t].begin;
-      const double far_mid = x + side * far / 2, keep_mid = x - side * keep / 2;
-      const bool outwards = std::abs(far_mid - arch.midline_position) > std::abs(keep_mid - arch.midline_position);
-      const int far_position = outwards ? position + 1 : (std::max)(1, position - 1);
-      if(far_position > 8)
-        return {0., 0., 0.};
-      const double keep_z = (keep - r[t].expected) / r[t].spread;
-      const double crowd = far_position <= 3 ? arch.anterior_crowding : 1.;
-      const double size = arch.tooth_scale * crowd;
-      const double far_expected = size * typical_crown_width(arch.jaw, far_position);
-      const double sp = crown_width_spread(far_position) * size;
-      const double far_z = (far - far_expected) / std::sqrt(sp * sp + o.width_measurement * o.width_measurement);
-      return {std::abs(keep_z) <= o.fit_deviation && std::abs(far_z) <= o.fit_deviation ? 1. : 0., keep_z, far_z};
+    // cutting at x: the new part's side (the one without the seeds) and position (the next one
+    // away from the midline when it lies farther from it), and both parts' deviations
+    struct Parts
+    {
+      int side = 1, position = 0;
+      double keep_z = 0, new_z = 0;
+      bool fit = false; // both parts of a tooth's width
     };
+    const auto parts_at = [&](double x) {
+      Parts c;
+      c.side = seed_arc[t] < x ? 1 : -1;
+      const double keep = c.side > 0 ? x - r[t].begin : r[t].end - x, far = c.side > 0 ? r[t].end - x : x - r[t].begin;
+      const double far_mid = x + c.side * far / 2, keep_mid = x - c.side * keep / 2;
+      const bool outwards = std::abs(far_mid - arch.midline_position) > std::abs(keep_mid - arch.midline_position);
+      c.position = outwards ? position + 1 : (std::max)(1, position - 1);
+      if(c.position > 8)
+        return c;
+      const Expected_width w =
+          expected_crown_width(arch.jaw, c.position, arch.tooth_scale, arch.anterior_crowding, o.width_measurement);
+      c.keep_z = (keep - r[t].expected) / r[t].spread;
+      c.new_z = (far - w.mean) / w.sd;
+      c.fit = std::abs(c.keep_z) <= o.fit_deviation && std::abs(c.new_z) <= o.fit_deviation;
+      return c;
+    };
+    // no cross-section leaves two parts of a tooth's width (the widths alone): nothing else is measured
     bool any = false;
     for(std::size_t b = 0; b < bins && !any; ++b)
-    {
-      int side = 0;
-      any = part_widths_fit(r[t].begin + double(b) * step, side)[0] > 0;
-    }
+      any = parts_at(r[t].begin + double(b) * step).fit;
     if(!any)
       continue;
     // the arc length of the region's vertices (each searched from the last one's sample)
@@ -474,9 +485,9 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
           a += vertex_arc[std::size_t(v)];
         faces_of.push_back({a / 3., face_height[f], face_area[f]});
       }
-    double best = 0, best_keep = 0, best_far = 0;
+    double best = 0;
     std::size_t at = bins;
-    int best_side = 1;
+    Parts chosen;
     for(std::size_t b = 0; b < bins; ++b)
     {
       if(length[b] <= 0)
@@ -484,15 +495,13 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
       const double x = r[t].begin + double(b) * step, k = curvature[b] / length[b];
       if(!(k > best))
         continue;
-      int side = 0;
-      const auto fit = part_widths_fit(x, side);
-      if(!(fit[0] > 0))
+      const Parts c = parts_at(x);
+      if(!c.fit)
         continue;
-      const double keep_z = fit[1], far_z = fit[2];
-      // the far part's crown
+      // the new part's crown
       double area = 0, below = 0, top = -std::numeric_limits<double>::infinity();
       for(const auto& fa : faces_of)
-        if(side > 0 ? fa[0] > x : fa[0] < x)
+        if(c.side > 0 ? fa[0] > x : fa[0] < x)
         {
           area += fa[2];
           top = (std::max)(top, fa[1]);
@@ -503,20 +512,26 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
         continue;
       best = k;
       at = b;
-      best_keep = keep_z;
-      best_far = far_z;
-      best_side = side;
+      chosen = c;
     }
     if(at == bins)
       continue;
     Review_action a = region_action(Review_action::SPLIT, t);
     a.split_at = r[t].begin + double(at) * step;
-    a.far_side = best_side;
+    a.far_side = chosen.side;
     a.crease = best;
+    for(const auto& va : vertex_arc)
+      if(a.far_side > 0 ? va.second > a.split_at : va.second < a.split_at)
+        a.new_part.push_back(va.first);
+    std::sort(a.new_part.begin(), a.new_part.end());
+    a.new_fdi = neighbour_fdi(teeth[t].fdi, chosen.position);
+    for(const Reviewed_tooth& other : teeth)
+      if(other.fdi == a.new_fdi)
+        a.new_fdi = 0;
     char text[300];
     std::snprintf(text, sizeof(text), "tooth %d (label %zu): %.1f mm wide along the arch (%.1f SD over %.1f mm), a "
                   "concave crease across it (%.2f /mm) at %.1f mm leaves parts of %.1f and %.1f SD of their positions' widths: split",
-                  teeth[t].fdi, t + 1, a.width, r[t].deviation(), r[t].expected, best, a.split_at, best_keep, best_far);
+                  teeth[t].fdi, t + 1, a.width, r[t].deviation(), r[t].expected, best, a.split_at, chosen.keep_z, chosen.new_z);
     a.description = text;
     actions.push_back(a);
     busy[t] = 1;
