@@ -6,6 +6,7 @@
 
 #include "test_helpers.h"
 
+#include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
 #include <CGAL/Polygon_mesh_processing/transform.h>
 #include <CGAL/boost/graph/generators.h>
 
@@ -444,6 +445,53 @@ TEST(ToothDetection, FeaturelessBumpsLeaveTheSeedPatch)
   // the threshold is a named parameter of detect_teeth() (a negative one is refused above)
   EXPECT_DOUBLE_EQ(DS::internal::detection_options(DS::parameters::seed_saddle_depth(0.7)).seed_saddle_depth, 0.7);
   EXPECT_DOUBLE_EQ(DS::internal::detection_options(DS::parameters::default_values()).seed_saddle_depth, 0.3);
+}
+
+// a feature is the highest point of the surface around it as reached over the surface: a higher
+// point within feature_radius across the air (a neighbouring crown's flank beside a crowded incisor)
+// does not hide it, a higher point reached over the surface within that radius does
+TEST(ToothDetection, FeaturesAreTopsOverTheSurface)
+{
+  // a bump 1 mm high at the origin, and beside it a ramp 1.6 mm high at x = 1.4 (grid of 0.2 mm)
+  auto height = [](double x, double y) { return x < 1.3 ? std::exp(-(x * x + y * y) / 2.) : 1.6 - 0.2 * (x - 1.4); };
+  // the grid over [-2.4, 40] x [-2.4, 4.4] (as wide as an arch), without the cells between x = 1 and 1.4 below y = 2.4
+  // when `slit`: then the bump and the ramp meet only over 2.4 mm from the bump's top
+  auto surface = [&](bool slit) {
+    std::vector<Point> points;
+    std::vector<std::vector<std::size_t> > faces;
+    const int nx = 212, ny = 34;
+    for(int i = 0; i <= nx; ++i)
+      for(int j = 0; j <= ny; ++j)
+      {
+        const double x = -2.4 + 0.2 * i, y = -2.4 + 0.2 * j;
+        points.push_back(Point(x, y, height(x, y)));
+      }
+    auto id = [&](int i, int j) { return std::size_t(i * (ny + 1) + j); };
+    for(int i = 0; i < nx; ++i)
+      for(int j = 0; j < ny; ++j)
+      {
+        const double x = -2.4 + 0.2 * i, y = -2.4 + 0.2 * j;
+        if(slit && x > 0.99 && x < 1.39 && y < 2.39)
+          continue;
+        faces.push_back({id(i, j), id(i + 1, j), id(i + 1, j + 1)});
+        faces.push_back({id(i, j), id(i + 1, j + 1), id(i, j + 1)});
+      }
+    Mesh m;
+    CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, faces, m);
+    return m;
+  };
+  DS::Occlusal_frame frame;
+  frame.origin = Point(0, 0, 1);
+  auto has_tip_at_origin = [&](const Mesh& m) {
+    for(const auto& f : DS::detect_tooth_features(m, frame, DS::parameters::feature_rim_margin(0.)))
+      if(CGAL::squared_distance(f.point, Point(0, 0, 1)) < 0.01)
+        return true;
+    return false;
+  };
+  // the ramp 1.4 mm away across the slit: the bump's top is a feature
+  EXPECT_TRUE(has_tip_at_origin(surface(true)));
+  // the ramp reached over the surface within 2 mm: it is not
+  EXPECT_FALSE(has_tip_at_origin(surface(false)));
 }
 
 // evaluate_seeds on configurations whose answer is known

@@ -23,8 +23,10 @@ namespace Dental_segmentation {
   \brief detects the tooth feature points of a scan: cusp tips of molars, premolars and canines,
   and the high points of incisal edges.
 
-  A feature is a vertex that is the highest along `frame.up` among all vertices within
-  `feature_radius` (Euclidean), at least 3 mm from the scan's rim (its border loops of 30 mm or
+  A feature is a vertex that is the highest along `frame.up` of the surface within
+  `feature_radius` of it, as reached over the surface (a higher vertex within that distance counts
+  only when a path of vertices within it leads there: the flank of a neighbouring crown across the
+  air, above a crowded lower incisor's edge 1.5 mm away, does not), at least 3 mm from the scan's rim (its border loops of 30 mm or
   more: at the ends of an intraoral arch the scan's edge is often a ridge of gum or cheek as high as
   the crowns; 3 mm rather than 1 mm took the seed vertices on the gingiva of the real scans from 160
   to 130), and at most `feature_depth` below the occlusal plane. The radius is the clustering: each cusp gives one

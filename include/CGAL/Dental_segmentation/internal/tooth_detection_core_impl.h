@@ -102,8 +102,11 @@ private:
   std::unordered_map<std::uint64_t, std::vector<std::size_t> > cells_;
 };
 
-// vertices that are the highest (along `up`) within Euclidean distance `r`, at least
-// `border_margin` from the border
+// vertices that are the highest (along `up`) of the surface within distance `r` of them, at least
+// `border_margin` from the border: no higher vertex within `r` is reached over the surface
+// (through vertices within `r`). A higher point across the air does not count: a crowded lower
+// incisor's edge stands below its neighbour's flank 1.5 mm away, and a straight-line test within
+// `r` took that flank for higher ground (on the 62 real scans: one more tooth found, 15_down's)
 inline std::vector<std::size_t> local_maxima(const Prepared_surface& s, const V3& up, double r,
                                              double border_margin)
 {
@@ -128,16 +131,32 @@ inline std::vector<std::size_t> local_maxima(const Prepared_surface& s, const V3
       candidates.push_back(v);
   }
   std::vector<std::size_t> result;
-  if(candidates.empty())
-    return result;
-  const Point_grid grid(s.p, r);
   const double r2 = r * r;
+  // the surface within `r` of each candidate, walked from it until a higher vertex turns up
+  std::vector<std::size_t> seen(n, n), stack;
   for(std::size_t v : candidates)
   {
     const V3 pv = v3(s.p[v]);
-    const bool top = grid.for_each_near(s.p[v], [&](std::size_t w) {
-      return !((v3(s.p[w]) - pv).squaredNorm() < r2 && higher(w, v));
-    });
+    bool top = true;
+    stack.assign(1, v);
+    seen[v] = v;
+    while(top && !stack.empty())
+    {
+      const std::size_t x = stack.back();
+      stack.pop_back();
+      for(std::size_t w : s.neighbours[x])
+      {
+        if(seen[w] == v || (v3(s.p[w]) - pv).squaredNorm() >= r2)
+          continue;
+        if(higher(w, v))
+        {
+          top = false;
+          break;
+        }
+        seen[w] = v;
+        stack.push_back(w);
+      }
+    }
     if(top)
       result.push_back(v);
   }
