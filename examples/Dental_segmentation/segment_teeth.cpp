@@ -189,6 +189,7 @@ struct Run_options
   DS::internal::Detection_options detection; // its seed_radius and seed_depth
   double gingiva_distance = 14.;
   bool review = true;       // the result checked against the arch model (Segmentation::review())
+  DS::internal::Tooth_review_options review_bounds; // and its bounds
 };
 
 // what one scan writes (empty: not written)
@@ -239,8 +240,8 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
     std::unique_ptr<Segmentation> s;
     try
     {
-      const auto np = P::review_teeth(r.review, P::gingiva_distance(r.gingiva_distance, P::refinement_band(r.refinement_band, P::progress_callback(progress, P::arch_model_options(r.model,
-                                         P::seed_radius(r.detection.seed_radius, P::seed_depth(r.detection.seed_depth)))))));
+      const auto np = P::review_teeth(r.review, P::review_options(r.review_bounds, P::gingiva_distance(r.gingiva_distance, P::refinement_band(r.refinement_band, P::progress_callback(progress, P::arch_model_options(r.model,
+                                         P::seed_radius(r.detection.seed_radius, P::seed_depth(r.detection.seed_depth))))))));
       // the hints, when given
       if(!r.jaw.empty() && r.up.size() == 3)
         s.reset(new Segmentation(scan.mesh, P::jaw(r.jaw == "upper" ? DS::Jaw::UPPER : DS::Jaw::LOWER,
@@ -298,8 +299,8 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
                     tooth.boundary().size(), tooth.confidence,
                     tooth.isoloops.method == "isoloop" ? "" : "   (no valid isoloop: its seeds)");
       const DS::Tooth_review& review = s->review();
-      std::printf("review (the result checked with the arch model): %zu split, %zu merged, %zu back to the gingiva\n", review.splits,
-                  review.merges, review.to_gingiva);
+      std::printf("review (the result checked with the arch model): %zu split, %zu merged, %zu back to the gingiva, %zu new\n",
+                  review.splits, review.merges, review.to_gingiva, review.new_teeth);
       for(const std::string& c : review.changes)
         std::printf("  %s\n", c.c_str());
       if(scan.has_labels())
@@ -329,7 +330,7 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
         DS::IO::Teeth3DS_labels j = DS::IO::teeth3ds_labels_from_face_labels(
             scan.input.points.size(), scan.input.triangles, labels, fdi_of_labels(*s), "", result.jaw);
         const DS::Tooth_review& review = s->review();
-        j.extra["review"] = {{"split", review.splits}, {"merged", review.merges}, {"to_gingiva", review.to_gingiva},
+        j.extra["review"] = {{"split", review.splits}, {"merged", review.merges}, {"to_gingiva", review.to_gingiva}, {"new_teeth", review.new_teeth},
                              {"changes", review.changes}};
         DS::IO::write_teeth3ds_json(out.json, j);
         if(print)
@@ -432,7 +433,7 @@ int main(int argc, char** argv)
       ->capture_default_str();
   std::vector<std::string> settings;
   app.add_option("--set", settings, "a term of the arch model, model.TERM=VALUE (internal/arch_model.h), or "
-                                    "seed_radius=MM, seed_depth=MM, gingiva_distance=MM, review=0|1: for experiments such as scripts/fold_out.py; repeatable");
+                                    "seed_radius=MM, seed_depth=MM, gingiva_distance=MM, review=0|1, review.BOUND=VALUE (internal/tooth_review.h): for experiments such as scripts/fold_out.py; repeatable");
   try
   {
     app.parse(argc, argv);
@@ -448,6 +449,7 @@ int main(int argc, char** argv)
     const std::string name = kv.substr(0, eq);
     double* term = eq == std::string::npos ? nullptr
                    : name.rfind("model.", 0) == 0 ? DS::internal::arch_model_term(r.model, name.substr(6))
+                   : name.rfind("review.", 0) == 0 ? DS::internal::review_term(r.review_bounds, name.substr(7))
                    : name == "seed_radius" ? &r.detection.seed_radius
                    : name == "seed_depth" ? &r.detection.seed_depth
                    : name == "gingiva_distance" ? &r.gingiva_distance
@@ -457,7 +459,7 @@ int main(int argc, char** argv)
     if(!term || end == kv.c_str() + eq + 1 || *end != '\0')
     {
       std::cerr << "segment_teeth: --set " << kv << ": expected model.TERM=VALUE with TERM a term of the arch model, "
-                   "seed_radius=VALUE, seed_depth=VALUE, gingiva_distance=VALUE or review=0|1\n";
+                   "seed_radius=VALUE, seed_depth=VALUE, gingiva_distance=VALUE, review=0|1 or review.BOUND=VALUE with BOUND one of the check's bounds\n";
       return COMMAND_LINE;
     }
     *term = value;

@@ -211,7 +211,7 @@ TEST(RealScans, SegmentationAccuracyFloors)
   if(files.empty())
     GTEST_SKIP() << "no real scans: set DENTAL_SEGMENTATION_EVAL_DIR; skipped";
   double tsa = 0, iou = 0, boundary = 0;
-  std::size_t teeth = 0, found = 0, with_boundary = 0;
+  std::size_t teeth = 0, found = 0, with_boundary = 0, new_teeth = 0;
   for(const auto& f : files)
   {
     SCOPED_TRACE(f.string());
@@ -222,6 +222,7 @@ TEST(RealScans, SegmentationAccuracyFloors)
     {
       const DS::Segmentation<Mesh> s(scan.mesh);
       labels = scan.labels_on_input_faces(CGAL::make_property_map(s.face_labels()));
+      new_teeth += s.review().new_teeth;
     }
     catch(const DS::Error& e)
     {
@@ -253,6 +254,9 @@ TEST(RealScans, SegmentationAccuracyFloors)
   EXPECT_GE(double(found), 0.96 * double(teeth));
   EXPECT_GE(iou / n, 0.92);
   EXPECT_LE(boundary / double(with_boundary), 0.2);
+  // crowns left in the gingiva that the check against the model made teeth (3 measured: 12_down,
+  // 14_down, 18_down, each a tooth found)
+  EXPECT_GE(new_teeth, 2u);
 }
 
 // the jaw and the FDI numbers of steps 1-2: the jaw against the file names, the numbers against the

@@ -1,7 +1,8 @@
 // The check of a segmentation against the arch model (Segmentation::review(),
 // internal/tooth_review.h): no change on generated jaws, and on a generated jaw's result altered
 // as the method fails on real scans, two teeth in one region are split at their interstice, two
-// parts of one tooth are merged, and a patch of gum labelled as a tooth goes back to the gingiva.
+// parts of one tooth are merged, a patch of gum labelled as a tooth goes back to the gingiva, and a
+// crown left in the gingiva becomes a tooth (but not the ridge where a tooth is missing).
 #include <CGAL/Dental_segmentation/IO/teeth3ds_json.h>
 #include <CGAL/Dental_segmentation/segment_teeth.h>
 #include <CGAL/Dental_segmentation/internal/tooth_review.h>
@@ -51,7 +52,8 @@ struct Reviewed_segmentation
     }
   }
 
-  std::vector<DS::internal::Review_action> review(std::vector<DS::internal::Region_measure>* m = nullptr) const
+  std::vector<DS::internal::Review_action> review(std::vector<DS::internal::Region_measure>* m = nullptr,
+                                                  const DS::internal::Tooth_review_options& o = {}) const
   {
     const Kept& km = s->gingiva_cut().mesh;
     const std::size_t K = fdi.size();
@@ -76,8 +78,7 @@ struct Reviewed_segmentation
       teeth[t].seeds = &seeds[t];
       loops.push_back(&points[t]);
     }
-    return DS::internal::review_teeth(km, labels, s->detection().frame, s->detection().arch, teeth, loops,
-                                      DS::internal::Tooth_review_options(), m);
+    return DS::internal::review_teeth(km, labels, s->detection().frame, s->detection().arch, teeth, loops, o, m);
   }
   double arc(const CGAL::Epick::Point_3& p) const
   {
@@ -245,6 +246,79 @@ TEST(ToothReview, GumLabelledAsAToothGoesBackToTheGingiva)
   EXPECT_EQ(actions[0].kind, DS::internal::Review_action::TO_GINGIVA) << actions[0].description;
   EXPECT_EQ(actions[0].tooth, K);
   EXPECT_GT(actions[0].below, 0.5);
+}
+
+// a crown the segmentation left in the gingiva (a tooth without a seed group): between its two
+// neighbours a stretch of the arch no region covers, whose gum stands a crown's height above their
+// margins: a new tooth, with the number between theirs, its seeds from the crown's top
+TEST(ToothReview, CrownLeftInTheGingivaBecomesATooth)
+{
+  const DS::Synthetic_jaw g = review_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 533);
+  Reviewed_segmentation r(g);
+  ASSERT_GE(r.fdi.size(), 12u);
+  const Kept& km = r.s->gingiva_cut().mesh;
+  // a first premolar with a neighbour on both sides
+  std::size_t t = 1;
+  while(t + 1 < r.fdi.size() && r.fdi[t] % 10 != 4)
+    ++t;
+  ASSERT_LT(t + 1, r.fdi.size());
+  const int missed = r.fdi[t];
+  std::set<std::size_t> crown; // its vertices
+  for(auto f : km.faces())
+  {
+    int& l = r.labels[std::size_t(f)];
+    if(l == int(t) + 1)
+    {
+      l = 0;
+      for(auto v : CGAL::vertices_around_face(km.halfedge(f), km))
+        crown.insert(std::size_t(v));
+    }
+    else if(l > int(t) + 1)
+      --l;
+  }
+  r.fdi.erase(r.fdi.begin() + std::ptrdiff_t(t));
+  r.seeds.erase(r.seeds.begin() + std::ptrdiff_t(t));
+  const std::vector<DS::internal::Review_action> actions = r.review();
+  ASSERT_EQ(actions.size(), 1u) << (actions.empty() ? "" : actions[0].description);
+  const DS::internal::Review_action& a = actions[0];
+  EXPECT_EQ(a.kind, DS::internal::Review_action::NEW_TOOTH) << a.description;
+  EXPECT_EQ(a.tooth, t - 1);
+  EXPECT_EQ(a.other, t);
+  EXPECT_EQ(a.new_fdi, missed) << a.description;
+  EXPECT_TRUE(crown.count(a.crown_top)) << a.description;
+  EXPECT_GT(a.crown_height, 1.5);
+  // the FDI number between two teeth's
+  EXPECT_EQ(DS::internal::gap_position(35, 33), 34);
+  EXPECT_EQ(DS::internal::gap_position(11, 22), 21);
+  EXPECT_EQ(DS::internal::gap_position(22, 11), 21);
+  EXPECT_EQ(DS::internal::gap_position(12, 21), 11);
+  EXPECT_EQ(DS::internal::gap_position(11, 21), 0);
+  EXPECT_EQ(DS::internal::gap_position(36, 33), 0);
+}
+
+// where a tooth is missing the gum between its neighbours is a ridge, not a crown: no new tooth
+TEST(ToothReview, MissingToothIsNoCrown)
+{
+  std::uint64_t seed = 534;
+  for(DS::Jaw j : {DS::Jaw::LOWER, DS::Jaw::UPPER})
+    for(DS::Scan_style style : {DS::Scan_style::INTRAORAL, DS::Scan_style::PLASTER})
+    {
+      const int first = j == DS::Jaw::LOWER ? 30 : 10;
+      const DS::Synthetic_jaw g = test_helpers::posed_jaw(j, style, seed, {first + 5, first + 12}, 0., 20000);
+      Reviewed_segmentation r(g);
+      for(const auto& a : r.review())
+        EXPECT_NE(a.kind, DS::internal::Review_action::NEW_TOOTH) << "seed " << seed << ": " << a.description;
+      // the gaps are seen: with no height asked of a crown, both are new teeth, each with the
+      // missing tooth's number
+      DS::internal::Tooth_review_options any;
+      any.minimum_crown_height = any.crown_share = -1e9;
+      std::set<int> numbers;
+      for(const auto& a : r.review(nullptr, any))
+        if(a.kind == DS::internal::Review_action::NEW_TOOTH)
+          numbers.insert(a.new_fdi);
+      EXPECT_EQ(numbers, (std::set<int>{first + 5, first + 12})) << "seed " << seed;
+      ++seed;
+    }
 }
 
 // the review's changes, counted in the result and written by segment_teeth --json (the Teeth3DS

@@ -116,18 +116,21 @@ struct Segmentation_weights<Concavity_aware_cotangent_weights<ConcavityTest>, Na
   \brief What the check of the result against the arch model changed (`Segmentation::review()`):
   after the first field, a tooth region much wider than its position allows with a concave crease
   across it is split, two neighbouring regions with no crease between them that are together one
-  tooth are merged, and a region with no crown (most of its area below its neighbours' margins)
-  goes back to the gingiva; the field is then solved again.
+  tooth are merged, a region with no crown (most of its area below its neighbours' margins)
+  goes back to the gingiva, and a crown left in the gingiva between two teeth (a stretch of the
+  arch as wide as a tooth whose gum stands a crown's height above their margins) becomes a tooth;
+  the field is then solved again.
 */
 struct Tooth_review
 {
   std::size_t splits = 0;      ///< regions split in two
   std::size_t merges = 0;      ///< pairs of regions merged into one
   std::size_t to_gingiva = 0;  ///< regions given back to the gingiva
+  std::size_t new_teeth = 0;   ///< crowns left in the gingiva made teeth
   /// one line per change: the tooth, what was measured, what was done
   std::vector<std::string> changes;
   /// the number of changes
-  std::size_t size() const { return splits + merges + to_gingiva; }
+  std::size_t size() const { return splits + merges + to_gingiva + new_teeth; }
 };
 
 /*!
@@ -205,7 +208,10 @@ public:
       const internal::Detection_options o = internal::detection_options(np);
       m_state->cap_radius = o.seed_radius;
       m_state->cap_depth = o.seed_depth;
+      m_state->review_options = parameters::choose_parameter(parameters::get_parameter(np, internal_np::review_options),
+                                                             internal::Tooth_review_options());
       m_state->review_options.width_measurement = o.arch_model.width_measurement;
+      internal::check_review_options(m_state->review_options);
     }
     CGAL::Real_timer total, timer;
     total.start();
@@ -982,6 +988,21 @@ private:
       {
         merge_teeth(int(a.tooth) + 1, int(a.other) + 1); // (values given again below)
         ++st.review.merges;
+      }
+      else if(a.kind == internal::Review_action::NEW_TOOTH)
+      {
+        // the crown cap around its top, in the gingiva's region
+        Tooth_record n;
+        add_crown_cap(a.crown_top, n.seeds);
+        if(n.seeds.empty())
+          continue;
+        std::sort(n.seeds.begin(), n.seeds.end());
+        n.fdi = a.new_fdi;
+        n.tooth_class = n.fdi == 0 ? Tooth_class::MOLAR : tooth_class_of_fdi(n.fdi);
+        n.detection_confidence = (std::min)(st.records[a.tooth].detection_confidence, st.records[a.other].detection_confidence);
+        // between the two in the records' (arch) order
+        inserted.push_back({(std::max)(a.tooth, a.other), n});
+        ++st.review.new_teeth;
       }
       else
       {

@@ -19,10 +19,14 @@
 //    narrower than its position (`merge_deviation` standard deviations) and together as wide as
 //    one tooth of either position (`fit_deviation`), are merged;
 //  - a region most of whose area lies below the margins of its neighbouring teeth (no crown: a
-//    crown stands above the neck of the teeth beside it) goes back to the gingiva.
+//    crown stands above the neck of the teeth beside it) goes back to the gingiva;
+//  - a stretch of the arch between two regions, as wide as a tooth, whose gingiva stands a crown's
+//    height above the margins of the teeth on both sides (a crown left in the gingiva: a tooth
+//    without a feature point, which the arch model did not place) becomes a tooth.
 // Plain inputs (the kept mesh, its labels, the arch), plain actions out; the segmentation applies
 // them and solves again.
 
+#include <CGAL/Dental_segmentation/Error.h>
 #include <CGAL/Dental_segmentation/internal/arch_model.h>
 #include <CGAL/Dental_segmentation/internal/edge_geometry.h>
 #include <CGAL/Dental_segmentation/internal/tooth_detection_core.h>
@@ -52,7 +56,32 @@ struct Tooth_review_options
   double width_measurement = Arch_model_options().width_measurement; // mm: SD of a width read along the arch (give the arch model's)
   double minimum_shared_length = 1.0; // mm of common boundary for two regions to be neighbours
   double minimum_crown_height = 1.5; // mm: a crown's highest point stands at least this much above its neighbours' margins
+  double crown_share = 0.5;         // a crown left in the gingiva stands at least this share of its lower neighbour's height above their margins
+  double crown_half_width = 4.0;    // mm: a crown's top lies within this distance of the arch curve (in the occlusal plane)
 };
+
+// the review's bound called `name` (the member's name), for experiments (segment_teeth --set
+// review.NAME=VALUE, scripts/fold_out.py); null when there is none of that name
+inline double* review_term(Tooth_review_options& o, const std::string& name)
+{
+  return name == "split_deviation" ? &o.split_deviation
+         : name == "merge_deviation" ? &o.merge_deviation
+         : name == "fit_deviation" ? &o.fit_deviation
+         : name == "below_share" ? &o.below_share
+         : name == "minimum_crown_height" ? &o.minimum_crown_height
+         : name == "crown_share" ? &o.crown_share
+         : name == "crown_half_width" ? &o.crown_half_width
+         : nullptr;
+}
+
+// a bound out of range is a Parameter_error
+inline void check_review_options(const Tooth_review_options& o)
+{
+  if(!(o.split_deviation > 0) || !(o.merge_deviation > 0) || !(o.fit_deviation > 0) || !(o.below_share > 0 && o.below_share <= 1) ||
+     !(o.minimum_crown_height >= 0) || !(o.crown_share >= 0) || !(o.crown_half_width > 0) || !(o.width_measurement > 0))
+    throw Parameter_error("segment_teeth(): a bound of the check against the arch model is out of range "
+                          "(deviations, width measurement and crown half width > 0, below_share in (0, 1], crown height and share >= 0)");
+}
 
 // one tooth as the review sees it
 struct Reviewed_tooth
@@ -67,19 +96,22 @@ struct Review_action
   {
     SPLIT,
     MERGE,
-    TO_GINGIVA
+    TO_GINGIVA,
+    NEW_TOOTH
   };
   Kind kind = SPLIT;
   std::size_t tooth = 0;      // the tooth split, kept by a merge, or sent back to the gingiva
-  std::size_t other = 0;      // MERGE: the tooth merged into `tooth`
+  std::size_t other = 0;      // MERGE: the tooth merged into `tooth`; NEW_TOOTH: the tooth after the new one (`tooth` the one before)
+  std::size_t crown_top = 0;  // NEW_TOOTH: the highest kept vertex of the crown
   double split_at = 0;        // SPLIT: arc length of the crease, mm
   int far_side = 1;           // SPLIT: +1 the part beyond split_at along the arch is new, -1 the part before
   std::vector<std::size_t> new_part; // SPLIT: the region's kept vertices on the new part's side, sorted
-  int new_fdi = 0;            // SPLIT: the new part's FDI number (the next position on its side; 0 when another tooth's)
-  double width = 0;           // mm along the arch: the region's (SPLIT, TO_GINGIVA) or the union's (MERGE)
+  int new_fdi = 0;            // SPLIT, NEW_TOOTH: the new tooth's FDI number (0 when none is free)
+  double width = 0;           // mm along the arch: the region's (SPLIT, TO_GINGIVA), the union's (MERGE) or the gap's (NEW_TOOTH)
   double deviation = 0;       // SD: the region's width against its position (the union's for MERGE)
   double crease = 0;          // 1/mm: the mean curvature across the crease (SPLIT) or the common boundary (MERGE)
   double below = 0;           // TO_GINGIVA: the share of its area below the neighbours' margins
+  double crown_height = 0;    // NEW_TOOTH: the crown's top above the neighbours' margins, mm
   std::string description;    // one line, for --verbose and the result
 };
 
@@ -98,7 +130,7 @@ struct Region_measure
 // not null) is the curve sample nearest to the last point asked, near this one (a loop's points
 // one after the other): the search starts there and walks downhill, and gets the sample back
 inline double arc_position(const Dental_arch& arch, const Occlusal_frame& frame, const Epick::Point_3& p,
-                           std::size_t* hint = nullptr)
+                           std::size_t* hint = nullptr, double* lateral = nullptr)
 {
   const std::vector<Epick::Point_3>& c = arch.curve;
   if(c.size() < 2)
@@ -170,6 +202,8 @@ inline double arc_position(const Dental_arch& arch, const Occlusal_frame& frame,
   const Epick::Vector_3 s = c[a + 1] - c[a];
   const double l2 = s.squared_length();
   const double u = l2 > 0 ? (std::max)(0., (std::min)(1., ((q - c[a]) * s) / l2)) : 0.;
+  if(lateral)
+    *lateral = std::sqrt(CGAL::squared_distance(q, c[a] + u * s));
   return arch.spacing * (double(a) + u);
 }
 
@@ -201,6 +235,22 @@ inline int neighbour_fdi(int fdi, int position)
   if(own == 1 && position == 1)
     return 10 * (quadrant % 2 == 1 ? quadrant + 1 : quadrant - 1) + 1;
   return 10 * quadrant + position;
+}
+
+// the FDI number of the one position between two teeth's (17 and 15: 16; 11 and 22: 21), 0 when
+// there is none or more than one
+inline int gap_position(int a, int b)
+{
+  if(a < 11 || b < 11)
+    return 0;
+  if(a / 10 == b / 10)
+    return std::abs(a % 10 - b % 10) == 2 ? 10 * (a / 10) + (a % 10 + b % 10) / 2 : 0;
+  // across the midline: one of them a central incisor, the other a lateral one
+  if(a % 10 == 1 && b % 10 == 2)
+    return neighbour_fdi(a, 1) / 10 == b / 10 ? 10 * (b / 10) + 1 : 0;
+  if(b % 10 == 1 && a % 10 == 2)
+    return neighbour_fdi(b, 1) / 10 == a / 10 ? 10 * (a / 10) + 1 : 0;
+  return 0;
 }
 
 // the checks; `labels` by kept face (0 gingiva, t + 1 tooth t), `loops` per tooth its boundary
@@ -535,6 +585,75 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
     a.description = text;
     actions.push_back(a);
     busy[t] = 1;
+  }
+  // a crown left in the gingiva: between two neighbouring regions, a stretch of the arch that
+  // neither covers, whose gingiva near the arch (within a crown's half width of the curve) stands a
+  // crown's height above both neighbours' margins, and at least `crown_share` of the lower
+  // neighbour's height above them. No width is asked of the stretch: the neighbours' regions
+  // spread over a missed crown's flanks (on the 62 real scans the stretches over missed crowns are
+  // 1.6 to 5.2 mm long), and an empty stretch's gum stands lower (a healed ridge where a tooth is
+  // missing, 0.01-0.44 of its neighbours' height; a missed crown 0.67-0.94)
+  std::vector<std::array<double, 3> > gaps; // (begin, end, index in order of the one before)
+  for(std::size_t i = 0; i + 1 < order.size(); ++i)
+  {
+    const std::size_t t = order[i], u = order[i + 1];
+    if(r[u].begin > r[t].end)
+      gaps.push_back({r[t].end, r[u].begin, double(i)});
+  }
+  if(!gaps.empty())
+  {
+    // the highest gingiva vertex of each gap
+    std::vector<double> best(gaps.size(), -std::numeric_limits<double>::infinity());
+    std::vector<std::size_t> best_vertex(gaps.size(), 0);
+    std::size_t hint = std::size_t(-1);
+    std::vector<char> seen(m.number_of_vertices(), 0);
+    for(Mesh::Face_index f : m.faces())
+    {
+      if(labels[f] != 0)
+        continue;
+      for(Mesh::Vertex_index v : CGAL::vertices_around_face(m.halfedge(f), m))
+      {
+        if(seen[std::size_t(v)])
+          continue;
+        seen[std::size_t(v)] = 1;
+        const double h = frame.height(m.point(v));
+        double lateral = 0;
+        const double s = arc_position(arch, frame, m.point(v), &hint, &lateral);
+        if(lateral > o.crown_half_width)
+          continue;
+        for(std::size_t g = 0; g < gaps.size(); ++g)
+          if(s > gaps[g][0] && s < gaps[g][1] && h > best[g])
+          {
+            best[g] = h;
+            best_vertex[g] = std::size_t(v);
+          }
+      }
+    }
+    for(std::size_t g = 0; g < gaps.size(); ++g)
+    {
+      const std::size_t i = std::size_t(gaps[g][2]), t = order[i], u = order[i + 1];
+      const double ref = (std::max)(r[t].margin, r[u].margin);
+      const double neighbours = (std::min)(top_height[t], top_height[u]) - ref;
+      if(!(best[g] >= ref + o.minimum_crown_height) || !(best[g] - ref >= o.crown_share * neighbours))
+        continue;
+      Review_action a;
+      a.kind = Review_action::NEW_TOOTH;
+      a.tooth = t;
+      a.other = u;
+      a.crown_top = best_vertex[g];
+      a.width = gaps[g][1] - gaps[g][0];
+      a.crown_height = best[g] - ref;
+      a.new_fdi = gap_position(teeth[t].fdi, teeth[u].fdi);
+      for(const Reviewed_tooth& other : teeth)
+        if(other.fdi == a.new_fdi)
+          a.new_fdi = 0;
+      char text[300];
+      std::snprintf(text, sizeof(text), "between teeth %d and %d (labels %zu, %zu): %.1f mm of the arch without a tooth, "
+                    "whose gingiva stands %.1f mm above their margins: a crown, a new tooth (%d)",
+                    teeth[t].fdi, teeth[u].fdi, t + 1, u + 1, a.width, a.crown_height, a.new_fdi);
+      a.description = text;
+      actions.push_back(a);
+    }
   }
   if(measures)
     *measures = r;
