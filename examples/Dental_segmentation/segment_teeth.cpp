@@ -423,7 +423,7 @@ int main(int argc, char** argv)
       ->capture_default_str();
   bool no_review = false;
   app.add_flag("--no-review", no_review,
-               "do not check the result against the arch model (no split, merge or region given back to the gingiva)");
+               "do not check the result against the arch model (no split, merge, region given back to the gingiva or new tooth)");
   app.add_flag("--quiet", quiet, "print nothing but errors (in batch mode: no progress line)");
   int thread_count = 0;
   app.add_option("--threads", thread_count,

@@ -1269,7 +1269,11 @@ private:
         their common boundary is not concave), each more than 2 SD narrower than its position and
         together within 2 SD of one of the two, are merged; a region more than half of whose area
         lies below the mean margin of its neighbouring teeth and whose highest point stands less
-        than 1.5 mm above it (no crown) goes back to the gingiva}
+        than 1.5 mm above it (no crown) goes back to the gingiva; a stretch of the arch between two
+        regions whose gum within 4 mm of the arch stands at least 1.5 mm and half the lower
+        neighbour's height above the two teeth's margins (a crown left in the gingiva) becomes a
+        tooth, with a crown-top seed patch and the FDI number between the neighbours' when one is
+        free}
       \cgalParamType{`bool`}
       \cgalParamDefault{`true`}
     \cgalParamNEnd
