@@ -155,6 +155,7 @@ struct Options
   double seed_radius = DS::internal::Detection_options().seed_radius;
   double seed_depth = DS::internal::Detection_options().seed_depth;
   std::size_t threads = 0;
+  bool review = true; // the result checked against the arch model
 };
 
 Options options_of(const py::kwargs& kwargs)
@@ -167,6 +168,13 @@ Options options_of(const py::kwargs& kwargs)
                    : name == "gingiva_distance" ? &o.gingiva_distance
                    : name == "seed_radius" ? &o.seed_radius
                    : name == "seed_depth" ? &o.seed_depth : nullptr;
+    if(name == "review")
+    {
+      if(!py::isinstance<py::bool_>(item.second))
+        throw DS::Parameter_error("review: expected True or False");
+      o.review = py::cast<bool>(item.second);
+      continue;
+    }
     if(name == "threads")
     {
       long long t = 0;
@@ -185,7 +193,7 @@ Options options_of(const py::kwargs& kwargs)
     }
     if(!term)
       throw DS::Parameter_error("unknown named parameter '" + name +
-                                "' (known: refinement_band, gingiva_distance, seed_radius, seed_depth, threads)");
+                                "' (known: refinement_band, gingiva_distance, seed_radius, seed_depth, threads, review)");
     try
     {
       *term = py::cast<double>(item.second);
@@ -225,8 +233,8 @@ public:
     const std::function<void(const std::string&, double)> progress = [this](const std::string& stage, double s) {
       m_times[stage] = s;
     };
-    const auto np = P::gingiva_distance(o.gingiva_distance, P::refinement_band(o.refinement_band, P::progress_callback(progress,
-                                        P::seed_radius(o.seed_radius, P::seed_depth(o.seed_depth)))));
+    const auto np = P::review_teeth(o.review, P::gingiva_distance(o.gingiva_distance, P::refinement_band(o.refinement_band, P::progress_callback(progress,
+                                        P::seed_radius(o.seed_radius, P::seed_depth(o.seed_depth))))));
     const CGAL::Epick::Vector_3 up_vector = up_point - CGAL::ORIGIN;
     const DS::Jaw j = jaw == "upper" ? DS::Jaw::UPPER : DS::Jaw::LOWER;
     if(!jaw.empty() && has_up)
@@ -267,6 +275,19 @@ public:
     for(const std::string& x : m_s->warnings())
       w.push_back(x);
     return w;
+  }
+  // what the check against the arch model changed
+  py::dict review() const
+  {
+    std::lock_guard<std::mutex> lock(m_lock);
+    const DS::Tooth_review& r = m_s->review();
+    py::dict d;
+    d["split"] = r.splits;
+    d["merged"] = r.merges;
+    d["to_gingiva"] = r.to_gingiva;
+    d["new_teeth"] = r.new_teeth;
+    d["changes"] = r.changes;
+    return d;
   }
   std::map<std::string, double> times() const
   {
@@ -429,6 +450,9 @@ PYBIND11_MODULE(_dental_segmentation, m)
       .def_property_readonly("jaw", &Py_segmentation::jaw, "'upper' or 'lower'")
       .def_property_readonly("warnings", &Py_segmentation::warnings, "what the user should know (a repaired mesh, a low confidence)")
       .def_property_readonly("times", &Py_segmentation::times, "seconds per stage (repair, detection, ..., update)")
+      .def_property_readonly("review", &Py_segmentation::review,
+                             "what the check of the first result against the arch model changed: a dict of the counts "
+                             "'split', 'merged', 'to_gingiva', 'new_teeth' and 'changes' (one line each)")
       .def_property_readonly("number_of_faces", &Py_segmentation::number_of_faces)
       .def("add_seed", &Py_segmentation::add_seed, py::arg("point"), py::arg("label"),
            "constrains the vertex nearest to `point` (3 coordinates, or a stroke: k x 3) to tooth `label` (1..K), "
@@ -462,7 +486,8 @@ PYBIND11_MODULE(_dental_segmentation, m)
       py::arg("vertices"), py::arg("faces"), py::arg("jaw") = py::none(), py::arg("up") = py::none(),
       "segments a scan given as vertices (n x 3, mm) and triangles (m x 3 vertex indices): the gingiva and one "
       "region per tooth with its FDI number.\n\njaw: 'upper', 'lower' or None (found); up: the occlusal direction or "
-      "None (found); named parameters: refinement_band, gingiva_distance, seed_radius, seed_depth (mm), threads.\n"
+      "None (found); named parameters: refinement_band, gingiva_distance, seed_radius, seed_depth (mm), threads, "
+      "review (True: the first result checked against the arch model, Segmentation.review).\n"
       "Raises InputError on bad arrays or a scan that shows no dental arch, ParameterError on a bad option.");
 
   m.def(

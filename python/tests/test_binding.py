@@ -49,6 +49,18 @@ def test_generated_jaw_all_teeth_with_fdi_numbers(jaw, segmented):
     assert s.times["total"] > 0 and "detection" in s.times
 
 
+def test_review(jaw, segmented):
+    # a generated jaw needs no change; without the check the labels are the same here
+    r = segmented.review
+    assert set(r) == {"split", "merged", "to_gingiva", "new_teeth", "changes"}
+    assert r["split"] == r["merged"] == r["to_gingiva"] == r["new_teeth"] == 0 and r["changes"] == []
+    vertices, faces, _, _ = jaw
+    plain = ds.segment_teeth(vertices, faces, review=False)
+    assert np.array_equal(plain.face_labels, segmented.face_labels)
+    with pytest.raises(ds.ParameterError):
+        ds.segment_teeth(vertices, faces, review=1)
+
+
 def test_labels_identical_to_the_executable(jaw, segmented):
     vertices, faces, truth, _ = jaw
     d = out_dir()
