@@ -991,7 +991,11 @@ private:
       }
       else if(a.kind == internal::Review_action::NEW_TOOTH)
       {
-        // the crown cap around its top, in the gingiva's region
+        // the crown cap around its top, in the gingiva's region (not on the gingiva's constraints:
+        // the cut loop, the scan's rim, the gum far from the teeth)
+        if(std::find(st.gingiva_seeds.begin(), st.gingiva_seeds.end(), a.crown_top) != st.gingiva_seeds.end() ||
+           std::binary_search(st.distant_gingiva.begin(), st.distant_gingiva.end(), a.crown_top))
+          continue;
         Tooth_record n;
         add_crown_cap(a.crown_top, n.seeds);
         if(n.seeds.empty())
