@@ -86,6 +86,15 @@ struct Reviewed_segmentation
   }
 };
 
+// the first tooth from `from` on whose FDI position is `position` (fdi.size() when there is none)
+std::size_t first_of_position(const std::vector<int>& fdi, int position, std::size_t from = 0)
+{
+  std::size_t t = from;
+  while(t < fdi.size() && fdi[t] % 10 != position)
+    ++t;
+  return t;
+}
+
 DS::Synthetic_jaw review_jaw(DS::Jaw j, DS::Scan_style style, std::uint64_t seed)
 {
   return test_helpers::posed_jaw(j, style, seed, {}, 0., 20000);
@@ -162,9 +171,7 @@ TEST(ToothReview, TwoPartsOfOneToothAreMerged)
   ASSERT_GE(r.fdi.size(), 12u);
   const Kept& km = r.s->gingiva_cut().mesh;
   // the second tooth after the molars: a premolar
-  std::size_t t = 0;
-  while(t < r.fdi.size() && r.fdi[t] % 10 != 5)
-    ++t;
+  const std::size_t t = first_of_position(r.fdi, 5);
   ASSERT_LT(t, r.fdi.size());
   std::vector<DS::internal::Region_measure> before;
   r.review(&before);
@@ -258,9 +265,7 @@ TEST(ToothReview, CrownLeftInTheGingivaBecomesATooth)
   ASSERT_GE(r.fdi.size(), 12u);
   const Kept& km = r.s->gingiva_cut().mesh;
   // a first premolar with a neighbour on both sides
-  std::size_t t = 1;
-  while(t + 1 < r.fdi.size() && r.fdi[t] % 10 != 4)
-    ++t;
+  const std::size_t t = first_of_position(r.fdi, 4, 1);
   ASSERT_LT(t + 1, r.fdi.size());
   const int missed = r.fdi[t];
   std::set<std::size_t> crown; // its vertices

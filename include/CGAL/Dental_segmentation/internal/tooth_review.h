@@ -340,6 +340,13 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
     return a;
   };
   std::vector<char> busy(K, 0);
+  // a new tooth's FDI number, 0 when another tooth has it
+  const auto unless_taken = [&](int fdi) {
+    for(const Reviewed_tooth& other : teeth)
+      if(other.fdi == fdi)
+        return 0;
+    return fdi;
+  };
   // per tooth: its highest face centroid, and its area below its neighbours' mean margin (below)
   std::vector<double> top_height(K, -std::numeric_limits<double>::infinity()), below_area(K, 0.);
   // per tooth: the mean margin of its neighbours along the arch (its own when it has none)
@@ -574,10 +581,7 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
       if(a.far_side > 0 ? va.second > a.split_at : va.second < a.split_at)
         a.new_part.push_back(va.first);
     std::sort(a.new_part.begin(), a.new_part.end());
-    a.new_fdi = neighbour_fdi(teeth[t].fdi, chosen.position);
-    for(const Reviewed_tooth& other : teeth)
-      if(other.fdi == a.new_fdi)
-        a.new_fdi = 0;
+    a.new_fdi = unless_taken(neighbour_fdi(teeth[t].fdi, chosen.position));
     char text[300];
     std::snprintf(text, sizeof(text), "tooth %d (label %zu): %.1f mm wide along the arch (%.1f SD over %.1f mm), a "
                   "concave crease across it (%.2f /mm) at %.1f mm leaves parts of %.1f and %.1f SD of their positions' widths: split",
@@ -643,10 +647,7 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
       a.crown_top = best_vertex[g];
       a.width = gaps[g][1] - gaps[g][0];
       a.crown_height = best[g] - ref;
-      a.new_fdi = gap_position(teeth[t].fdi, teeth[u].fdi);
-      for(const Reviewed_tooth& other : teeth)
-        if(other.fdi == a.new_fdi)
-          a.new_fdi = 0;
+      a.new_fdi = unless_taken(gap_position(teeth[t].fdi, teeth[u].fdi));
       char text[300];
       std::snprintf(text, sizeof(text), "between teeth %d and %d (labels %zu, %zu): %.1f mm of the arch without a tooth, "
                     "whose gingiva stands %.1f mm above their margins: a crown, a new tooth (%d)",
