@@ -12,6 +12,7 @@
 
 #include <algorithm>
 #include <fstream>
+#include <limits>
 #include <memory>
 #include <set>
 #include <vector>
@@ -299,6 +300,53 @@ TEST(ToothReview, CrownLeftInTheGingivaBecomesATooth)
   EXPECT_EQ(DS::internal::gap_position(12, 21), 11);
   EXPECT_EQ(DS::internal::gap_position(11, 21), 0);
   EXPECT_EQ(DS::internal::gap_position(36, 33), 0);
+}
+
+// a new tooth between two consecutively numbered teeth: the side whose numbers move is the one
+// whose free place is not a missing tooth's stretch (and whose widths fit)
+TEST(ToothReview, NewToothBetweenConsecutiveNumbers)
+{
+  namespace I = DS::internal;
+  // a lower arch in order 47 ... 41, 31 ... 37, each tooth as wide as the table says, 35 missing
+  // (its stretch empty), and a new tooth found between 44 and 43
+  const std::vector<int> arch{47, 46, 45, 44, 0, 43, 42, 41, 31, 32, 33, 34, -1, 36, 37};
+  auto extents = [&](bool covered, std::vector<double>& b, std::vector<double>& e) {
+    b.clear();
+    e.clear();
+    double s = 0;
+    for(int fdi : arch)
+    {
+      // the new tooth's extent is unknown; the missing 35's stretch is 7 mm, covered by a region
+      // that is no tooth (given back to the gingiva) or by nothing
+      const double w = fdi > 0 ? I::expected_crown_width(DS::Jaw::LOWER, fdi % 10, 1., 1., 0.7).mean : fdi == 0 ? 5. : 7.;
+      const bool known = fdi > 0 || (fdi < 0 && covered);
+      b.push_back(known ? s : std::numeric_limits<double>::quiet_NaN());
+      e.push_back(known ? s + w : std::numeric_limits<double>::quiet_NaN());
+      s += w;
+    }
+  };
+  std::vector<double> b, e;
+  // an empty stretch is the missing 35's: the right side moves out, 47 becomes 48
+  extents(false, b, e);
+  std::vector<int> fdi = arch;
+  ASSERT_TRUE(I::number_new_tooth(fdi, 4, b, e, DS::Jaw::LOWER, 1., 1., 0.7));
+  EXPECT_EQ(fdi, (std::vector<int>{48, 47, 46, 45, 44, 43, 42, 41, 31, 32, 33, 34, -1, 36, 37}));
+  // a covered stretch is no missing tooth's: the left side moves into 35's place
+  extents(true, b, e);
+  fdi = arch;
+  ASSERT_TRUE(I::number_new_tooth(fdi, 4, b, e, DS::Jaw::LOWER, 1., 1., 0.7));
+  EXPECT_EQ(fdi, (std::vector<int>{47, 46, 45, 44, 43, 42, 41, 31, 32, 33, 34, 35, -1, 36, 37}));
+  // neighbours not consecutive, or not numbered: nothing
+  fdi = {46, 0, 44};
+  EXPECT_FALSE(I::number_new_tooth(fdi, 1, {0, 0, 0}, {1, 1, 1}, DS::Jaw::LOWER, 1., 1., 0.7));
+  EXPECT_EQ(fdi, (std::vector<int>{46, 0, 44}));
+  // the places along the arch
+  EXPECT_EQ(I::slot_of_fdi(18), 0);
+  EXPECT_EQ(I::slot_of_fdi(11), 7);
+  EXPECT_EQ(I::slot_of_fdi(21), 8);
+  EXPECT_EQ(I::slot_of_fdi(38), 15);
+  for(int slot = 0; slot < 16; ++slot)
+    EXPECT_EQ(I::slot_of_fdi(I::fdi_of_slot(slot, DS::Jaw::UPPER)), slot);
 }
 
 // where a tooth is missing the gum between its neighbours is a ridge, not a crown: no new tooth

@@ -968,8 +968,9 @@ private:
       teeth.push_back(r);
       loops.push_back(&st.teeth[t].isoloops.loops);
     }
+    std::vector<internal::Region_measure> measures;
     const std::vector<internal::Review_action> actions =
-        internal::review_teeth(km, st.kept_labels, frame, arch, teeth, loops, st.review_options);
+        internal::review_teeth(km, st.kept_labels, frame, arch, teeth, loops, st.review_options, &measures);
     if(actions.empty())
       return false;
     std::vector<std::pair<std::size_t, Tooth_record> > inserted; // before index, record
@@ -1040,8 +1041,42 @@ private:
     }
     // the new teeth in arch order, from the last place backwards
     std::sort(inserted.begin(), inserted.end(), [](const auto& x, const auto& y) { return x.first > y.first; });
+    // each tooth's extent along the arch in the first field (none for the new ones)
+    const double unknown = std::numeric_limits<double>::quiet_NaN();
+    std::vector<double> begin(st.records.size(), unknown), end(st.records.size(), unknown);
+    for(std::size_t t = 0; t < st.records.size() && t < measures.size(); ++t)
+      if(measures[t].present)
+      {
+        begin[t] = measures[t].begin;
+        end[t] = measures[t].end;
+      }
+    std::vector<char> is_new(st.records.size(), 0);
     for(auto& i : inserted)
+    {
       st.records.insert(st.records.begin() + std::ptrdiff_t(i.first), i.second);
+      begin.insert(begin.begin() + std::ptrdiff_t(i.first), unknown);
+      end.insert(end.begin() + std::ptrdiff_t(i.first), unknown);
+      is_new.insert(is_new.begin() + std::ptrdiff_t(i.first), 1);
+    }
+    // a new tooth without a number between two numbered ones: one side's numbers move (the teeth
+    // left without seeds are no teeth, -1, but their regions covered the arch)
+    {
+      std::vector<int> fdi;
+      for(const Tooth_record& r : st.records)
+        fdi.push_back(r.seeds.empty() ? -1 : r.fdi);
+      bool renumbered = false;
+      for(std::size_t t = 0; t < st.records.size(); ++t)
+        if(is_new[t] && fdi[t] == 0)
+          renumbered = internal::number_new_tooth(fdi, t, begin, end, arch.jaw, arch.tooth_scale, arch.anterior_crowding,
+                                                   st.review_options.width_measurement) || renumbered;
+      if(renumbered)
+        for(std::size_t t = 0; t < st.records.size(); ++t)
+          if(fdi[t] >= 0 && st.records[t].fdi != fdi[t])
+          {
+            st.records[t].fdi = fdi[t];
+            st.records[t].tooth_class = tooth_class_of_fdi(fdi[t]);
+          }
+    }
     drop_teeth_without_seeds();
     if(st.records.empty())
       throw Input_error("segment_teeth(): no tooth found (the check against the arch model left none)");

@@ -253,6 +253,123 @@ inline int gap_position(int a, int b)
   return 0;
 }
 
+// a tooth's place along the arch among the 16 of its jaw (0: the patient's right third molar, 7
+// and 8 the central incisors, 15 the left third molar), and back
+inline int slot_of_fdi(int fdi) { return fdi / 10 == 1 || fdi / 10 == 4 ? 8 - fdi % 10 : 7 + fdi % 10; }
+inline int fdi_of_slot(int slot, Jaw jaw)
+{
+  const bool right = slot < 8;
+  const int quadrant = jaw == Jaw::UPPER ? (right ? 1 : 2) : (right ? 4 : 3);
+  return 10 * quadrant + (right ? 8 - slot : slot - 7);
+}
+
+// a number for the new tooth n (fdi[n] == 0) between two consecutively numbered teeth (the teeth
+// in arch order; an entry with a negative number is a region that is no tooth, such as one given
+// back to the gingiva, and is skipped): one of the two sides' numbers is off by one, and the
+// teeth of that side, from the neighbour up to the first free place (a missing tooth's, or a
+// third molar's), move one place outwards, the new tooth taking the neighbour's place. The side is
+// the one whose moved teeth's widths fit their new positions better (the sum of their squared
+// deviations, in SD of the expected widths), and whose free place taken is not the stretch of a
+// missing tooth: the arch between the last moved tooth and the next one that no region covers
+// (g mm), explained before as the missing tooth (g against its expected width) and after as the
+// space between two neighbours (g against 0, give or take the measurement). `begin`, `end`: each
+// entry's extent along the arch, mm (NaN: unknown, as for the new ones). False when neither side
+// can move (fdi unchanged).
+inline bool number_new_tooth(std::vector<int>& fdi, std::size_t n, const std::vector<double>& begin,
+                             const std::vector<double>& end, Jaw jaw, double scale, double crowding, double measurement)
+{
+  const std::size_t K = fdi.size();
+  const std::size_t none = K;
+  // the next tooth from i in direction dir (none at the end)
+  const auto next_tooth = [&](std::size_t i, int dir) {
+    for(std::size_t j = i; dir < 0 ? j-- > 0 : ++j < K;)
+      if(fdi[j] >= 0)
+        return j;
+    return none;
+  };
+  const std::size_t p = n < K ? next_tooth(n, -1) : none, q = n < K ? next_tooth(n, 1) : none;
+  if(n >= K || fdi[n] != 0 || p == none || q == none || fdi[p] < 11 || fdi[q] < 11)
+    return false;
+  const int before = slot_of_fdi(fdi[p]), after = slot_of_fdi(fdi[q]);
+  if(std::abs(before - after) != 1)
+    return false;
+  const auto expected = [&](int slot) {
+    return expected_crown_width(jaw, slot < 8 ? 8 - slot : slot - 7, scale, crowding, measurement);
+  };
+  const auto z2 = [&](double w, int slot) {
+    if(slot < 0 || slot > 15 || !std::isfinite(w))
+      return 0.;
+    const Expected_width e = expected(slot);
+    return (w - e.mean) * (w - e.mean) / (e.sd * e.sd);
+  };
+  // the arch between teeth i and j that no entry between them covers, mm
+  const auto uncovered = [&](std::size_t i, std::size_t j) {
+    const double lo = (std::min)(end[i], end[j]), hi = (std::max)(begin[i], begin[j]);
+    if(!(hi > lo))
+      return 0.;
+    std::vector<std::pair<double, double> > cover;
+    for(std::size_t k = (std::min)(i, j) + 1; k < (std::max)(i, j); ++k)
+      if(std::isfinite(begin[k]))
+        cover.push_back({(std::max)(lo, begin[k]), (std::min)(hi, end[k])});
+    std::sort(cover.begin(), cover.end());
+    double free = hi - lo, reach = lo;
+    for(const auto& c : cover)
+      if(c.second > reach)
+      {
+        free -= c.second - (std::max)(reach, c.first);
+        reach = c.second;
+      }
+    return (std::max)(0., free);
+  };
+  struct Move
+  {
+    bool possible = false;
+    double cost = 0;
+    std::vector<std::size_t> teeth;
+  };
+  // the side towards p (dir -1) or q (+1), whose slots run in sd
+  const auto move = [&](int dir) {
+    Move m;
+    const int sd = dir < 0 ? before - after : after - before;
+    std::size_t i = dir < 0 ? p : q;
+    int slot = slot_of_fdi(fdi[i]);
+    for(;;)
+    {
+      m.teeth.push_back(i);
+      m.cost += z2(end[i] - begin[i], slot + sd) - z2(end[i] - begin[i], slot);
+      const int next_slot = slot + sd;
+      if(next_slot < 0 || next_slot > 15)
+        return m; // past the arch's end: not possible
+      const std::size_t j = next_tooth(i, dir);
+      if(j == none || fdi[j] < 11 || slot_of_fdi(fdi[j]) != next_slot)
+      {
+        // the next slot is free: when a tooth lies beyond it, the stretch between the two was the
+        // missing tooth's, and becomes the space between two neighbours
+        if(j != none && fdi[j] >= 11 && std::isfinite(begin[i]) && std::isfinite(begin[j]))
+        {
+          const double g = uncovered(i, j);
+          const Expected_width e = expected(next_slot);
+          m.cost += g * g / (measurement * measurement) - (g - e.mean) * (g - e.mean) / (e.sd * e.sd);
+        }
+        break;
+      }
+      i = j;
+      slot = next_slot;
+    }
+    m.possible = true;
+    return m;
+  };
+  const Move low = move(-1), high = move(1);
+  if(!low.possible && !high.possible)
+    return false;
+  const bool use_low = low.possible && (!high.possible || low.cost <= high.cost);
+  const int sd = use_low ? before - after : after - before;
+  fdi[n] = use_low ? fdi[p] : fdi[q];
+  for(std::size_t t : (use_low ? low : high).teeth)
+    fdi[t] = fdi_of_slot(slot_of_fdi(fdi[t]) + sd, jaw);
+  return true;
+}
+
 // the checks; `labels` by kept face (0 gingiva, t + 1 tooth t), `loops` per tooth its boundary
 // loops on the kept mesh. `measures` (optional) gets what was measured per tooth. At most one
 // action per tooth; the actions are independent of each other (no tooth is in two).
