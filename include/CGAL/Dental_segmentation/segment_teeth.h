@@ -747,6 +747,13 @@ private:
   };
 
   // the constraint values 1, 0, 1, ... along the arch, from the first tooth's
+  // a tooth's FDI number and the class it gives (a molar's, the corrections' default, for 0: no number)
+  static void number(Tooth_record& r, int fdi)
+  {
+    r.fdi = fdi;
+    r.tooth_class = fdi == 0 ? Tooth_class::MOLAR : tooth_class_of_fdi(fdi);
+  }
+
   static void alternate_values(std::vector<Tooth_record>& records)
   {
     for(std::size_t t = 1; t < records.size(); ++t)
@@ -1002,8 +1009,7 @@ private:
         if(n.seeds.empty())
           continue;
         std::sort(n.seeds.begin(), n.seeds.end());
-        n.fdi = a.new_fdi;
-        n.tooth_class = n.fdi == 0 ? Tooth_class::MOLAR : tooth_class_of_fdi(n.fdi);
+        number(n, a.new_fdi);
         n.detection_confidence = (std::min)(st.records[a.tooth].detection_confidence, st.records[a.other].detection_confidence);
         // between the two in the records' (arch) order
         inserted.push_back({(std::max)(a.tooth, a.other), n});
@@ -1028,8 +1034,7 @@ private:
         if(top == no_vertex || kept_seeds.empty())
           continue;
         Tooth_record n;
-        n.fdi = a.new_fdi;
-        n.tooth_class = n.fdi == 0 ? Tooth_class::MOLAR : tooth_class_of_fdi(n.fdi);
+        number(n, a.new_fdi);
         n.detection_confidence = r.detection_confidence;
         n.seeds = crown_cap(top, [&](Kept_mesh::Vertex_index u) { return in_part(std::size_t(u)); });
         std::sort(n.seeds.begin(), n.seeds.end());
@@ -1072,10 +1077,7 @@ private:
       if(renumbered)
         for(std::size_t t = 0; t < st.records.size(); ++t)
           if(fdi[t] >= 0 && st.records[t].fdi != fdi[t])
-          {
-            st.records[t].fdi = fdi[t];
-            st.records[t].tooth_class = tooth_class_of_fdi(fdi[t]);
-          }
+            number(st.records[t], fdi[t]);
     }
     drop_teeth_without_seeds();
     if(st.records.empty())

@@ -20,9 +20,10 @@
 //    one tooth of either position (`fit_deviation`), are merged;
 //  - a region most of whose area lies below the margins of its neighbouring teeth (no crown: a
 //    crown stands above the neck of the teeth beside it) goes back to the gingiva;
-//  - a stretch of the arch between two regions, as wide as a tooth, whose gingiva stands a crown's
+//  - a stretch of the arch between two regions that neither covers, whose gingiva stands a crown's
 //    height above the margins of the teeth on both sides (a crown left in the gingiva: a tooth
-//    without a feature point, which the arch model did not place) becomes a tooth.
+//    without a feature point, which the arch model did not place) becomes a tooth, and takes a
+//    number (number_new_tooth()).
 // Plain inputs (the kept mesh, its labels, the arch), plain actions out; the segmentation applies
 // them and solves again.
 
@@ -260,7 +261,7 @@ inline int fdi_of_slot(int slot, Jaw jaw)
 {
   const bool right = slot < 8;
   const int quadrant = jaw == Jaw::UPPER ? (right ? 1 : 2) : (right ? 4 : 3);
-  return 10 * quadrant + (right ? 8 - slot : slot - 7);
+  return 10 * quadrant + position_of_slot(slot);
 }
 
 // a number for the new tooth n (fdi[n] == 0) between two consecutively numbered teeth (the teeth
@@ -287,14 +288,16 @@ inline bool number_new_tooth(std::vector<int>& fdi, std::size_t n, const std::ve
         return j;
     return none;
   };
-  const std::size_t p = n < K ? next_tooth(n, -1) : none, q = n < K ? next_tooth(n, 1) : none;
-  if(n >= K || fdi[n] != 0 || p == none || q == none || fdi[p] < 11 || fdi[q] < 11)
+  if(n >= K || fdi[n] != 0)
+    return false;
+  const std::size_t p = next_tooth(n, -1), q = next_tooth(n, 1);
+  if(p == none || q == none || fdi[p] < 11 || fdi[q] < 11)
     return false;
   const int before = slot_of_fdi(fdi[p]), after = slot_of_fdi(fdi[q]);
   if(std::abs(before - after) != 1)
     return false;
   const auto expected = [&](int slot) {
-    return expected_crown_width(jaw, slot < 8 ? 8 - slot : slot - 7, scale, crowding, measurement);
+    return expected_crown_width(jaw, position_of_slot(slot), scale, crowding, measurement);
   };
   const auto z2 = [&](double w, int slot) {
     if(slot < 0 || slot > 15 || !std::isfinite(w))
@@ -714,12 +717,17 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
   // spread over a missed crown's flanks (on the 62 real scans the stretches over missed crowns are
   // 1.6 to 5.2 mm long), and an empty stretch's gum stands lower (a healed ridge where a tooth is
   // missing, 0.01-0.44 of its neighbours' height; a missed crown 0.67-0.94)
-  std::vector<std::array<double, 3> > gaps; // (begin, end, index in order of the one before)
+  struct Gap
+  {
+    double begin, end; // arc lengths, mm
+    std::size_t t, u;  // the teeth before and after it
+  };
+  std::vector<Gap> gaps;
   for(std::size_t i = 0; i + 1 < order.size(); ++i)
   {
     const std::size_t t = order[i], u = order[i + 1];
     if(r[u].begin > r[t].end)
-      gaps.push_back({r[t].end, r[u].begin, double(i)});
+      gaps.push_back({r[t].end, r[u].begin, t, u});
   }
   if(!gaps.empty())
   {
@@ -743,7 +751,7 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
         if(lateral > o.crown_half_width)
           continue;
         for(std::size_t g = 0; g < gaps.size(); ++g)
-          if(s > gaps[g][0] && s < gaps[g][1] && h > best[g])
+          if(s > gaps[g].begin && s < gaps[g].end && h > best[g])
           {
             best[g] = h;
             best_vertex[g] = std::size_t(v);
@@ -752,7 +760,7 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
     }
     for(std::size_t g = 0; g < gaps.size(); ++g)
     {
-      const std::size_t i = std::size_t(gaps[g][2]), t = order[i], u = order[i + 1];
+      const std::size_t t = gaps[g].t, u = gaps[g].u;
       const double ref = (std::max)(r[t].margin, r[u].margin);
       const double neighbours = (std::min)(top_height[t], top_height[u]) - ref;
       if(!(best[g] >= ref + o.minimum_crown_height) || !(best[g] - ref >= o.crown_share * neighbours))
@@ -762,7 +770,7 @@ review_teeth(const Gingiva_cut::Mesh& m, const std::vector<int>& labels, const O
       a.tooth = t;
       a.other = u;
       a.crown_top = best_vertex[g];
-      a.width = gaps[g][1] - gaps[g][0];
+      a.width = gaps[g].end - gaps[g].begin;
       a.crown_height = best[g] - ref;
       a.new_fdi = unless_taken(gap_position(teeth[t].fdi, teeth[u].fdi));
       char text[300];
