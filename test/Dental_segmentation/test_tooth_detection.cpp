@@ -43,6 +43,33 @@ std::map<int, int> fdi_of(const DS::Synthetic_jaw& jaw)
 // degrees, every seed vertex inside its own tooth, every tooth found exactly once, no other group,
 // values alternating (before feature_sharpness went from 0.25 to 0.15, blunt generated cusps were
 // missed and an end molar could be split or lost)
+// the FDI vocabulary: numbers by jaw, side and position, and the class of each; a number that no
+// permanent tooth has (the 0 of a tooth without one, a deciduous 51, a 19) has no class: an error,
+// not a silent incisor
+TEST(ToothNumbering, FdiNumbersAndTheirClasses)
+{
+  EXPECT_EQ(DS::fdi_number(DS::Jaw::UPPER, true, 1), 11);
+  EXPECT_EQ(DS::fdi_number(DS::Jaw::UPPER, false, 6), 26);
+  EXPECT_EQ(DS::fdi_number(DS::Jaw::LOWER, false, 3), 33);
+  EXPECT_EQ(DS::fdi_number(DS::Jaw::LOWER, true, 8), 48);
+  EXPECT_THROW(DS::fdi_number(DS::Jaw::LOWER, true, 0), DS::Parameter_error);
+  EXPECT_THROW(DS::fdi_number(DS::Jaw::UPPER, true, 9), DS::Parameter_error);
+  const DS::Tooth_class classes[8] = {DS::Tooth_class::INCISOR,  DS::Tooth_class::INCISOR, DS::Tooth_class::CANINE,
+                                      DS::Tooth_class::PREMOLAR, DS::Tooth_class::PREMOLAR, DS::Tooth_class::MOLAR,
+                                      DS::Tooth_class::MOLAR,    DS::Tooth_class::MOLAR};
+  for(int quadrant = 1; quadrant <= 4; ++quadrant)
+    for(int position = 1; position <= 8; ++position)
+    {
+      ASSERT_TRUE(DS::is_fdi_number(10 * quadrant + position));
+      EXPECT_EQ(DS::tooth_class_of_fdi(10 * quadrant + position), classes[position - 1]);
+    }
+  for(int fdi : {0, 10, 19, 20, 40, 49, 51, 85, -11, 110})
+  {
+    EXPECT_FALSE(DS::is_fdi_number(fdi)) << fdi;
+    EXPECT_THROW(DS::tooth_class_of_fdi(fdi), DS::Parameter_error) << fdi;
+  }
+}
+
 TEST(ToothDetection, GeneratedJawsInRandomPoses)
 {
   const struct

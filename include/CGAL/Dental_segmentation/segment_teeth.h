@@ -746,7 +746,6 @@ private:
     std::function<void(const std::string&, double)> progress;
   };
 
-  // the constraint values 1, 0, 1, ... along the arch, from the first tooth's
   // a tooth's FDI number and the class it gives (a molar's, the corrections' default, for 0: no number)
   static void number(Tooth_record& r, int fdi)
   {
@@ -754,6 +753,7 @@ private:
     r.tooth_class = fdi == 0 ? Tooth_class::MOLAR : tooth_class_of_fdi(fdi);
   }
 
+  // the constraint values 1, 0, 1, ... along the arch, from the first tooth's
   static void alternate_values(std::vector<Tooth_record>& records)
   {
     for(std::size_t t = 1; t < records.size(); ++t)

@@ -13,6 +13,8 @@
 /// \file tooth_numbering.h
 /// The dental vocabulary shared by all stages: jaws, tooth classes and FDI numbers.
 
+#include <CGAL/Dental_segmentation/Error.h>
+
 #include <string>
 
 namespace CGAL {
@@ -37,10 +39,22 @@ enum class Tooth_class
 };
 
 /// \ingroup PkgDentalSegmentationRef
+/// whether `fdi` is the FDI number of a permanent tooth: 11-18, 21-28, 31-38 or 41-48 (0, which
+/// the package uses for a tooth without a number, is not).
+inline bool is_fdi_number(int fdi)
+{
+  return fdi >= 11 && fdi <= 48 && fdi % 10 >= 1 && fdi % 10 <= 8;
+}
+
+/// \ingroup PkgDentalSegmentationRef
 /// the FDI number of the tooth at `position` (1 = central incisor .. 8 = third molar) of `jaw`,
 /// on the patient's right side when `right` is true.
+/// \throws Parameter_error when `position` is not in 1..8.
 inline int fdi_number(Jaw jaw, bool right, int position)
 {
+  if(position < 1 || position > 8)
+    throw Parameter_error("fdi_number(): the position must be 1 (central incisor) to 8 (third molar), not " +
+                          std::to_string(position));
   const int quadrant = jaw == Jaw::UPPER ? (right ? 1 : 2) : (right ? 4 : 3);
   return 10 * quadrant + position;
 }
@@ -48,8 +62,13 @@ inline int fdi_number(Jaw jaw, bool right, int position)
 /// \ingroup PkgDentalSegmentationRef
 /// the class of the tooth with FDI number `fdi` (its last digit: 1-2 incisor, 3 canine, 4-5
 /// premolar, 6-8 molar).
+/// \throws Parameter_error when `fdi` is not the FDI number of a permanent tooth
+/// (`is_fdi_number()`), such as the 0 of a tooth without a number: its class is unknown.
 inline Tooth_class tooth_class_of_fdi(int fdi)
 {
+  if(!is_fdi_number(fdi))
+    throw Parameter_error("tooth_class_of_fdi(): " + std::to_string(fdi) +
+                          " is not the FDI number of a permanent tooth (11-18, 21-28, 31-38, 41-48)");
   const int p = fdi % 10;
   return p <= 2 ? Tooth_class::INCISOR : p == 3 ? Tooth_class::CANINE
                                                 : p <= 5 ? Tooth_class::PREMOLAR : Tooth_class::MOLAR;
