@@ -257,12 +257,7 @@ inline int gap_position(int a, int b)
 // a tooth's place along the arch among the 16 of its jaw (0: the patient's right third molar, 7
 // and 8 the central incisors, 15 the left third molar), and back
 inline int slot_of_fdi(int fdi) { return fdi / 10 == 1 || fdi / 10 == 4 ? 8 - fdi % 10 : 7 + fdi % 10; }
-inline int fdi_of_slot(int slot, Jaw jaw)
-{
-  const bool right = slot < 8;
-  const int quadrant = jaw == Jaw::UPPER ? (right ? 1 : 2) : (right ? 4 : 3);
-  return 10 * quadrant + position_of_slot(slot);
-}
+inline int fdi_of_slot(int slot, Jaw jaw) { return fdi_number(jaw, slot < 8, position_of_slot(slot)); }
 
 // a number for the new tooth n (fdi[n] == 0) between two consecutively numbered teeth (the teeth
 // in arch order; an entry with a negative number is a region that is no tooth, such as one given
@@ -291,7 +286,7 @@ inline bool number_new_tooth(std::vector<int>& fdi, std::size_t n, const std::ve
   if(n >= K || fdi[n] != 0)
     return false;
   const std::size_t p = next_tooth(n, -1), q = next_tooth(n, 1);
-  if(p == none || q == none || fdi[p] < 11 || fdi[q] < 11)
+  if(p == none || q == none || !is_fdi_number(fdi[p]) || !is_fdi_number(fdi[q]))
     return false;
   const int before = slot_of_fdi(fdi[p]), after = slot_of_fdi(fdi[q]);
   if(std::abs(before - after) != 1)
@@ -344,11 +339,11 @@ inline bool number_new_tooth(std::vector<int>& fdi, std::size_t n, const std::ve
       if(next_slot < 0 || next_slot > 15)
         return m; // past the arch's end: not possible
       const std::size_t j = next_tooth(i, dir);
-      if(j == none || fdi[j] < 11 || slot_of_fdi(fdi[j]) != next_slot)
+      if(j == none || !is_fdi_number(fdi[j]) || slot_of_fdi(fdi[j]) != next_slot)
       {
         // the next slot is free: when a tooth lies beyond it, the stretch between the two was the
         // missing tooth's, and becomes the space between two neighbours
-        if(j != none && fdi[j] >= 11 && std::isfinite(begin[i]) && std::isfinite(begin[j]))
+        if(j != none && is_fdi_number(fdi[j]) && std::isfinite(begin[i]) && std::isfinite(begin[j]))
         {
           const double g = uncovered(i, j);
           const Expected_width e = expected(next_slot);
