@@ -135,6 +135,36 @@ TEST(SegmentTeeth, GeneratedJawsInRandomPoses)
 // the boundary refinement: on a generated jaw it moves the boundaries onto the generator's
 // (boundary error and binary accuracy better than the isoloops' alone), the teeth stay the same,
 // and each tooth's boundary is a closed polyline through vertices of the kept mesh
+// the refinement's phases: no two teeth near each other in one phase, every refined tooth in one
+TEST(SegmentTeeth, RefinementPhasesKeepNearTeethApart)
+{
+  namespace I = DS::internal;
+  // six teeth 6 mm wide along a line, 0.5 mm apart (faces: one centroid at each end), the third
+  // without a chosen level, and a seventh over the first two (a tooth added by a correction)
+  std::vector<CGAL::Epick::Point_3> centroid;
+  std::vector<std::vector<std::size_t> > members(8);
+  std::vector<DS::Tooth_boundary> boundaries(7);
+  for(std::size_t t = 0; t < 6; ++t)
+    for(double x : {6.5 * double(t), 6.5 * double(t) + 6.})
+    {
+      members[t + 1].push_back(centroid.size());
+      centroid.emplace_back(x, 0., 0.);
+    }
+  members[7] = {0, 3};
+  for(auto& b : boundaries)
+    b.chosen = 0;
+  boundaries[2].chosen = -1;
+  I::Boundary_options o;
+  const auto phases = I::refinement_phases(boundaries, members, centroid, o);
+  const std::vector<std::vector<std::size_t> > expected = {{0, 3, 5}, {1, 4}, {6}};
+  EXPECT_EQ(phases, expected);
+  // a band wider than a tooth: second neighbours are near too (the fourth and the sixth, with the
+  // third left out only 7 mm apart)
+  o.refinement_band = 7.5;
+  const std::vector<std::vector<std::size_t> > wide = {{0, 3}, {1, 4}, {5, 6}};
+  EXPECT_EQ(I::refinement_phases(boundaries, members, centroid, o), wide);
+}
+
 TEST(SegmentTeeth, RefinementMovesBoundariesOntoTheCreases)
 {
   const DS::Synthetic_jaw g = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 410, {}, 0., 20000);

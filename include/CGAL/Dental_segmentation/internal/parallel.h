@@ -28,6 +28,7 @@
 #include <tbb/enumerable_thread_specific.h>
 #include <tbb/global_control.h>
 #include <tbb/parallel_for.h>
+#include <tbb/task_arena.h>
 #include <tbb/task_group.h>
 #endif
 
@@ -180,6 +181,58 @@ public:
 private:
 #ifdef CGAL_LINKED_WITH_TBB
   std::unique_ptr<tbb::global_control> m_control;
+#endif
+};
+
+// One Workspace per thread, kept from one parallel loop to the next (parallel_for_index_with()
+// makes new ones for each loop): for loops run again and again on the same large workspaces
+template <typename Workspace>
+class Workspaces
+{
+public:
+  // f(i, workspace) for i in [0, n), in parallel when `parallel`, on at most `max_threads`
+  // threads (0: no limit; so that large workspaces are not made for every thread of a large
+  // machine); f's results must not depend on what a workspace held before
+  template <typename F>
+  void for_index(std::size_t n, bool parallel, const F& f, std::size_t max_threads = 0)
+  {
+#ifdef CGAL_LINKED_WITH_TBB
+    if(parallel && n > 1 && max_threads != 1)
+    {
+      const auto loop = [&] {
+        tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
+          Workspace& w = m_workspaces.local();
+          for(std::size_t i = r.begin(); i != r.end(); ++i)
+            f(i, w);
+        });
+      };
+      if(max_threads > 0 && max_threads < Thread_limit::threads())
+      {
+        tbb::task_arena arena(static_cast<int>(max_threads));
+        arena.execute(loop);
+      }
+      else
+        loop();
+      return;
+    }
+#else
+    (void)max_threads;
+#endif
+#ifdef CGAL_LINKED_WITH_TBB
+    Workspace& w = m_workspaces.local();
+#else
+    (void)parallel;
+    Workspace& w = m_workspace;
+#endif
+    for(std::size_t i = 0; i < n; ++i)
+      f(i, w);
+  }
+
+private:
+#ifdef CGAL_LINKED_WITH_TBB
+  tbb::enumerable_thread_specific<Workspace> m_workspaces;
+#else
+  Workspace m_workspace;
 #endif
 };
 

@@ -183,6 +183,17 @@ struct Boundary_cache
 CGAL_DENTAL_SEGMENTATION_DECL void prepare_boundary_cache(const Gingiva_cut::Mesh& mesh, const Boundary_options& options,
                                                          Boundary_cache& cache);
 
+// The phases of extract_tooth_boundaries()'s refinement, each a list of teeth in increasing order:
+// the refined teeth (those with a chosen level), each in the first phase that holds none of the
+// earlier teeth near it, where two teeth are near when the boxes of their faces' centroids, one
+// grown by `refinement_band`, meet (a tooth's band may then reach the other's faces). Along an
+// arch, every other tooth: two phases, or three where the boxes of a curved stretch overlap. The
+// teeth of a phase are refined at the same time, each from the labels at the start of the phase.
+// `members[t + 1]` lists tooth t's faces.
+CGAL_DENTAL_SEGMENTATION_DECL std::vector<std::vector<std::size_t> >
+refinement_phases(const std::vector<Tooth_boundary>& boundaries, const std::vector<std::vector<std::size_t> >& members,
+                  const std::vector<Epick::Point_3>& centroid, const Boundary_options& options);
+
 // `field` and `seeds` are by vertex index of `mesh`, `values` the teeth's constraint values (0 or
 // 1). Fills one `Tooth_boundary` per tooth and returns the kept faces' labels (0 = gingiva, t + 1
 // = tooth t): a face belongs to a tooth when two or three of its vertices are in the tooth's

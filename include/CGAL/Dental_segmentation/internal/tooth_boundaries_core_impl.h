@@ -185,29 +185,42 @@ inline std::vector<double> edge_cut_costs(const Mesh& mesh, const std::vector<Ep
 
 // The refinement of tooth t: its boundary moves onto the minimum of (cut cost along the boundary)
 // + (a term keeping it near its isoloop), within `band` mm of it, by one binary graph cut between
-// the tooth and whatever surrounds it. Seed faces keep their owner. `label` by kept face, changed
-// in place; `faces_of` counts the faces per label. When `record` is given, what the step read and
-// wrote goes there (labels as in `label`: 0 the gingiva, t + 1 tooth t).
+// the tooth and whatever surrounds it. Seed faces keep their owner. `label` by kept face (0 the
+// gingiva, t + 1 tooth t), `own_members` holds every face given to the tooth (and maybe some it
+// lost since), `own_faces` how many are its own now. What the step read and wrote goes to
+// `record`, its writes (the faces whose label it changed, with their new labels) in face order;
+// `label` is as it was when this returns.
+// (one per thread: 32-bit entries, 26 bytes per face in all)
 struct Refinement_workspace
 {
   std::vector<double> distance;
-  std::vector<std::size_t> node;
-  std::vector<std::size_t> face_stamp, vertex_stamp, member_stamp;
-  std::size_t stamp = 0;
+  std::vector<std::uint32_t> node;
+  std::vector<std::uint32_t> face_stamp, vertex_stamp, member_stamp;
+  std::uint32_t stamp = 0;
+  // the labels that the step reads and changes (a copy of the shared ones, of generation
+  // `label_generation`)
+  std::vector<int> label;
+  std::size_t label_generation = 0;
 };
 
 
 inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std::size_t t,
                          const std::vector<long>& seed_owner, int side, double chosen_level,
                          const Boundary_cache& C, const Boundary_options& o, std::vector<int>& label,
-                         std::vector<std::size_t>& faces_of, std::vector<std::vector<std::size_t> >& members,
-                         Refinement_workspace& w, Boundary_cache::Refinement* record)
+                         const std::vector<std::size_t>& own_members, std::size_t own_faces,
+                         Refinement_workspace& w, Boundary_cache::Refinement& rec)
 {
+  Boundary_cache::Refinement* const record = &rec;
   const std::size_t nf = mesh.number_of_faces();
+  const std::uint32_t no_node = std::uint32_t(-1);
   if(w.distance.size() != nf)
   {
     w.distance.assign(nf, std::numeric_limits<double>::infinity());
-    w.node.assign(nf, std::size_t(-1));
+    w.node.assign(nf, no_node);
+    w.stamp = 0;
+  }
+  if(w.stamp == 0 || w.stamp == std::uint32_t(-1))
+  {
     w.face_stamp.assign(nf, 0);
     w.vertex_stamp.assign(mesh.number_of_vertices(), 0);
     w.member_stamp.assign(nf, 0);
@@ -220,7 +233,7 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
   const std::size_t none = nf;
   const auto face_psi = [&](std::size_t f) { return face_side_value(corner, field, f, side); };
   const auto read_face = [&](std::size_t f) {
-    if(record == nullptr || w.face_stamp[f] == w.stamp)
+    if(w.face_stamp[f] == w.stamp)
       return;
     w.face_stamp[f] = w.stamp;
     record->labels.emplace_back(std::uint32_t(f), label[f]);
@@ -234,16 +247,14 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
       }
     }
   };
-  if(record != nullptr)
-    record->own_faces = faces_of[std::size_t(tooth)];
+  record->own_faces = own_faces;
   // the band: faces within `band` of the tooth's boundary (Dijkstra over face centroids), but
   // not the tooth's core, whose field is more than `refinement_core` above the chosen level
   std::vector<std::size_t> band;
   typedef std::pair<double, std::size_t> Entry;
   std::priority_queue<Entry, std::vector<Entry>, std::greater<Entry> > queue;
-  // the tooth's faces: those of `members[tooth]` (which holds every face given to the tooth, and
-  // maybe some it lost since) that are still its own
-  for(std::size_t f : members[std::size_t(tooth)])
+  // the tooth's faces: those of `own_members` that are still its own
+  for(std::size_t f : own_members)
     if(label[f] == tooth && w.member_stamp[f] != w.stamp)
     {
       w.member_stamp[f] = w.stamp;
@@ -269,7 +280,7 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
     const std::size_t f = e.second;
     if(e.first > w.distance[f])
       continue;
-    w.node[f] = band.size();
+    w.node[f] = std::uint32_t(band.size());
     band.push_back(f);
     read_face(f);
     for(std::size_t k = 3 * f; k < 3 * f + 3; ++k)
@@ -283,8 +294,7 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
         continue;
       // the one test that reads the field: its margin bounds the moves that keep the band
       const double margin = face_psi(g) - (chosen_level + o.refinement_core);
-      if(record != nullptr)
-        record->band_margin = (std::min)(record->band_margin, std::abs(margin));
+      record->band_margin = (std::min)(record->band_margin, std::abs(margin));
       if(margin <= 0)
       {
         w.distance[g] = d;
@@ -303,8 +313,7 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
     const std::size_t f = band[i];
     const char code = face_seed_code(corner, seed_owner, f, t);
     const bool own_seed = (code & 1) != 0, other_seed = (code & 2) != 0;
-    if(record != nullptr)
-      record->seed_code.emplace_back(std::uint32_t(f), code);
+    record->seed_code.emplace_back(std::uint32_t(f), code);
     const double d = (face_psi(f) - chosen_level) / 0.1;
     cost[i][1] += o.refinement_field * C.face_area[f] * (std::max)(0., -d);
     cost[i][0] += o.refinement_field * C.face_area[f] * (std::max)(0., d);
@@ -318,7 +327,7 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
       if(g == none)
         continue;
       const double wt = C.cut_cost[C.across_edge[k]];
-      if(w.node[g] == std::size_t(-1))
+      if(w.node[g] == no_node)
         cost[i][label[g] == tooth ? 0 : 1] += wt; // a fixed neighbour outside the band
       else if(w.node[g] > i)
       {
@@ -334,13 +343,7 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
     if(label[f] == l)
       return;
     before.emplace_back(f, label[f]);
-    if(label[f] >= 0)
-      --faces_of[std::size_t(label[f])];
     label[f] = l;
-    if(l >= 0)
-      ++faces_of[std::size_t(l)];
-    if(l > 0)
-      members[std::size_t(l)].push_back(f);
   };
   std::vector<std::size_t> lost;
   for(std::size_t i = 0; i < band.size(); ++i)
@@ -386,17 +389,17 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
   for(std::size_t f : band)
   {
     w.distance[f] = std::numeric_limits<double>::infinity();
-    w.node[f] = std::size_t(-1);
+    w.node[f] = no_node;
   }
-  if(record != nullptr)
-  {
-    // each face once, with its label before the step
-    std::stable_sort(before.begin(), before.end(),
-                     [](const std::pair<std::size_t, int>& a, const std::pair<std::size_t, int>& b) { return a.first < b.first; });
-    for(std::size_t i = 0; i < before.size(); ++i)
-      if((i == 0 || before[i].first != before[i - 1].first) && label[before[i].first] != before[i].second)
-        record->writes.emplace_back(std::uint32_t(before[i].first), label[before[i].first]);
-  }
+  // each face once, with its label before the step
+  std::stable_sort(before.begin(), before.end(),
+                   [](const std::pair<std::size_t, int>& a, const std::pair<std::size_t, int>& b) { return a.first < b.first; });
+  for(std::size_t i = 0; i < before.size(); ++i)
+    if((i == 0 || before[i].first != before[i - 1].first) && label[before[i].first] != before[i].second)
+      record->writes.emplace_back(std::uint32_t(before[i].first), label[before[i].first]);
+  // the labels as they were (the first entry of a face is its label before the step)
+  for(std::size_t i = before.size(); i-- > 0;)
+    label[before[i].first] = before[i].second;
 }
 
 // The closed polylines along the mesh edges between the faces labelled `tooth` and the others
@@ -716,6 +719,38 @@ inline bool family_holds(const Boundary_cache::Family& fam, std::size_t t, const
 
 } // namespace boundaries
 
+CGAL_DENTAL_SEGMENTATION_DECL std::vector<std::vector<std::size_t> >
+refinement_phases(const std::vector<Tooth_boundary>& boundaries, const std::vector<std::vector<std::size_t> >& members,
+                  const std::vector<Epick::Point_3>& centroid, const Boundary_options& o)
+{
+  const std::size_t T = boundaries.size();
+  std::vector<CGAL::Bbox_3> box(T);
+  for(std::size_t t = 0; t < T; ++t)
+    for(std::size_t f : members[t + 1])
+      box[t] += centroid[f].bbox();
+  std::vector<int> phase(T, -1);
+  std::vector<std::vector<std::size_t> > phases;
+  for(std::size_t t = 0; t < T; ++t)
+  {
+    if(boundaries[t].chosen < 0)
+      continue;
+    const double g = o.refinement_band;
+    const CGAL::Bbox_3 grown(box[t].xmin() - g, box[t].ymin() - g, box[t].zmin() - g, box[t].xmax() + g,
+                             box[t].ymax() + g, box[t].zmax() + g);
+    std::vector<char> taken(phases.size(), 0);
+    for(std::size_t u = 0; u < t; ++u)
+      if(phase[u] >= 0 && CGAL::do_overlap(grown, box[u]))
+        taken[std::size_t(phase[u])] = 1;
+    const int p = int(std::find(taken.begin(), taken.end(), char(0)) - taken.begin());
+    phase[t] = p;
+    if(phases.size() <= std::size_t(p))
+      phases.resize(std::size_t(p) + 1);
+    phases[std::size_t(p)].push_back(t);
+  }
+  return phases;
+}
+
+
 CGAL_DENTAL_SEGMENTATION_DECL void prepare_boundary_cache(const Gingiva_cut::Mesh& mesh, const Boundary_options& o,
                                                          Boundary_cache& C)
 {
@@ -927,7 +962,10 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
     if(face_label[f] > 0)
       members[std::size_t(face_label[f])].push_back(std::size_t(f));
   }
-  // the refinement, tooth by tooth in order: replayed when what it read is the same
+  // the refinement, in phases: the teeth of one phase are refined at the same time (in parallel
+  // when asked), each from the labels at the start of the phase, and their changes then applied
+  // in tooth order; teeth whose regions come within the band of each other are in different
+  // phases (refinement_phases()). A tooth's refinement is replayed when what it read is the same.
   std::vector<Boundary_cache::Refinement> refinements(T);
   C.computed_refinements = 0;
   if(o.refinement_band > 0)
@@ -940,62 +978,83 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
       const long t = new_of[std::size_t(l - 1)];
       return t < 0 ? -1 : int(t) + 1;
     };
-    Refinement_workspace work;
-    for(std::size_t t = 0; t < T; ++t)
+    const std::vector<std::vector<std::size_t> > phases = refinement_phases(boundaries, members, C.centroid, o);
+    Workspaces<Refinement_workspace> work;
+    // on at most as many threads as 256 MB of workspaces allow (5 at 1.6M faces, 2 or more up to
+    // 4M): the workspaces are as large as the mesh
+    const std::size_t workspace_bytes = 26 * nf + 4 * nv + 1;
+    const std::size_t max_threads = (std::max)(std::size_t(2), (std::size_t(256) << 20) / workspace_bytes);
+    std::size_t generation = 0;
+    for(const std::vector<std::size_t>& phase : phases)
     {
-      const Tooth_boundary& b = boundaries[t];
-      if(b.chosen < 0)
-        continue;
-      bool replay = C.refined && old_of[t] >= 0 && std::size_t(old_of[t]) < C.refinements.size();
-      if(replay)
+      ++generation;
+      std::vector<std::size_t> computed;
+      for(std::size_t t : phase)
       {
-        const Boundary_cache::Refinement& r = C.refinements[std::size_t(old_of[t])];
-        replay = r.level == b.level && r.side == side[t] && r.seeds == seeds[t] &&
-                 r.own_faces == faces_of[t + 1] && !r.labels.empty();
-        for(std::size_t i = 0; replay && i < r.labels.size(); ++i)
-          replay = face_label[r.labels[i].first] == renumbered(r.labels[i].second);
-        // the field moved by at most the tolerance, and by less than every band test's margin (a
-        // face's value is the mean of its corners', so it moved by at most as much)
-        double moved = 0;
-        for(std::size_t i = 0; replay && i < r.field.size(); ++i)
+        const Tooth_boundary& b = boundaries[t];
+        bool replay = C.refined && old_of[t] >= 0 && std::size_t(old_of[t]) < C.refinements.size();
+        if(replay)
         {
-          moved = (std::max)(moved, std::abs(field[r.field[i].first] - r.field[i].second));
-          replay = moved <= C.refinement_tolerance;
+          const Boundary_cache::Refinement& r = C.refinements[std::size_t(old_of[t])];
+          replay = r.level == b.level && r.side == side[t] && r.seeds == seeds[t] &&
+                   r.own_faces == faces_of[t + 1] && !r.labels.empty();
+          for(std::size_t i = 0; replay && i < r.labels.size(); ++i)
+            replay = face_label[r.labels[i].first] == renumbered(r.labels[i].second);
+          // the field moved by at most the tolerance, and by less than every band test's margin
+          // (a face's value is the mean of its corners', so it moved by at most as much)
+          double moved = 0;
+          for(std::size_t i = 0; replay && i < r.field.size(); ++i)
+          {
+            moved = (std::max)(moved, std::abs(field[r.field[i].first] - r.field[i].second));
+            replay = moved <= C.refinement_tolerance;
+          }
+          replay = replay && moved + 1e-12 < r.band_margin;
+          for(std::size_t i = 0; replay && i < r.seed_code.size(); ++i)
+            replay = face_seed_code(C.corner_vertex, seed_owner, r.seed_code[i].first, t) == r.seed_code[i].second;
+          for(std::size_t i = 0; replay && i < r.writes.size(); ++i)
+            replay = renumbered(r.writes[i].second) >= 0;
         }
-        replay = replay && moved + 1e-12 < r.band_margin;
-        for(std::size_t i = 0; replay && i < r.seed_code.size(); ++i)
-          replay = face_seed_code(C.corner_vertex, seed_owner, r.seed_code[i].first, t) == r.seed_code[i].second;
-        for(std::size_t i = 0; replay && i < r.writes.size(); ++i)
-          replay = renumbered(r.writes[i].second) >= 0;
-      }
-      if(replay)
-      {
-        Boundary_cache::Refinement& r = C.refinements[std::size_t(old_of[t])];
-        for(const auto& x : r.writes)
+        if(replay)
         {
-          const int l = renumbered(x.second);
+          // the record, in today's numbering (the field it holds stays that of its computation)
+          Boundary_cache::Refinement& r = C.refinements[std::size_t(old_of[t])];
+          for(auto& x : r.labels)
+            x.second = renumbered(x.second);
+          for(auto& x : r.writes)
+            x.second = renumbered(x.second);
+          refinements[t] = std::move(r);
+        }
+        else
+        {
+          Boundary_cache::Refinement& r = refinements[t];
+          r.seeds = seeds[t];
+          r.side = side[t];
+          r.level = b.level;
+          computed.push_back(t);
+        }
+      }
+      work.for_index(computed.size(), o.parallel, [&](std::size_t i, Refinement_workspace& w) {
+        const std::size_t t = computed[i];
+        if(w.label_generation != generation)
+        {
+          w.label = face_label;
+          w.label_generation = generation;
+        }
+        refine_tooth(mesh, field, t, seed_owner, side[t], boundaries[t].level, C, o, w.label, members[t + 1],
+                     faces_of[t + 1], w, refinements[t]);
+      }, max_threads);
+      C.computed_refinements += computed.size();
+      // the phase's changes, in tooth order
+      for(std::size_t t : phase)
+        for(const auto& x : refinements[t].writes)
+        {
+          const int l = x.second;
           --faces_of[std::size_t(face_label[x.first])];
           face_label[x.first] = l;
           ++faces_of[std::size_t(l)];
           if(l > 0)
             members[std::size_t(l)].push_back(x.first);
         }
-        // the record, in today's numbering (the field it holds stays that of its computation)
-        for(auto& x : r.labels)
-          x.second = renumbered(x.second);
-        for(auto& x : r.writes)
-          x.second = renumbered(x.second);
-        refinements[t] = std::move(r);
-      }
-      else
-      {
-        Boundary_cache::Refinement& r = refinements[t];
-        r.seeds = seeds[t];
-        r.side = side[t];
-        r.level = b.level;
-        refine_tooth(mesh, field, t, seed_owner, side[t], b.level, C, o, face_label, faces_of, members, work, &r);
-        ++C.computed_refinements;
-      }
     }
   }
   C.families = std::move(families);
