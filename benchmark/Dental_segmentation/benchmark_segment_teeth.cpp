@@ -229,13 +229,19 @@ Run run_file(const std::string& file, const fs::path& out_dir)
   const std::vector<int> labels = scan.labels_on_input_faces(CGAL::make_property_map(s.face_labels()));
   r.labels = benchmark_floor::now() - t1;
   t1 = benchmark_floor::now();
-  DS::IO::write_labeled_PLY((out_dir / "out.ply").string(), scan.input, labels, {"benchmark_segment_teeth"});
-  std::vector<int> fdi(s.teeth().size() + 1, 0);
-  for(const auto& tooth : s.teeth())
-    fdi[std::size_t(tooth.label)] = tooth.fdi;
-  DS::IO::write_teeth3ds_json((out_dir / "out.json").string(),
-                              DS::IO::teeth3ds_labels_from_face_labels(scan.input.points.size(), scan.input.triangles,
-                                                                       labels, fdi, "", DS::to_string(s.detection().arch.jaw)));
+  // the two files at the same time, as segment_teeth writes them
+  DS::internal::parallel_invoke(
+      DS::internal::Thread_limit::threads() > 1,
+      [&] { DS::IO::write_labeled_PLY((out_dir / "out.ply").string(), scan.input, labels, {"benchmark_segment_teeth"}); },
+      [&] {
+        std::vector<int> fdi(s.teeth().size() + 1, 0);
+        for(const auto& tooth : s.teeth())
+          fdi[std::size_t(tooth.label)] = tooth.fdi;
+        DS::IO::write_teeth3ds_json(
+            (out_dir / "out.json").string(),
+            DS::IO::teeth3ds_labels_from_face_labels(scan.input.points.size(), scan.input.triangles, labels, fdi, "",
+                                                     DS::to_string(s.detection().arch.jaw)));
+      });
   r.write = benchmark_floor::now() - t1;
   r.whole = benchmark_floor::now() - t_start;
   r.faces = scan.input.triangles.size();

@@ -314,26 +314,31 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
     }
     try
     {
-      if(!out.ply.empty())
+      // the two files at the same time (with TBB; the PLY's errors first)
+      output_timer.reset();
+      DS::internal::parallel_invoke(
+          DS::internal::Thread_limit::threads() > 1 && !out.ply.empty() && !out.json.empty(),
+          [&] {
+            if(!out.ply.empty())
+              DS::IO::write_labeled_PLY(out.ply, scan.input, labels,
+                                        {"segment_teeth: label 0 = gingiva, 1..K = teeth in arch order"});
+          },
+          [&] {
+            if(out.json.empty())
+              return;
+            DS::IO::Teeth3DS_labels j = DS::IO::teeth3ds_labels_from_face_labels(
+                scan.input.points.size(), scan.input.triangles, labels, fdi_of_labels(*s), "", result.jaw);
+            const DS::Tooth_review& review = s->review();
+            j.extra["review"] = {{"split", review.splits}, {"merged", review.merges}, {"to_gingiva", review.to_gingiva},
+                                 {"new_teeth", review.new_teeth}, {"changes", review.changes}};
+            DS::IO::write_teeth3ds_json(out.json, j);
+          });
+      if(print && (!out.ply.empty() || !out.json.empty()))
       {
-        output_timer.reset();
-        DS::IO::write_labeled_PLY(out.ply, scan.input, labels,
-                                  {"segment_teeth: label 0 = gingiva, 1..K = teeth in arch order"});
-        if(print)
-        {
-          std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", "write", 1e3 * output_timer.time());
+        std::fprintf(stderr, "segment_teeth: %-20s %8.1f ms\n", "write", 1e3 * output_timer.time());
+        if(!out.ply.empty())
           std::printf("wrote %s\n", out.ply.c_str());
-        }
-      }
-      if(!out.json.empty())
-      {
-        DS::IO::Teeth3DS_labels j = DS::IO::teeth3ds_labels_from_face_labels(
-            scan.input.points.size(), scan.input.triangles, labels, fdi_of_labels(*s), "", result.jaw);
-        const DS::Tooth_review& review = s->review();
-        j.extra["review"] = {{"split", review.splits}, {"merged", review.merges}, {"to_gingiva", review.to_gingiva}, {"new_teeth", review.new_teeth},
-                             {"changes", review.changes}};
-        DS::IO::write_teeth3ds_json(out.json, j);
-        if(print)
+        if(!out.json.empty())
           std::printf("wrote %s\n", out.json.c_str());
       }
     }
