@@ -86,75 +86,6 @@ void parallel_for_index(std::size_t n, bool parallel, const F& f, std::size_t gr
     f(i);
 }
 
-// f(i, workspace) for i in [0, n), in parallel when `parallel`, with one default-constructed
-// Workspace per thread (reused from one index to the next); f's results must not depend on what a
-// workspace held before
-template <typename Workspace, typename F>
-void parallel_for_index_with(std::size_t n, bool parallel, const F& f)
-{
-#ifdef CGAL_LINKED_WITH_TBB
-  if(parallel && n > 1)
-  {
-    tbb::enumerable_thread_specific<Workspace> workspaces;
-    tbb::parallel_for(tbb::blocked_range<std::size_t>(0, n, 1), [&](const tbb::blocked_range<std::size_t>& r) {
-      Workspace& w = workspaces.local();
-      for(std::size_t i = r.begin(); i != r.end(); ++i)
-        f(i, w);
-    });
-    return;
-  }
-#else
-  (void)parallel;
-#endif
-  Workspace w;
-  for(std::size_t i = 0; i < n; ++i)
-    f(i, w);
-}
-
-// first() and second() at the same time when `parallel`, else in that order. When both throw,
-// or when first() throws, first()'s exception is the one rethrown (as in the sequential order,
-// where second() would not have run); both have finished when this returns or throws.
-template <typename F, typename G>
-void parallel_invoke(bool parallel, const F& first, const G& second)
-{
-#ifdef CGAL_LINKED_WITH_TBB
-  if(parallel)
-  {
-    std::exception_ptr second_error;
-    tbb::task_group group;
-    group.run([&] {
-      try
-      {
-        second();
-      }
-      catch(...)
-      {
-        second_error = std::current_exception();
-      }
-    });
-    std::exception_ptr first_error;
-    try
-    {
-      first();
-    }
-    catch(...)
-    {
-      first_error = std::current_exception();
-    }
-    group.wait();
-    if(first_error)
-      std::rethrow_exception(first_error);
-    if(second_error)
-      std::rethrow_exception(second_error);
-    return;
-  }
-#else
-  (void)parallel;
-#endif
-  first();
-  second();
-}
-
 // at most `n` threads for the parallel stages while it lives (0: no limit); nothing without TBB
 class Thread_limit
 {
@@ -184,8 +115,8 @@ private:
 #endif
 };
 
-// One Workspace per thread, kept from one parallel loop to the next (parallel_for_index_with()
-// makes new ones for each loop): for loops run again and again on the same large workspaces
+// One Workspace per thread, kept from one parallel loop to the next: for loops run again and
+// again on the same large workspaces (parallel_for_index_with() makes new ones for each loop)
 template <typename Workspace>
 class Workspaces
 {
@@ -235,6 +166,60 @@ private:
   Workspace m_workspace;
 #endif
 };
+
+// f(i, workspace) for i in [0, n), in parallel when `parallel`, with one default-constructed
+// Workspace per thread (reused from one index to the next); f's results must not depend on what a
+// workspace held before
+template <typename Workspace, typename F>
+void parallel_for_index_with(std::size_t n, bool parallel, const F& f)
+{
+  Workspaces<Workspace> workspaces;
+  workspaces.for_index(n, parallel, f);
+}
+
+// first() and second() at the same time when `parallel`, else in that order. When both throw,
+// or when first() throws, first()'s exception is the one rethrown (as in the sequential order,
+// where second() would not have run); both have finished when this returns or throws.
+template <typename F, typename G>
+void parallel_invoke(bool parallel, const F& first, const G& second)
+{
+#ifdef CGAL_LINKED_WITH_TBB
+  if(parallel)
+  {
+    std::exception_ptr second_error;
+    tbb::task_group group;
+    group.run([&] {
+      try
+      {
+        second();
+      }
+      catch(...)
+      {
+        second_error = std::current_exception();
+      }
+    });
+    std::exception_ptr first_error;
+    try
+    {
+      first();
+    }
+    catch(...)
+    {
+      first_error = std::current_exception();
+    }
+    group.wait();
+    if(first_error)
+      std::rethrow_exception(first_error);
+    if(second_error)
+      std::rethrow_exception(second_error);
+    return;
+  }
+#else
+  (void)parallel;
+#endif
+  first();
+  second();
+}
 
 } // namespace internal
 } // namespace Dental_segmentation

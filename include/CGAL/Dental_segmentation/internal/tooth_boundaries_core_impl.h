@@ -190,7 +190,7 @@ inline std::vector<double> edge_cut_costs(const Mesh& mesh, const std::vector<Ep
 // lost since), `own_faces` how many are its own now. What the step read and wrote goes to
 // `record`, its writes (the faces whose label it changed, with their new labels) in face order;
 // `label` is as it was when this returns.
-// (one per thread: 32-bit entries, 26 bytes per face in all)
+// (one per thread: 32-bit entries; 24 bytes per face and 4 per vertex)
 struct Refinement_workspace
 {
   std::vector<double> distance;
@@ -208,9 +208,8 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
                          const std::vector<long>& seed_owner, int side, double chosen_level,
                          const Boundary_cache& C, const Boundary_options& o, std::vector<int>& label,
                          const std::vector<std::size_t>& own_members, std::size_t own_faces,
-                         Refinement_workspace& w, Boundary_cache::Refinement& rec)
+                         Refinement_workspace& w, Boundary_cache::Refinement& record)
 {
-  Boundary_cache::Refinement* const record = &rec;
   const std::size_t nf = mesh.number_of_faces();
   const std::uint32_t no_node = std::uint32_t(-1);
   if(w.distance.size() != nf)
@@ -236,18 +235,18 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
     if(w.face_stamp[f] == w.stamp)
       return;
     w.face_stamp[f] = w.stamp;
-    record->labels.emplace_back(std::uint32_t(f), label[f]);
+    record.labels.emplace_back(std::uint32_t(f), label[f]);
     for(std::size_t k = 3 * f; k < 3 * f + 3; ++k)
     {
       const std::size_t v = corner[k];
       if(w.vertex_stamp[v] != w.stamp)
       {
         w.vertex_stamp[v] = w.stamp;
-        record->field.emplace_back(std::uint32_t(v), field[v]);
+        record.field.emplace_back(std::uint32_t(v), field[v]);
       }
     }
   };
-  record->own_faces = own_faces;
+  record.own_faces = own_faces;
   // the band: faces within `band` of the tooth's boundary (Dijkstra over face centroids), but
   // not the tooth's core, whose field is more than `refinement_core` above the chosen level
   std::vector<std::size_t> band;
@@ -294,7 +293,7 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
         continue;
       // the one test that reads the field: its margin bounds the moves that keep the band
       const double margin = face_psi(g) - (chosen_level + o.refinement_core);
-      record->band_margin = (std::min)(record->band_margin, std::abs(margin));
+      record.band_margin = (std::min)(record.band_margin, std::abs(margin));
       if(margin <= 0)
       {
         w.distance[g] = d;
@@ -313,7 +312,7 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
     const std::size_t f = band[i];
     const char code = face_seed_code(corner, seed_owner, f, t);
     const bool own_seed = (code & 1) != 0, other_seed = (code & 2) != 0;
-    record->seed_code.emplace_back(std::uint32_t(f), code);
+    record.seed_code.emplace_back(std::uint32_t(f), code);
     const double d = (face_psi(f) - chosen_level) / 0.1;
     cost[i][1] += o.refinement_field * C.face_area[f] * (std::max)(0., -d);
     cost[i][0] += o.refinement_field * C.face_area[f] * (std::max)(0., d);
@@ -396,7 +395,7 @@ inline void refine_tooth(const Mesh& mesh, const std::vector<double>& field, std
                    [](const std::pair<std::size_t, int>& a, const std::pair<std::size_t, int>& b) { return a.first < b.first; });
   for(std::size_t i = 0; i < before.size(); ++i)
     if((i == 0 || before[i].first != before[i - 1].first) && label[before[i].first] != before[i].second)
-      record->writes.emplace_back(std::uint32_t(before[i].first), label[before[i].first]);
+      record.writes.emplace_back(std::uint32_t(before[i].first), label[before[i].first]);
   // the labels as they were (the first entry of a face is its label before the step)
   for(std::size_t i = before.size(); i-- > 0;)
     label[before[i].first] = before[i].second;
@@ -750,7 +749,6 @@ refinement_phases(const std::vector<Tooth_boundary>& boundaries, const std::vect
   return phases;
 }
 
-
 CGAL_DENTAL_SEGMENTATION_DECL void prepare_boundary_cache(const Gingiva_cut::Mesh& mesh, const Boundary_options& o,
                                                          Boundary_cache& C)
 {
@@ -980,9 +978,9 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
     };
     const std::vector<std::vector<std::size_t> > phases = refinement_phases(boundaries, members, C.centroid, o);
     Workspaces<Refinement_workspace> work;
-    // on at most as many threads as 256 MB of workspaces allow (5 at 1.6M faces, 2 or more up to
-    // 4M): the workspaces are as large as the mesh
-    const std::size_t workspace_bytes = 26 * nf + 4 * nv + 1;
+    // on at most as many threads as 256 MB of workspaces allow (6 at 1.6M faces, at least 2):
+    // each is as large as the mesh
+    const std::size_t workspace_bytes = 24 * nf + 4 * nv + 1;
     const std::size_t max_threads = (std::max)(std::size_t(2), (std::size_t(256) << 20) / workspace_bytes);
     std::size_t generation = 0;
     for(const std::vector<std::size_t>& phase : phases)
