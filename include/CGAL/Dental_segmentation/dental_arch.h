@@ -146,8 +146,9 @@ Dental_arch fit_dental_arch(
     const NamedParameters& np = parameters::default_values())
 {
   const auto m = internal::mesh_arrays(mesh, np);
-  return internal::fit_dental_arch(internal::prepare_surface(m.arrays), frame, internal::to_indices(mesh, m, features),
-                                   internal::detection_options(np));
+  const internal::Detection_options o = internal::detection_options(np);
+  return internal::fit_dental_arch(internal::prepare_surface(m.arrays, o), frame, internal::to_indices(mesh, m, features),
+                                   o);
 }
 
 } // namespace Dental_segmentation

@@ -69,7 +69,8 @@ Occlusal_frame compute_occlusal_frame(const TriangleMesh& mesh,
                                       const NamedParameters& np = parameters::default_values())
 {
   const auto m = internal::mesh_arrays(mesh, np);
-  return internal::compute_occlusal_frame(internal::prepare_surface(m.arrays), internal::detection_options(np));
+  const internal::Detection_options o = internal::detection_options(np);
+  return internal::compute_occlusal_frame(internal::prepare_surface(m.arrays, o), o);
 }
 
 } // namespace Dental_segmentation

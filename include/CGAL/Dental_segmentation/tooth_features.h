@@ -52,9 +52,9 @@ detect_tooth_features(const TriangleMesh& mesh, const Occlusal_frame& frame,
                       const NamedParameters& np = parameters::default_values())
 {
   const auto m = internal::mesh_arrays(mesh, np);
-  return internal::to_descriptors(
-      internal::detect_tooth_features(internal::prepare_surface(m.arrays), frame, internal::detection_options(np)),
-      m.vertex_of);
+  const internal::Detection_options o = internal::detection_options(np);
+  return internal::to_descriptors(internal::detect_tooth_features(internal::prepare_surface(m.arrays, o), frame, o),
+                                  m.vertex_of);
 }
 
 } // namespace Dental_segmentation

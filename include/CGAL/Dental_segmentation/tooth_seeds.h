@@ -70,9 +70,9 @@ std::vector<Tooth_seed<typename boost::graph_traits<TriangleMesh>::vertex_descri
     const Dental_arch& arch, const NamedParameters& np = parameters::default_values())
 {
   const auto m = internal::mesh_arrays(mesh, np);
-  const auto seeds = internal::compute_tooth_seeds(internal::prepare_surface(m.arrays), frame,
-                                                   internal::to_indices(mesh, m, features), arch,
-                                                   internal::detection_options(np));
+  const internal::Detection_options o = internal::detection_options(np);
+  const auto seeds = internal::compute_tooth_seeds(internal::prepare_surface(m.arrays, o), frame,
+                                                   internal::to_indices(mesh, m, features), arch, o);
   std::vector<Tooth_seed<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> > out;
   for(const auto& s : seeds)
     out.push_back(internal::to_descriptor(s, m.vertex_of));
@@ -115,7 +115,7 @@ Teeth_detection<TriangleMesh> detect_teeth_and(const TriangleMesh& mesh, const N
   auto m = internal::mesh_arrays(mesh, np);
   const Detection_options o = internal::detection_options(np);
   // the arrays are moved in (only the vertices' descriptors are needed after)
-  const Prepared_surface s = internal::prepare_surface(std::move(m.arrays), internal::use_parallelism(np));
+  const Prepared_surface s = internal::prepare_surface(std::move(m.arrays), o, internal::use_parallelism(np));
   r.time_prepare = timer.time();
   timer.reset();
   r.frame = internal::compute_occlusal_frame(s, o);

@@ -232,7 +232,9 @@ struct Prepared_surface
   std::vector<std::array<double, 3> > p;
   std::vector<std::array<std::size_t, 3> > tri;
   std::vector<std::vector<std::size_t> > neighbours;
-  std::vector<double> border_distance;  // graph distance to the scan's rim (its border loops of 30 mm or more), mm (capped; +inf when far or closed)
+  std::vector<double> border_distance;  // graph distance to the scan's rim (its border loops of 30 mm or more), mm: exact up to
+                                        // border_distance_cap, beyond it larger or +inf (+inf too when closed)
+  double border_distance_cap = 0;
   std::vector<char> on_border;
   std::vector<double> face_area;
   std::vector<std::array<double, 3> > face_normal; // unit, by the triangles' orientation
@@ -243,7 +245,25 @@ struct Prepared_surface
 
 // (`parallel`: the per-face and per-point work with TBB, when linked; the same result)
 // (by value: a caller that needs its arrays no more moves them in, instead of holding a copy)
-CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(Surface_arrays s, bool parallel = false);
+// (`border_distance_cap`: how far from the rim the distance is needed, rim_distance_needed(): the
+// search stops there, 3 mm by default instead of a whole band of the scan)
+CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(Surface_arrays s, bool parallel,
+                                                               double border_distance_cap);
+
+// the frame's feature points lie at least this far from the rim (mm)
+constexpr double frame_rim_margin = 1.0;
+
+// how far from the rim the stages read the distance to it: the largest of their margins
+inline double rim_distance_needed(const Detection_options& o)
+{
+  return o.feature_rim_margin > frame_rim_margin ? o.feature_rim_margin : frame_rim_margin;
+}
+
+// the surface prepared for the stages run with the options `o`
+inline Prepared_surface prepare_surface(Surface_arrays s, const Detection_options& o, bool parallel = false)
+{
+  return prepare_surface(std::move(s), parallel, rim_distance_needed(o));
+}
 
 CGAL_DENTAL_SEGMENTATION_DECL Occlusal_frame compute_occlusal_frame(const Prepared_surface& s,
                                                                     const Detection_options& o);

@@ -110,6 +110,7 @@ private:
 inline std::vector<std::size_t> local_maxima(const Prepared_surface& s, const V3& up, double r,
                                              double border_margin)
 {
+  CGAL_precondition(border_margin <= s.border_distance_cap);
   const std::size_t n = s.p.size();
   std::vector<double> h(n);
   for(std::size_t i = 0; i < n; ++i)
@@ -505,7 +506,8 @@ inline std::vector<Tooth_interval> tooth_intervals(const Dental_arch& arch)
 
 } // namespace detection
 
-CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(Surface_arrays in, bool parallel)
+CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(Surface_arrays in, bool parallel,
+                                                               double border_distance_cap)
 {
   using namespace detection;
   Prepared_surface s;
@@ -513,6 +515,8 @@ CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(Surface_arrays in
   s.p = std::move(in.points);
   s.tri = std::move(in.triangles);
   const std::size_t n = s.p.size();
+  if(!(border_distance_cap >= 0))
+    throw Parameter_error("tooth detection: the rim distance's cap must be >= 0");
   if(s.tri.empty())
     throw Input_error("tooth detection: the mesh has no faces");
   for(const auto& p : s.p)
@@ -589,17 +593,26 @@ CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(Surface_arrays in
   }
   s.neighbours.assign(n, {});
   s.on_border.assign(n, 0);
-  // each point's other corners sorted and its neighbours, on its own (in parallel when asked)
+  // each point's other corners sorted and its neighbours, on its own (in parallel when asked),
+  // and whether it has a border edge (in one triangle) to a higher-numbered point
+  std::vector<char> starts_border_edge(n, 0);
   parallel_for_index(n, parallel, [&](std::size_t a) {
     std::sort(others.begin() + std::ptrdiff_t(first[a]), others.begin() + std::ptrdiff_t(first[a + 1]));
     for(std::size_t i = first[a]; i < first[a + 1]; ++i)
       if(i == first[a] || others[i] != others[i - 1])
+      {
         s.neighbours[a].push_back(others[i]);
+        if(others[i] > a && (i + 1 == first[a + 1] || others[i + 1] != others[i]))
+          starts_border_edge[a] = 1;
+      }
   }, 256);
-  // the border edges (in one triangle) as a graph: its connected parts are the border's loops
+  // the border edges as a graph: its connected parts are the border's loops (in point order, so
+  // that the border's length sums in the same order with any number of threads)
   std::vector<std::vector<std::size_t> > border_adjacency(n);
   for(std::size_t a = 0; a < n; ++a)
   {
+    if(!starts_border_edge[a])
+      continue;
     for(std::size_t i = first[a]; i < first[a + 1];)
     {
       std::size_t j = i;
@@ -651,8 +664,10 @@ CGAL_DENTAL_SEGMENTATION_DECL Prepared_surface prepare_surface(Surface_arrays in
     for(std::size_t v = 0; v < n; ++v)
       rim[v] = loop[v] >= 0 && (loop_length[loop[v]] >= 30. || loop_length[loop[v]] >= 0.3 * longest);
   }
-  // graph distance to the rim, up to 10 mm
-  const double cap = 10.;
+  // graph distance to the rim, up to the cap (exact below it: a vertex farther gets a larger
+  // value or +inf)
+  const double cap = border_distance_cap;
+  s.border_distance_cap = cap;
   s.border_distance.assign(n, std::numeric_limits<double>::infinity());
   typedef std::pair<double, std::size_t> Item;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item> > queue;
@@ -790,7 +805,7 @@ CGAL_DENTAL_SEGMENTATION_DECL Occlusal_frame compute_occlusal_frame(const Prepar
   Plane_fit fit;
   for(int pass = 0; pass < 2; ++pass)
   {
-    const std::vector<std::size_t> maxima = local_maxima(s, up, o.feature_radius, 1.0);
+    const std::vector<std::size_t> maxima = local_maxima(s, up, o.feature_radius, frame_rim_margin);
     fit = fit_occlusal_plane(s, maxima, up, o.feature_depth);
     if(!fit.well_posed)
       break;
