@@ -428,3 +428,28 @@ TEST(HarmonicField, ConcavityParametersAsNamedParameters)
   EXPECT_DOUBLE_EQ(d.concavity_factor(), 0.01);
   EXPECT_DOUBLE_EQ(d.concavity_test().threshold(), 0.1);
 }
+
+TEST(HarmonicField, ConcavityAwareWeightsAreTheSameOnTwoThreads)
+{
+  // set_parallel(): the cotangents and the concavity test at the same time (segment_teeth()'s
+  // default unless sequential); every weight the same number, for both concavity tests
+  const Mesh& m = test_helpers::small_jaw().mesh;
+  auto check = [&](auto weights) {
+    EXPECT_FALSE(weights.parallel());
+    const std::vector<double> one = weights.edge_weights(m, get(CGAL::vertex_point, m));
+    weights.set_parallel(true);
+    EXPECT_TRUE(weights.parallel());
+    const std::vector<double> two = weights.edge_weights(m, get(CGAL::vertex_point, m));
+    ASSERT_EQ(one.size(), num_edges(m));
+    EXPECT_EQ(one, two);
+    // the concave edges have the small factor: some edges of a jaw are concave, most are not
+    const std::vector<double> plain = DS::Cotangent_weights().edge_weights(m, get(CGAL::vertex_point, m));
+    std::size_t concave = 0;
+    for(std::size_t k = 0; k < plain.size(); ++k)
+      concave += two[k] < plain[k];
+    EXPECT_GT(concave, 0u);
+    EXPECT_LT(concave, plain.size() / 2);
+  };
+  check(DS::Concavity_aware_cotangent_weights<>());
+  check(DS::Concavity_aware_cotangent_weights<DS::Minimum_curvature_concavity>());
+}

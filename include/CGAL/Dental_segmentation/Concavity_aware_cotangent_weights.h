@@ -17,6 +17,7 @@
 #include <CGAL/Dental_segmentation/Error.h>
 #include <CGAL/Dental_segmentation/named_parameters.h>
 #include <CGAL/Dental_segmentation/internal/edge_geometry.h>
+#include <CGAL/Dental_segmentation/internal/parallel.h>
 
 #include <CGAL/Kernel/global_functions.h>
 #include <CGAL/boost/graph/iterator.h>
@@ -157,13 +158,25 @@ public:
   double concavity_factor() const { return m_factor; }
   /// the concavity test.
   const ConcavityTest& concavity_test() const { return m_test; }
+  /// whether `edge_weights()` computes the cotangents and the concavity test at the same time, on
+  /// two threads (with TBB; without it, one after the other). The weights are the same either way.
+  /// Default `false`; `segment_teeth()` sets it unless it runs with `CGAL::Sequential_tag`. The
+  /// concavity test must then be safe to call beside the cotangents: it may read `mesh` and add
+  /// dynamic property maps to it, as `Normal_difference_concavity` and
+  /// `Minimum_curvature_concavity` do, but change nothing else.
+  void set_parallel(bool parallel) { m_parallel = parallel; }
+  /// see `set_parallel()`
+  bool parallel() const { return m_parallel; }
 
   /// the weight of each edge of `mesh`, in the order of `edges(mesh)`.
   template <typename TriangleMesh, typename VertexPointMap>
   std::vector<double> edge_weights(const TriangleMesh& mesh, const VertexPointMap& vpm) const
   {
-    std::vector<double> w = m_cotangent.edge_weights(mesh, vpm);
-    const std::vector<bool> concave = m_test.concave_edges(mesh, vpm);
+    std::vector<double> w;
+    std::vector<bool> concave;
+    internal::parallel_invoke(
+        m_parallel, [&] { w = m_cotangent.edge_weights(mesh, vpm); },
+        [&] { concave = m_test.concave_edges(mesh, vpm); });
     for(std::size_t k = 0; k < w.size(); ++k)
       if(concave[k])
         w[k] *= m_factor;
@@ -174,6 +187,7 @@ private:
   double m_factor;
   ConcavityTest m_test;
   Cotangent_weights m_cotangent;
+  bool m_parallel = false;
 };
 
 /*!

@@ -104,7 +104,9 @@ struct Segmentation_weights<Concavity_aware_cotangent_weights<ConcavityTest>, Na
                                                        segmentation_concavity_factor);
     const double threshold = parameters::choose_parameter(
         parameters::get_parameter(np, internal_np::concavity_threshold), segmentation_concavity_threshold);
-    return W(factor, ConcavityTest(threshold));
+    W w(factor, ConcavityTest(threshold));
+    w.set_parallel(use_parallelism(np));
+    return w;
   }
 };
 
