@@ -17,6 +17,7 @@
 #include <CGAL/Dental_segmentation/segment_teeth.h>
 #include "benchmark_floor.h"
 #include "../../examples/Dental_segmentation/process_memory.h"
+#include "../../examples/Dental_segmentation/segmentation_json.h"
 
 #include <CLI/CLI.hpp>
 
@@ -234,13 +235,9 @@ Run run_file(const std::string& file, const fs::path& out_dir)
       DS::internal::Thread_limit::threads() > 1,
       [&] { DS::IO::write_labeled_PLY((out_dir / "out.ply").string(), scan.input, labels, {"benchmark_segment_teeth"}); },
       [&] {
-        std::vector<int> fdi(s.teeth().size() + 1, 0);
-        for(const auto& tooth : s.teeth())
-          fdi[std::size_t(tooth.label)] = tooth.fdi;
-        DS::IO::write_teeth3ds_json(
-            (out_dir / "out.json").string(),
-            DS::IO::teeth3ds_labels_from_face_labels(scan.input.points.size(), scan.input.triangles, labels, fdi, "",
-                                                     DS::to_string(s.detection().arch.jaw)));
+        DS::IO::write_teeth3ds_json((out_dir / "out.json").string(),
+                                    Dental_segmentation_examples::segmentation_json(
+                                        s, scan.input.points.size(), scan.input.triangles, labels));
       });
   r.write = benchmark_floor::now() - t1;
   r.whole = benchmark_floor::now() - t_start;

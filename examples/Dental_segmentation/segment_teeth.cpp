@@ -26,6 +26,7 @@
 #include "batch.h"
 #include "figure_overlay.h"
 #include "process_memory.h"
+#include "segmentation_json.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/Color.h>
@@ -125,15 +126,6 @@ void write_field(const std::string& file, const Mesh& mesh, const Segmentation& 
     throw Failure{UNREADABLE, file + ": cannot write"};
 }
 
-// the FDI number of each tooth label (index 0 unused)
-std::vector<int> fdi_of_labels(const Segmentation& s)
-{
-  std::vector<int> fdi(s.teeth().size() + 1, 0);
-  for(const auto& tooth : s.teeth())
-    fdi[std::size_t(tooth.label)] = tooth.fdi;
-  return fdi;
-}
-
 // one closed mesh per tooth, named tooth_<FDI>.ply (tooth_label<k>.ply when it has no FDI number)
 // (`whole`: into DIR.part, then renamed to DIR, replacing an older DIR: the batch mode's)
 std::size_t write_tooth_meshes(const std::string& final_dir, const Mesh& mesh, const Segmentation& s, bool quiet, bool whole = false)
@@ -151,7 +143,8 @@ std::size_t write_tooth_meshes(const std::string& final_dir, const Mesh& mesh, c
   std::vector<std::string> files;
   try
   {
-    files = DS::IO::write_tooth_meshes(dir, teeth, fdi_of_labels(s), "segment_teeth --teeth-dir");
+    files = DS::IO::write_tooth_meshes(dir, teeth, Dental_segmentation_examples::fdi_of_labels(s),
+                                       "segment_teeth --teeth-dir");
   }
   catch(const DS::Error& e)
   {
@@ -326,12 +319,8 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
           [&] {
             if(out.json.empty())
               return;
-            DS::IO::Teeth3DS_labels j = DS::IO::teeth3ds_labels_from_face_labels(
-                scan.input.points.size(), scan.input.triangles, labels, fdi_of_labels(*s), "", result.jaw);
-            const DS::Tooth_review& review = s->review();
-            j.extra["review"] = {{"split", review.splits}, {"merged", review.merges}, {"to_gingiva", review.to_gingiva},
-                                 {"new_teeth", review.new_teeth}, {"changes", review.changes}};
-            DS::IO::write_teeth3ds_json(out.json, j);
+            DS::IO::write_teeth3ds_json(out.json, Dental_segmentation_examples::segmentation_json(
+                                                      *s, scan.input.points.size(), scan.input.triangles, labels));
           });
       if(print && (!out.ply.empty() || !out.json.empty()))
       {
