@@ -353,20 +353,16 @@ public:
     m_times["update"] = timer.time();
   }
   // the Teeth3DS labels as JSON text, also written to `path` (whole or not at all) unless empty
+  // (under one lock: the labels, numbers and review of the same result)
   std::string teeth3ds_json(const std::string& id_patient, const std::string& path) const
   {
-    std::vector<int> fdi;
-    for(const auto& t : teeth())
-    {
-      fdi.resize(std::max(fdi.size(), std::size_t(t.label) + 1), 0);
-      fdi[std::size_t(t.label)] = t.fdi;
-    }
-    const DS::IO::Teeth3DS_labels l = DS::IO::teeth3ds_labels_from_face_labels(
-        m_scan.input.points.size(), m_scan.input.triangles, labels(), fdi, id_patient, jaw());
+    std::lock_guard<std::mutex> lock(m_lock);
+    const std::vector<int> labels = m_scan.labels_on_input_faces(CGAL::make_property_map(m_s->face_labels()));
+    const std::string text = DS::IO::teeth3ds_json_text(DS::IO::teeth3ds_labels_of_segmentation(
+        *m_s, m_scan.input.points.size(), m_scan.input.triangles, labels, id_patient));
     if(!path.empty())
-      DS::IO::write_teeth3ds_json(path, l);
-    return nlohmann::json{{"id_patient", l.id_patient}, {"jaw", l.jaw}, {"labels", l.labels}, {"instances", l.instances}}
-        .dump();
+      DS::IO::internal::write_whole_file(path, text);
+    return text;
   }
   void write_labeled_ply(const std::string& path) const
   {

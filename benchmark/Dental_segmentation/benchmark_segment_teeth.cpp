@@ -17,7 +17,6 @@
 #include <CGAL/Dental_segmentation/segment_teeth.h>
 #include "benchmark_floor.h"
 #include "../../examples/Dental_segmentation/process_memory.h"
-#include "../../examples/Dental_segmentation/segmentation_json.h"
 
 #include <CLI/CLI.hpp>
 
@@ -236,7 +235,7 @@ Run run_file(const std::string& file, const fs::path& out_dir)
       [&] { DS::IO::write_labeled_PLY((out_dir / "out.ply").string(), scan.input, labels, {"benchmark_segment_teeth"}); },
       [&] {
         DS::IO::write_teeth3ds_json((out_dir / "out.json").string(),
-                                    Dental_segmentation_examples::segmentation_json(
+                                    DS::IO::teeth3ds_labels_of_segmentation(
                                         s, scan.input.points.size(), scan.input.triangles, labels));
       });
   r.write = benchmark_floor::now() - t1;

@@ -26,7 +26,6 @@
 #include "batch.h"
 #include "figure_overlay.h"
 #include "process_memory.h"
-#include "segmentation_json.h"
 
 #include <CGAL/Exact_predicates_inexact_constructions_kernel.h>
 #include <CGAL/IO/Color.h>
@@ -143,7 +142,7 @@ std::size_t write_tooth_meshes(const std::string& final_dir, const Mesh& mesh, c
   std::vector<std::string> files;
   try
   {
-    files = DS::IO::write_tooth_meshes(dir, teeth, Dental_segmentation_examples::fdi_of_labels(s),
+    files = DS::IO::write_tooth_meshes(dir, teeth, DS::IO::fdi_of_labels(s),
                                        "segment_teeth --teeth-dir");
   }
   catch(const DS::Error& e)
@@ -319,7 +318,7 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
           [&] {
             if(out.json.empty())
               return;
-            DS::IO::write_teeth3ds_json(out.json, Dental_segmentation_examples::segmentation_json(
+            DS::IO::write_teeth3ds_json(out.json, DS::IO::teeth3ds_labels_of_segmentation(
                                                       *s, scan.input.points.size(), scan.input.triangles, labels));
           });
       if(print && (!out.ply.empty() || !out.json.empty()))

@@ -35,8 +35,9 @@ __all__ = ["Error", "InputError", "ParameterError", "Segmentation", "Tooth", "ma
 
 def teeth3ds_json(segmentation, path=None, id_patient=""):
     """The Teeth3DS labels of a segmentation as a dict (per vertex: "labels" FDI numbers, 0 =
-    gingiva, and "instances"; "jaw", "id_patient"); written to `path` too (whole or not at all)
-    when given."""
+    gingiva, and "instances"; "jaw", "id_patient"; and "review", what the check against the arch
+    model changed, as `Segmentation.review`); written to `path` too (whole or not at all) when
+    given: the same file as `segment_teeth SCAN --json` writes, but for the patient's id."""
     text = segmentation._teeth3ds_json(id_patient, "" if path is None else str(_os.fspath(path)))
     return _json.loads(text)
 

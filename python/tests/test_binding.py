@@ -1,4 +1,5 @@
 """The Python binding: segments a generated jaw as the C++ executable does, corrections, errors."""
+import json
 import os
 import subprocess
 import threading
@@ -72,7 +73,8 @@ def test_labels_identical_to_the_executable(jaw, segmented):
     if not exe:
         pytest.skip("DS_SEGMENT_TEETH (the segment_teeth executable) not set")
     out = os.path.join(d, "jaw_segmented.ply")
-    subprocess.run([exe, scan, "-o", out, "--quiet"], check=True)
+    out_json = os.path.join(d, "jaw_segmented.json")
+    subprocess.run([exe, scan, "-o", out, "--json", out_json, "--quiet"], check=True)
     _, _, labels = ds.read_scan(out)
     assert np.array_equal(labels, segmented.face_labels)
     # the binding's own writers
@@ -82,6 +84,12 @@ def test_labels_identical_to_the_executable(jaw, segmented):
     j = ds.teeth3ds_json(segmented, os.path.join(d, "jaw.json"), id_patient="generated")
     assert j["jaw"] == "lower" and j["id_patient"] == "generated"
     assert len(j["labels"]) == vertices.shape[0] and set(j["labels"]) == {0} | {t.fdi for t in segmented.teeth}
+    # the same file as the command's --json (one function writes both), but for the patient's id
+    with open(os.path.join(d, "jaw.json")) as f:
+        assert json.load(f) == j
+    with open(out_json) as f:
+        assert json.load(f) == dict(j, id_patient="")
+    assert j["review"] == segmented.review
 
 
 def test_a_tooth_removed_and_brought_back(jaw):

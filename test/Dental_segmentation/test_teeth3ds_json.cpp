@@ -96,3 +96,58 @@ TEST(Teeth3DSJson, ReadScanFromOBJAndJSON)
   DS::IO::write_teeth3ds_json(json, wrong);
   EXPECT_THROW(DS::IO::read_teeth3ds_scan(obj, json), DS::Input_error);
 }
+
+// what a segmentation writes, on a stand-in with the members teeth3ds_labels_of_segmentation()
+// reads (the real one is in test_python's comparison with segment_teeth --json)
+namespace {
+struct Fake_tooth
+{
+  int label, fdi;
+};
+struct Fake_review
+{
+  std::size_t splits = 1, merges = 0, to_gingiva = 2, new_teeth = 0;
+  std::vector<std::string> changes{"tooth 3 split", "tooth 5 to the gingiva"};
+};
+struct Fake_segmentation
+{
+  struct
+  {
+    struct
+    {
+      DS::Jaw jaw = DS::Jaw::UPPER;
+    } arch;
+  } d;
+  std::vector<Fake_tooth> t{{1, 17}, {2, 16}, {3, 0}};
+  Fake_review r;
+  const std::vector<Fake_tooth>& teeth() const { return t; }
+  const Fake_review& review() const { return r; }
+  const decltype(d)& detection() const { return d; }
+};
+} // namespace
+
+TEST(Teeth3DSJson, OfASegmentationWithItsReview)
+{
+  const Fake_segmentation s;
+  EXPECT_EQ(DS::IO::fdi_of_labels(s), (std::vector<int>{0, 17, 16, 0}));
+  // two triangles over four points: labels 1 and 3 (a tooth added by a correction: FDI 0)
+  const std::vector<std::array<std::size_t, 3> > triangles{{0, 1, 2}, {1, 3, 2}};
+  const auto l = DS::IO::teeth3ds_labels_of_segmentation(s, 4, triangles, {1, 3}, "P7");
+  EXPECT_EQ(l.jaw, "upper");
+  EXPECT_EQ(l.id_patient, "P7");
+  const std::string text = DS::IO::teeth3ds_json_text(l);
+  const nlohmann::json j = nlohmann::json::parse(text);
+  EXPECT_EQ(j["review"]["split"], 1);
+  EXPECT_EQ(j["review"]["to_gingiva"], 2);
+  EXPECT_EQ(j["review"]["changes"].size(), 2u);
+  EXPECT_EQ(j["labels"].get<std::vector<int> >(), l.labels);
+  EXPECT_EQ(j["instances"].get<std::vector<int> >(), l.instances);
+  for(std::size_t v = 0; v < 4; ++v)
+    EXPECT_EQ(l.labels[v], l.instances[v] == 1 ? 17 : 0) << v;
+  EXPECT_EQ(text.back(), '\n');
+  // the file is the text
+  const std::string path = test_helpers::temp_path("segmentation.json");
+  DS::IO::write_teeth3ds_json(path, l);
+  std::ifstream is(path, std::ios::binary);
+  EXPECT_EQ(std::string(std::istreambuf_iterator<char>(is), {}), text);
+}

@@ -19,6 +19,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
+#include <array>
 #include <charconv>
 
 #include <fstream>
@@ -120,10 +122,10 @@ inline std::string json_int_array(const std::vector<int>& values)
 
 /*!
   \ingroup PkgDentalSegmentationIO
-  \brief writes a Teeth3DS label file.
-  \throws Input_error when the file cannot be written.
+  \brief the text of a Teeth3DS label file: the four keys in alphabetical order, then those of
+  `data.extra` (but the four), without spaces, and a newline. `write_teeth3ds_json()` writes it.
 */
-inline void write_teeth3ds_json(const std::string& filename, const Teeth3DS_labels& data)
+inline std::string teeth3ds_json_text(const Teeth3DS_labels& data)
 {
   // the text of what nlohmann::json would dump, written directly (a json value per label is
   // ten times as slow for a scan's 50k labels)
@@ -136,7 +138,17 @@ inline void write_teeth3ds_json(const std::string& filename, const Teeth3DS_labe
       if(it.key() != "id_patient" && it.key() != "instances" && it.key() != "jaw" && it.key() != "labels")
         text += "," + nlohmann::json(it.key()).dump() + ":" + it.value().dump();
   text += "}\n";
-  internal::write_whole_file(filename, text);
+  return text;
+}
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief writes a Teeth3DS label file (`teeth3ds_json_text()`), whole or not at all.
+  \throws Input_error when the file cannot be written.
+*/
+inline void write_teeth3ds_json(const std::string& filename, const Teeth3DS_labels& data)
+{
+  internal::write_whole_file(filename, teeth3ds_json_text(data));
 }
 
 /*!
@@ -163,6 +175,47 @@ teeth3ds_labels_from_face_labels(std::size_t number_of_points,
     const int l = out.instances[v];
     out.labels[v] = (l > 0 && static_cast<std::size_t>(l) < fdi_of_label.size()) ? fdi_of_label[l] : 0;
   }
+  return out;
+}
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief the FDI number of each tooth label of a segmentation (index 0, the gingiva, is 0; so is
+  a tooth added by a correction). `Segmentation`: `CGAL::Dental_segmentation::Segmentation` of any
+  mesh (or a type with its `teeth()`).
+*/
+template <typename Segmentation>
+std::vector<int> fdi_of_labels(const Segmentation& s)
+{
+  std::size_t size = 1;
+  for(const auto& tooth : s.teeth())
+    size = std::max(size, static_cast<std::size_t>(tooth.label) + 1);
+  std::vector<int> fdi(size, 0);
+  for(const auto& tooth : s.teeth())
+    fdi[static_cast<std::size_t>(tooth.label)] = tooth.fdi;
+  return fdi;
+}
+
+/*!
+  \ingroup PkgDentalSegmentationIO
+  \brief the Teeth3DS labels of a segmentation, as `segment_teeth --json` and the Python binding's
+  `teeth3ds_json()` write them: per vertex of the scan as read (`number_of_points` points,
+  `triangles`, and `face_labels`, the segmentation's label of each of those triangles), the FDI
+  numbers of `fdi_of_labels()`, the jaw that step 2 chose, and in `extra["review"]` what the check
+  against the arch model changed (`Tooth_review`: `split`, `merged`, `to_gingiva`, `new_teeth`
+  and `changes`, in words).
+*/
+template <typename Segmentation>
+Teeth3DS_labels teeth3ds_labels_of_segmentation(const Segmentation& s, std::size_t number_of_points,
+                                                const std::vector<std::array<std::size_t, 3> >& triangles,
+                                                const std::vector<int>& face_labels,
+                                                const std::string& id_patient = std::string())
+{
+  Teeth3DS_labels out = teeth3ds_labels_from_face_labels(number_of_points, triangles, face_labels, fdi_of_labels(s),
+                                                         id_patient, to_string(s.detection().arch.jaw));
+  const auto& review = s.review();
+  out.extra["review"] = {{"split", review.splits}, {"merged", review.merges}, {"to_gingiva", review.to_gingiva},
+                         {"new_teeth", review.new_teeth}, {"changes", review.changes}};
   return out;
 }
 
