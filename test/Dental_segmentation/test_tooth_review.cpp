@@ -300,6 +300,12 @@ TEST(ToothReview, CrownLeftInTheGingivaBecomesATooth)
   EXPECT_EQ(DS::internal::gap_position(12, 21), 11);
   EXPECT_EQ(DS::internal::gap_position(11, 21), 0);
   EXPECT_EQ(DS::internal::gap_position(36, 33), 0);
+  EXPECT_EQ(DS::internal::gap_position(46, 48), 47);
+  EXPECT_EQ(DS::internal::gap_position(31, 42), 41);
+  EXPECT_EQ(DS::internal::gap_position(12, 31), 0); // not of one jaw
+  EXPECT_EQ(DS::internal::gap_position(11, 41), 0);
+  EXPECT_EQ(DS::internal::gap_position(0, 12), 0);
+  EXPECT_EQ(DS::internal::gap_position(19, 17), 0);
 }
 
 // a new tooth between two consecutively numbered teeth: the side whose numbers move is the one

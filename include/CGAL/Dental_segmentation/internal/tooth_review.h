@@ -238,26 +238,20 @@ inline int neighbour_fdi(int fdi, int position)
   return 10 * quadrant + position;
 }
 
-// the FDI number of the one position between two teeth's (17 and 15: 16; 11 and 22: 21), 0 when
-// there is none or more than one
-inline int gap_position(int a, int b)
-{
-  if(a < 11 || b < 11)
-    return 0;
-  if(a / 10 == b / 10)
-    return std::abs(a % 10 - b % 10) == 2 ? 10 * (a / 10) + (a % 10 + b % 10) / 2 : 0;
-  // across the midline: one of them a central incisor, the other a lateral one
-  if(a % 10 == 1 && b % 10 == 2)
-    return neighbour_fdi(a, 1) / 10 == b / 10 ? 10 * (b / 10) + 1 : 0;
-  if(b % 10 == 1 && a % 10 == 2)
-    return neighbour_fdi(b, 1) / 10 == a / 10 ? 10 * (a / 10) + 1 : 0;
-  return 0;
-}
-
 // a tooth's place along the arch among the 16 of its jaw (0: the patient's right third molar, 7
 // and 8 the central incisors, 15 the left third molar), and back
 inline int slot_of_fdi(int fdi) { return fdi / 10 == 1 || fdi / 10 == 4 ? 8 - fdi % 10 : 7 + fdi % 10; }
 inline int fdi_of_slot(int slot, Jaw jaw) { return fdi_number(jaw, slot < 8, position_of_slot(slot)); }
+
+// the FDI number of the one place between two teeth's of the same jaw (17 and 15: 16; 11 and 22:
+// 21), 0 when there is none or more than one
+inline int gap_position(int a, int b)
+{
+  if(!is_fdi_number(a) || !is_fdi_number(b) || (a / 10 <= 2) != (b / 10 <= 2))
+    return 0;
+  const int sa = slot_of_fdi(a), sb = slot_of_fdi(b);
+  return std::abs(sa - sb) == 2 ? fdi_of_slot((sa + sb) / 2, a / 10 <= 2 ? Jaw::UPPER : Jaw::LOWER) : 0;
+}
 
 // a number for the new tooth n (fdi[n] == 0) between two consecutively numbered teeth (the teeth
 // in arch order; an entry with a negative number is a region that is no tooth, such as one given
