@@ -987,8 +987,13 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
     {
       ++generation;
       std::vector<std::size_t> computed;
-      for(std::size_t t : phase)
-      {
+      // whether each tooth of the phase is replayed: what its refinement read is the same. The
+      // checks only read (the labels change after the phase), each tooth's on its own, so they
+      // run at the same time when parallel: after a correction they are most of the phase's work
+      // (every tooth's band, faces and field are compared)
+      std::vector<char> replayable(phase.size(), 0);
+      parallel_for_index(phase.size(), o.parallel, [&](std::size_t k) {
+        const std::size_t t = phase[k];
         const Tooth_boundary& b = boundaries[t];
         bool replay = C.refined && old_of[t] >= 0 && std::size_t(old_of[t]) < C.refinements.size();
         if(replay)
@@ -1012,7 +1017,13 @@ extract_tooth_boundaries(const Gingiva_cut::Mesh& mesh, const std::vector<double
           for(std::size_t i = 0; replay && i < r.writes.size(); ++i)
             replay = renumbered(r.writes[i].second) >= 0;
         }
-        if(replay)
+        replayable[k] = replay ? 1 : 0;
+      });
+      for(std::size_t k = 0; k < phase.size(); ++k)
+      {
+        const std::size_t t = phase[k];
+        const Tooth_boundary& b = boundaries[t];
+        if(replayable[k])
         {
           // the record, in today's numbering (the field it holds stays that of its computation)
           Boundary_cache::Refinement& r = C.refinements[std::size_t(old_of[t])];
