@@ -453,3 +453,37 @@ TEST(HarmonicField, ConcavityAwareWeightsAreTheSameOnTwoThreads)
   check(DS::Concavity_aware_cotangent_weights<>());
   check(DS::Concavity_aware_cotangent_weights<DS::Minimum_curvature_concavity>());
 }
+
+TEST(HarmonicField, ParallelRightHandSideGivesTheSameField)
+{
+  // set_parallel(): the system's right-hand side assembled on several threads, row by row in
+  // the same order: the same field, number for number, for the hard and the penalty form
+  const auto& jaw = test_helpers::small_jaw();
+  const Mesh& m = jaw.mesh;
+  for(DS::Constraint_form form : {DS::Constraint_form::HARD, DS::Constraint_form::PENALTY})
+  {
+    auto solve = [&](bool parallel) {
+      DS::Harmonic_field<Mesh> h(m, DS::Concavity_aware_cotangent_weights<>(), DS::parameters::constraint_form(form));
+      EXPECT_FALSE(h.parallel());
+      h.set_parallel(parallel);
+      EXPECT_EQ(h.parallel(), parallel);
+      for(Vertex v : vertices(m))
+      {
+        if(is_border(v, m))
+          h.add_constraint(v, 0.5);
+        for(std::size_t t = 0; t < jaw.teeth.size(); t += 2)
+          for(const auto& p : jaw.teeth[t].feature_points)
+            if(CGAL::squared_distance(m.point(v), p) < 1.0)
+              h.add_constraint(v, t % 4 == 0 ? 1. : 0.);
+      }
+      std::vector<double> f(m.number_of_vertices());
+      h.update(CGAL::make_property_map(f));
+      return f;
+    };
+    const std::vector<double> one = solve(false);
+    EXPECT_EQ(solve(true), one);
+    const auto r = std::minmax_element(one.begin(), one.end());
+    EXPECT_LT(*r.first, 0.2);
+    EXPECT_GT(*r.second, 0.8);
+  }
+}

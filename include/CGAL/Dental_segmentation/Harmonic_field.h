@@ -17,6 +17,7 @@
 #include <CGAL/Dental_segmentation/Concavity_aware_cotangent_weights.h>
 #include <CGAL/Dental_segmentation/Error.h>
 #include <CGAL/Dental_segmentation/named_parameters.h>
+#include <CGAL/Dental_segmentation/internal/parallel.h>
 
 #include <CGAL/Eigen_solver_traits.h>
 #include <CGAL/Kernel/global_functions.h>
@@ -494,14 +495,19 @@ public:
     const double w2 = m_w * m_w;
     if(m_form == Constraint_form::HARD)
     {
-      // b = -L_fc x_c, each row's terms in increasing order of the constrained vertex
-      for(int r = 0; r < m; ++r)
-        for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, int(m_unknowns[std::size_t(r)])); it; ++it)
-        {
-          const std::size_t c = std::size_t(it.row());
-          if(m_slot[c] >= 0)
-            b[r] -= it.value() * m_value[c];
-        }
+      // b = -L_fc x_c, each row's terms in increasing order of the constrained vertex (the rows
+      // on several threads when parallel: the same sums)
+      internal::parallel_for_index(
+          std::size_t(m), m_parallel,
+          [&](std::size_t r) {
+            for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, int(m_unknowns[r])); it; ++it)
+            {
+              const std::size_t c = std::size_t(it.row());
+              if(m_slot[c] >= 0)
+                b[int(r)] -= it.value() * m_value[c];
+            }
+          },
+          rhs_grain);
     }
     else
       for(std::size_t c : m_constrained)
@@ -521,6 +527,14 @@ public:
     }
   }
   /// @}
+
+  /// whether `update()` assembles the right-hand side of the system (its rows) on several threads
+  /// (with TBB; without it, on one). The field is the same either way. Default `false`;
+  /// `segment_teeth()` sets it unless it runs with `CGAL::Sequential_tag`. The vertex field map
+  /// is written on one thread.
+  void set_parallel(bool parallel) { m_parallel = parallel; }
+  /// see `set_parallel()`
+  bool parallel() const { return m_parallel; }
 
   /// frees the factorisation that `precompute()` made with the solver of `SolverTraits` (with
   /// the default solver about 12 bytes per entry of the factor: 350 MB at 1.6M faces); the next
@@ -641,21 +655,23 @@ private:
     // b: the constraint values at constrained vertices, -L_fc x_c at free ones
     // (each row's terms in increasing order of the constrained vertex)
     std::vector<double> b(m_active_vertices.size(), 0.), x;
-    for(std::size_t a = 0; a < m_active_vertices.size(); ++a)
-    {
-      const std::size_t i = m_active_vertices[a];
-      if(m_slot[i] >= 0)
-      {
-        b[a] = m_value[i];
-        continue;
-      }
-      for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, int(i)); it; ++it)
-      {
-        const std::size_t c = std::size_t(it.row());
-        if(c != i && m_slot[c] >= 0)
-          b[a] -= it.value() * m_value[c];
-      }
-    }
+    internal::parallel_for_index(
+        m_active_vertices.size(), m_parallel,
+        [&](std::size_t a) {
+          const std::size_t i = m_active_vertices[a];
+          if(m_slot[i] >= 0)
+          {
+            b[a] = m_value[i];
+            return;
+          }
+          for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, int(i)); it; ++it)
+          {
+            const std::size_t c = std::size_t(it.row());
+            if(c != i && m_slot[c] >= 0)
+              b[a] -= it.value() * m_value[c];
+          }
+        },
+        rhs_grain);
     m_updatable->solve(b, x);
     for(std::size_t i = 0; i < n; ++i)
     {
@@ -692,6 +708,8 @@ private:
 #endif
   std::size_t m_updates_since_factor = 0;
   bool m_prepare_updates = false;
+  bool m_parallel = false;
+  static constexpr std::size_t rhs_grain = 4096; // rows per task of the right-hand side
   bool m_set_changed = true;
   bool m_factored = false;
   std::size_t m_factorizations = 0;

@@ -298,6 +298,7 @@ public:
               new Field(m_state->cut.mesh, internal::Segmentation_weights<WeightTraits, NamedParameters>::get(np)));
         },
         [&] { find_distant_gingiva(); });
+    m_state->field->set_parallel(m_state->options.parallel);
     apply_constraints();
     // when parallel, what the boundaries need of the mesh alone is prepared while the field is
     // factored (on one core: the other was idle), and counts in the factorisation's time; on a
