@@ -253,7 +253,7 @@ public:
   std::vector<int> labels() const
   {
     std::lock_guard<std::mutex> lock(m_lock);
-    return m_scan.labels_on_input_faces(CGAL::make_property_map(m_s->face_labels()));
+    return labels_unlocked();
   }
   py::array_t<std::int32_t> face_labels() const { return int_array(labels()); }
   std::vector<DS::Segmented_tooth> teeth() const
@@ -357,9 +357,8 @@ public:
   std::string teeth3ds_json(const std::string& id_patient, const std::string& path) const
   {
     std::lock_guard<std::mutex> lock(m_lock);
-    const std::vector<int> labels = m_scan.labels_on_input_faces(CGAL::make_property_map(m_s->face_labels()));
     const std::string text = DS::IO::teeth3ds_json_text(DS::IO::teeth3ds_labels_of_segmentation(
-        *m_s, m_scan.input.points.size(), m_scan.input.triangles, labels, id_patient));
+        *m_s, m_scan.input.points.size(), m_scan.input.triangles, labels_unlocked(), id_patient));
     if(!path.empty())
       DS::IO::internal::write_whole_file(path, text);
     return text;
@@ -377,6 +376,11 @@ private:
   std::map<std::string, double> m_times;
   std::string m_repair_warning;
   std::size_t m_threads = 0;
+  // the labels on the scan's faces as given (the caller holds m_lock)
+  std::vector<int> labels_unlocked() const
+  {
+    return m_scan.labels_on_input_faces(CGAL::make_property_map(m_s->face_labels()));
+  }
   mutable std::mutex m_lock;
 };
 
