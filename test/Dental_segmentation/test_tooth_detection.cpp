@@ -422,6 +422,40 @@ TEST(ToothDetection, ArchModelFindsCrowdedIncisors)
   EXPECT_DOUBLE_EQ(I::fit_arch_model(profile_of(aligned), o).crowding, 1.);
 }
 
+// a blocked-out tooth: a lower first premolar stands out of the arch line, between two deep
+// contacts, and shows 2.5 mm of its 7 mm along the arch (its neighbours have closed the rest of
+// its space). With the displaced-tooth term the model keeps it (14 teeth at their positions);
+// without it (share 0) the narrow crown is no tooth, and the canine takes its place. A 1.5 mm
+// sliver is no tooth either way; an aligned arch is labelled alike with and without the term
+TEST(ToothDetection, ArchModelKeepsABlockedOutPremolar)
+{
+  namespace I = DS::internal;
+  const double lower[] = {10.5, 11.0, 7.0, 7.0, 7.0, 5.5, 5.0, 5.0, 5.5, 7.0, 7.0, 7.0, 11.0, 10.5};
+  const int lower_cusps[] = {4, 5, 2, 1, 1, 1, 1, 1, 1, 1, 1, 2, 5, 4};
+  auto arch = [&](double premolar_width) {
+    std::vector<Profile_crown> c;
+    for(int k = 0; k < 14; ++k)
+      c.push_back({k == 3 ? premolar_width : lower[k], 0., 1.5, lower_cusps[k]});
+    return c;
+  };
+  const std::vector<int> full{-7, -6, -5, -4, -3, -2, -1, 1, 2, 3, 4, 5, 6, 7};
+  I::Arch_model_options o;
+  ASSERT_GT(o.displaced_share, 0.);
+  EXPECT_EQ(positions(I::fit_arch_model(profile_of(arch(2.5)), o)), full);
+  I::Arch_model_options off = o;
+  off.displaced_share = 0;
+  EXPECT_EQ(positions(I::fit_arch_model(profile_of(arch(2.5)), off)).size(), full.size() - 1);
+  EXPECT_EQ(positions(I::fit_arch_model(profile_of(arch(1.5)), o)).size(), full.size() - 1);
+  EXPECT_EQ(positions(I::fit_arch_model(profile_of(arch(1.5)), off)).size(), full.size() - 1);
+  // and an aligned arch is labelled as before
+  EXPECT_EQ(positions(I::fit_arch_model(profile_of(arch(7.0)), o)), full);
+  EXPECT_EQ(positions(I::fit_arch_model(profile_of(arch(7.0)), off)), full);
+  // out-of-range terms are refused
+  I::Arch_model_options bad = o;
+  bad.displaced_share = 1.;
+  EXPECT_THROW(I::check_arch_model_options(bad), DS::Parameter_error);
+}
+
 // no teeth: a clear Input_error, not a crash
 TEST(ToothDetection, MeshesWithoutTeethAreRejected)
 {

@@ -34,6 +34,9 @@
 //  - crowding: the anterior teeth (incisors and canines) may stand closer along the arch than
 //    their widths, by a factor with a prior of its own (chosen for the jaw that the uncrowded
 //    widths choose, so that compressed upper incisors cannot pass for lower ones);
+//  - a displaced tooth: an incisor, canine or premolar may stand out of the arch line (blocked
+//    out, rotated) and show less of its width along the arch (a uniform density below the
+//    expected width, mixed with the normal one at a small prevalence);
 //  - the jaw: its width table, and a palate as further evidence.
 // Plain arrays in, plain structs out; no CGAL type, so that it can be unit-tested alone.
 
@@ -81,6 +84,9 @@ struct Arch_model_options
   double palate_weight = 2.0;        // how much a palate says upper, its absence lower
   double palate_vault = 1.5;         // mm: a palate's vault is deeper than this
   double maximum_tooth_width = 16.0; // no segment wider is a tooth
+  double displaced_share = 0.05;     // the share of incisors, canines and premolars that stand out of the arch line
+  double displaced_least = 0.4;      //   (blocked out or rotated): their width along the arch is anything from this
+                                     //   share of the expected width up to it
   bool has_jaw_hint = false;
   Jaw jaw_hint = Jaw::LOWER;
 };
@@ -163,7 +169,8 @@ inline double* arch_model_term(Arch_model_options& o, const std::string& name)
       {"interstice_width", &o.interstice_width}, {"tooth_top", &o.tooth_top}, {"tooth_top_spread", &o.tooth_top_spread},
       {"gap_top", &o.gap_top}, {"gap_spread", &o.gap_spread}, {"midline_spread", &o.midline_spread},
       {"palate_weight", &o.palate_weight}, {"palate_vault", &o.palate_vault},
-      {"maximum_tooth_width", &o.maximum_tooth_width}};
+      {"maximum_tooth_width", &o.maximum_tooth_width}, {"displaced_share", &o.displaced_share},
+      {"displaced_least", &o.displaced_least}};
   for(const auto& t : terms)
     if(name == t.first)
       return t.second;
@@ -178,7 +185,8 @@ inline void check_arch_model_options(const Arch_model_options& o)
                              o.maximum_tooth_width, o.maximum_gap_width, o.palate_vault};
   const double non_negative[] = {o.missing_cost, o.evidence_half, o.step_half, o.tissue_cost, o.palate_weight,
                                  o.interstice_width, o.step_maximum_slope};
-  bool ok = o.step_ceiling > 0 && o.step_ceiling < 1;
+  bool ok = o.step_ceiling > 0 && o.step_ceiling < 1 && o.displaced_share >= 0 && o.displaced_share < 1 &&
+            o.displaced_least >= 0 && o.displaced_least < 1;
   for(double x : positive)
     ok = ok && x > 0;
   for(double x : non_negative)
@@ -333,6 +341,20 @@ inline Labelling best_labelling(const Arch_profile& p, const std::vector<Arch_ca
     cumulative_missing[k + 1] = cumulative_missing[k] + (q == 8 ? -o.third_molar_cost : o.missing_cost);
     cumulative_width[k + 1] = cumulative_width[k] + mu[k];
   }
+  // -log of a width's density at slot k (less log sqrt(2 pi)): Gaussian about the expected width;
+  // for an incisor, canine or premolar, mixed with a displaced tooth's uniform density below it
+  auto width_cost = [&](double width, int k) {
+    const double z = (width - mu[k]) / sigma[k];
+    const double g = 0.5 * z * z + std::log(sigma[k]);
+    if(!(o.displaced_share > 0) || position_of_slot(k) > 5 || width > mu[k] || width < o.displaced_least * mu[k])
+      return g;
+    const double half_log_two_pi = 0.918938533204672742;
+    const double u = std::log((1. - o.displaced_least) * mu[k]) - half_log_two_pi; // the same offset
+    // -log((1 - share) e^-g + share e^-u), without underflow
+    const double a = std::log1p(-o.displaced_share) - g, b = std::log(o.displaced_share) - u;
+    const double m = std::max(a, b);
+    return -(m + std::log(std::exp(a - m) + std::exp(b - m)));
+  };
   // over the slots strictly between a and b (a = -1: from the first; b = 16: to the last)
   auto skipped = [&](int a, int b) { return b > a + 1 ? cumulative_missing[b] - cumulative_missing[a + 1] : 0.; };
   auto skipped_width = [&](int a, int b) { return b > a + 1 ? cumulative_width[b] - cumulative_width[a + 1] : 0.; };
@@ -459,8 +481,7 @@ inline Labelling best_labelling(const Arch_profile& p, const std::vector<Arch_ca
       {
         if(!std::isfinite(arrival[i][k]))
           continue;
-        const double z = (width - mu[k]) / sigma[k];
-        const double v = arrival[i][k] + common + 0.5 * z * z + std::log(sigma[k]) + poisson_cost(f, cusps[k]);
+        const double v = arrival[i][k] + common + width_cost(width, k) + poisson_cost(f, cusps[k]);
         if(v < cost[j][k + 1])
         {
           cost[j][k + 1] = v;
