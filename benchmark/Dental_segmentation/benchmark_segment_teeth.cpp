@@ -83,6 +83,7 @@ struct Correction
   double boundaries = 0; // isoloops, refinement and labels
   double total = 0;      // all of it, seed to labels
   bool factored = false; // the update factored the system again
+  std::size_t families = 0, refined = 0; // teeth whose isoloops were computed, whose boundary was refined
 };
 const char* const correction_kinds[] = {"gingiva seed on a tooth", "tooth seed anywhere", "new tooth on a tooth",
                                         "removal", "new tooth on the gingiva"};
@@ -157,6 +158,8 @@ std::vector<Correction> corrections(DS::Segmentation<Mesh>& s, const Mesh& mesh,
     c.solve = s.times().factor + s.times().solve;
     c.boundaries = s.times().boundaries;
     c.factored = s.harmonic_field().number_of_factorizations() != factorizations;
+    c.families = s.recomputed_teeth().first;
+    c.refined = s.recomputed_teeth().second;
     times.push_back(c);
   }
   return times;
@@ -167,12 +170,14 @@ void print_corrections(const std::string& name, const std::vector<Correction>& c
 {
   std::printf("  corrections of %s, median ms per stage (seed: add_seed/remove_seeds; solve: the field's update,\n"
               "  the factor changed in place and the solve; bounds: isoloops, refinement, labels; total: all of it, with\n"
-              "  the constraints set on the field before the solve; refactored: how many factored again):\n",
+              "  the constraints set on the field before the solve; refactored: how many factored again; teeth: the\n"
+              "  median number of teeth whose isoloops were computed again / whose boundary was refined again):\n",
               name.c_str());
-  std::printf("  %-26s %3s %7s %7s %7s %7s %7s %s\n", "kind", "n", "seed", "solve", "bounds", "total", "worst", "refactored");
+  std::printf("  %-26s %3s %7s %7s %7s %7s %7s %10s %s\n", "kind", "n", "seed", "solve", "bounds", "total", "worst", "refactored",
+              "teeth");
   for(int kind = 0; kind < 5; ++kind)
   {
-    std::vector<double> seed, solve, bounds, total;
+    std::vector<double> seed, solve, bounds, total, families, refined;
     int factored = 0;
     for(const Correction& c : corrections)
       if(c.kind == kind)
@@ -181,13 +186,15 @@ void print_corrections(const std::string& name, const std::vector<Correction>& c
         solve.push_back(c.solve);
         bounds.push_back(c.boundaries);
         total.push_back(c.total);
+        families.push_back(double(c.families));
+        refined.push_back(double(c.refined));
         factored += c.factored ? 1 : 0;
       }
     if(total.empty())
       continue;
-    std::printf("  %-26s %3zu %7.1f %7.1f %7.1f %7.1f %7.1f %d\n", correction_kinds[kind], total.size(), 1e3 * median(seed),
+    std::printf("  %-26s %3zu %7.1f %7.1f %7.1f %7.1f %7.1f %10d %g / %g\n", correction_kinds[kind], total.size(), 1e3 * median(seed),
                 1e3 * median(solve), 1e3 * median(bounds), 1e3 * median(total),
-                1e3 * *std::max_element(total.begin(), total.end()), factored);
+                1e3 * *std::max_element(total.begin(), total.end()), factored, median(families), median(refined));
   }
 }
 
