@@ -475,6 +475,43 @@ TEST(ToothDetection, MeshesWithoutTeethAreRejected)
   EXPECT_THROW(DS::detect_teeth(jaw.mesh, DS::parameters::missing_tooth_cost(-1.)), DS::Parameter_error);
 }
 
+// a tooth of the arch without a feature point over a stretch that holds only gum gets no seed
+// patch: a generated lower jaw without its 35, and an arch to which a 35 is added over the gap
+// (the gum there lies more than feature_depth below the occlusal plane); the other teeth keep
+// theirs. With a feature_depth deeper than the gap's gum, the made-up tooth has a patch (on the gum)
+TEST(ToothDetection, NoSeedPatchWhereNoCrownReaches)
+{
+  const DS::Synthetic_jaw jaw = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 31, {35});
+  const auto d = DS::detect_teeth(jaw.mesh, DS::parameters::jaw(DS::Jaw::LOWER));
+  const auto features = DS::detect_tooth_features(jaw.mesh, d.frame);
+  DS::Dental_arch arch = DS::fit_dental_arch(jaw.mesh, d.frame, features, DS::parameters::jaw(DS::Jaw::LOWER));
+  std::size_t k34 = arch.teeth.size(), k36 = arch.teeth.size();
+  for(std::size_t k = 0; k < arch.teeth.size(); ++k)
+  {
+    k34 = arch.teeth[k].fdi == 34 ? k : k34;
+    k36 = arch.teeth[k].fdi == 36 ? k : k36;
+  }
+  ASSERT_LT(k34, arch.teeth.size());
+  ASSERT_LT(k36, arch.teeth.size());
+  ASSERT_EQ(k34 < k36 ? k36 - k34 : k34 - k36, 1u); // the gap lies between them
+  const auto before = DS::compute_tooth_seeds(jaw.mesh, d.frame, features, arch);
+  DS::Arch_tooth gap;
+  const DS::Arch_tooth& a = arch.teeth[std::min(k34, k36)];
+  const DS::Arch_tooth& b = arch.teeth[std::max(k34, k36)];
+  gap.begin = a.end;
+  gap.end = b.begin;
+  gap.fdi = 35;
+  gap.position = 5;
+  ASSERT_GT(gap.end - gap.begin, 3.); // an open space
+  arch.teeth.insert(arch.teeth.begin() + long(std::max(k34, k36)), gap);
+  const auto after = DS::compute_tooth_seeds(jaw.mesh, d.frame, features, arch);
+  EXPECT_EQ(after.size(), before.size());
+  for(const auto& t : after)
+    EXPECT_NE(t.fdi, 35);
+  const auto deep = DS::compute_tooth_seeds(jaw.mesh, d.frame, features, arch, DS::parameters::feature_depth(30.));
+  EXPECT_EQ(deep.size(), before.size() + 1);
+}
+
 // the bumps of a seed patch's height: one without a feature point is left out when a saddle
 // deeper than the threshold parts it from the rest, and kept otherwise
 TEST(ToothDetection, FeaturelessBumpsLeaveTheSeedPatch)

@@ -36,7 +36,10 @@ namespace Dental_segmentation {
   is a top of the crown), within 1.5 mm (along the arch) of the tooth's feature points and, on the
   outer side of the two outermost teeth, not past their outermost feature point (the retromolar
   gum behind a last molar can rise as high as its distal edge); a tooth without feature points
-  takes its stretch's part down to `seed_depth` below its highest point. Of the patch's connected
+  takes its stretch's part down to `seed_depth` below its highest point, and has no patch when
+  that point lies more than `feature_depth` below the occlusal plane (no crown reaches that
+  low: the stretch holds gum only, for example beside a displaced tooth that stands outside it).
+  Of the patch's connected
   parts it keeps the tip's and every part with a feature point at least a fifth of the largest (in
   the two outermost teeth, only those not wholly past the tip's part along the arch: that is the
   retromolar pad), minus the bumps of its height without a feature point that a saddle more than
@@ -60,7 +63,7 @@ namespace Dental_segmentation {
   \param features its feature points (each is attached to the tooth it lies on)
   \param arch its arch, from `fit_dental_arch()`
   \param np optional named parameters: `vertex_point_map`, `seed_depth` (mm below each feature
-         point, default 1.5), `seed_radius` (mm, geodesic from each feature point, default 2.5), `seed_saddle_depth` (mm, default 0.3; at least 0), and the spoke parameters of `fit_dental_arch()`, which must be the same as there
+         point, default 1.5), `seed_radius` (mm, geodesic from each feature point, default 2.5), `seed_saddle_depth` (mm, default 0.3; at least 0), `feature_depth` (mm, default 4.0, as in `detect_tooth_features()`), and the spoke parameters of `fit_dental_arch()`, which must be the same as there
   \returns the teeth in arch order
 */
 template <typename TriangleMesh, typename NamedParameters = parameters::Default_named_parameters>

@@ -1475,6 +1475,10 @@ compute_tooth_seeds(const Prepared_surface& s, const Occlusal_frame& frame,
       }
     if(members.empty())
       continue;
+    // without a feature point, a stretch whose highest point lies farther below the occlusal
+    // plane than any crown's top (`feature_depth`) holds no crown: its patch would be gum
+    if(features_of[k].empty() && top < -o.feature_depth)
+      continue;
     std::vector<char> member(s.p.size(), 0);
     for(std::size_t v : members)
       member[v] = 1;
