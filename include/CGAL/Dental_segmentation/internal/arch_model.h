@@ -342,16 +342,20 @@ inline Labelling best_labelling(const Arch_profile& p, const std::vector<Arch_ca
     cumulative_width[k + 1] = cumulative_width[k] + mu[k];
   }
   // -log of a width's density at slot k (less log sqrt(2 pi)): Gaussian about the expected width;
-  // for an incisor, canine or premolar, mixed with a displaced tooth's uniform density below it
+  // for an incisor, canine or premolar, a mixture: in the arch line (1 - share), its Gaussian, or
+  // displaced (share), uniform from displaced_least of the expected width up to it
   auto width_cost = [&](double width, int k) {
     const double z = (width - mu[k]) / sigma[k];
     const double g = 0.5 * z * z + std::log(sigma[k]);
-    if(!(o.displaced_share > 0) || position_of_slot(k) > 5 || width > mu[k] || width < o.displaced_least * mu[k])
+    if(!(o.displaced_share > 0) || position_of_slot(k) > 5)
       return g;
+    const double a = std::log1p(-o.displaced_share) - g; // log of the in-line part
+    if(width > mu[k] || width < o.displaced_least * mu[k])
+      return -a;
     const double half_log_two_pi = 0.918938533204672742;
     const double u = std::log((1. - o.displaced_least) * mu[k]) - half_log_two_pi; // the same offset
     // -log((1 - share) e^-g + share e^-u), without underflow
-    const double a = std::log1p(-o.displaced_share) - g, b = std::log(o.displaced_share) - u;
+    const double b = std::log(o.displaced_share) - u;
     const double m = std::max(a, b);
     return -(m + std::log(std::exp(a - m) + std::exp(b - m)));
   };
