@@ -498,15 +498,7 @@ public:
       // b = -L_fc x_c, each row's terms in increasing order of the constrained vertex (the rows
       // on several threads when parallel: the same sums)
       internal::parallel_for_index(
-          std::size_t(m), m_parallel,
-          [&](std::size_t r) {
-            for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, int(m_unknowns[r])); it; ++it)
-            {
-              const std::size_t c = std::size_t(it.row());
-              if(m_slot[c] >= 0)
-                b[int(r)] -= it.value() * m_value[c];
-            }
-          },
+          std::size_t(m), m_parallel, [&](std::size_t r) { b[int(r)] = minus_constrained_terms(m_unknowns[r]); },
           rhs_grain);
     }
     else
@@ -588,6 +580,19 @@ public:
   static constexpr std::size_t maximum_updates = 2000;
 
 private:
+  // -L_fc x_c at the free vertex i: minus the terms of its row at constrained vertices, in
+  // increasing order of the constrained vertex (both solves' right-hand sides)
+  double minus_constrained_terms(std::size_t i) const
+  {
+    double sum = 0.;
+    for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, int(i)); it; ++it)
+    {
+      const std::size_t c = std::size_t(it.row());
+      if(c != i && m_slot[c] >= 0)
+        sum -= it.value() * m_value[c];
+    }
+    return sum;
+  }
   typedef internal::Factoring_solver<SolverTraits> Solver;
 
   // the Laplacian restricted to the vertices with an index in `row` (-1: left out), size m
@@ -659,17 +664,7 @@ private:
         m_active_vertices.size(), m_parallel,
         [&](std::size_t a) {
           const std::size_t i = m_active_vertices[a];
-          if(m_slot[i] >= 0)
-          {
-            b[a] = m_value[i];
-            return;
-          }
-          for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, int(i)); it; ++it)
-          {
-            const std::size_t c = std::size_t(it.row());
-            if(c != i && m_slot[c] >= 0)
-              b[a] -= it.value() * m_value[c];
-          }
+          b[a] = m_slot[i] >= 0 ? m_value[i] : minus_constrained_terms(i);
         },
         rhs_grain);
     m_updatable->solve(b, x);

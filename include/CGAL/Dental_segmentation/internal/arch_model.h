@@ -343,19 +343,29 @@ inline Labelling best_labelling(const Arch_profile& p, const std::vector<Arch_ca
   }
   // -log of a width's density at slot k (less log sqrt(2 pi)): Gaussian about the expected width;
   // for an incisor, canine or premolar, a mixture: in the arch line (1 - share), its Gaussian, or
-  // displaced (share), uniform from displaced_least of the expected width up to it
+  // displaced (share), uniform from displaced_least of the expected width up to it. Per slot, the
+  // logs that do not depend on the width: the Gaussian's log sigma, and for the mixture's slots
+  // log(1 - share) and the log of the displaced part's density (with the same offset)
+  std::array<double, 16> log_sigma, displaced_log;
+  std::array<bool, 16> mixed;
+  const double in_line_log = o.displaced_share > 0 ? std::log1p(-o.displaced_share) : 0.;
+  for(int k = 0; k < 16; ++k)
+  {
+    log_sigma[k] = std::log(sigma[k]);
+    mixed[k] = o.displaced_share > 0 && position_of_slot(k) <= 5;
+    const double half_log_two_pi = 0.918938533204672742;
+    displaced_log[k] = mixed[k] ? std::log(o.displaced_share) - (std::log((1. - o.displaced_least) * mu[k]) - half_log_two_pi) : 0.;
+  }
   auto width_cost = [&](double width, int k) {
     const double z = (width - mu[k]) / sigma[k];
-    const double g = 0.5 * z * z + std::log(sigma[k]);
-    if(!(o.displaced_share > 0) || position_of_slot(k) > 5)
+    const double g = 0.5 * z * z + log_sigma[k];
+    if(!mixed[k])
       return g;
-    const double a = std::log1p(-o.displaced_share) - g; // log of the in-line part
+    const double a = in_line_log - g; // log of the in-line part
     if(width > mu[k] || width < o.displaced_least * mu[k])
       return -a;
-    const double half_log_two_pi = 0.918938533204672742;
-    const double u = std::log((1. - o.displaced_least) * mu[k]) - half_log_two_pi; // the same offset
     // -log((1 - share) e^-g + share e^-u), without underflow
-    const double b = std::log(o.displaced_share) - u;
+    const double b = displaced_log[k];
     const double m = std::max(a, b);
     return -(m + std::log(std::exp(a - m) + std::exp(b - m)));
   };
