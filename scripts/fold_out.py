@@ -10,7 +10,7 @@ OTHER folds is chosen and scored on that fold. The fold-out table (the held-out 
 comes first, the all-scans table of the defaults beside it, then which configuration each fold chose.
 
   scripts/fold_out.py [--whole] [--grid NAME=V1,V2,...]... [--config "NAME=V ..."]... [--jobs N]
-                      [--eval-dir DIR] [--build-dir DIR] [--out DIR]
+                      [--eval-dir DIR] [--copies DIR]... [--build-dir DIR] [--out DIR]
 
 NAME is a threshold `evaluate_segmentation --seeds --set` (or `segment_teeth --set`) takes, e.g.
 feature_depth or model.missing_cost, or env:VARIABLE for an environment variable. Without --whole
@@ -18,6 +18,13 @@ it scores steps 1-2 (evaluate_segmentation --seeds; objective: teeth that are no
 plus spurious groups, fewest first, then seed vertices on the gingiva); with --whole it runs
 segment_teeth on every scan and scores the labels (objective: teeth found minus spurious teeth,
 then mean IoU). Needs only Python 3's standard library.
+
+--copies DIR (repeatable) names a folder of perturbed copies of the evaluation folder, made by
+scripts/perturb_scans.py (the same relative paths; for example the scans moved by 5 micrometres,
+with other seeds). Every configuration is run on each copy too, and a fold's choice is made on the
+other folds of the scans and of every copy together: a value that wins on the exact files only,
+by a tie that a few micrometres undo, is then not chosen. The fold-out table of each copy follows
+the exact one.
 """
 import argparse
 import json
@@ -57,10 +64,14 @@ def describe(config):
     return ' '.join('%s=%s' % kv for kv in config) or 'defaults'
 
 
-def run_seeds(config, args, out):
+def run_seeds(config, args, out, eval_dir=None):
     """Steps 1-2 on every scan; returns {scan: row}."""
+    eval_dir = eval_dir or args.eval_dir
     cmd = [os.path.join(args.build_dir, 'examples/Dental_segmentation/evaluate_segmentation'), '--seeds',
-           '--gt-dir', args.eval_dir, '--json', out]
+           '--gt-dir', eval_dir, '--json', out]
+    if eval_dir != args.eval_dir:
+        # the copies' tooth positions are those of the originals
+        cmd += ['--positions-dir', os.path.join(args.eval_dir, '..', 'real')]
     env = dict(os.environ)
     for name, value in config:
         if name.startswith('env:'):
@@ -83,8 +94,9 @@ def run_seeds(config, args, out):
     return rows
 
 
-def run_whole(config, args, out):
+def run_whole(config, args, out, eval_dir=None):
     """segment_teeth on every scan, then the label scores; returns {scan: row}."""
+    eval_dir = eval_dir or args.eval_dir
     pred = out + '.pred'
     os.makedirs(pred, exist_ok=True)
     bin_dir = os.path.join(args.build_dir, 'examples/Dental_segmentation')
@@ -95,18 +107,19 @@ def run_whole(config, args, out):
             env[name[4:]] = value
         else:
             sets += ['--set', '%s=%s' % (name, value)]
-    for root, _, files in os.walk(args.eval_dir):
+    for root, _, files in os.walk(eval_dir):
         for f in sorted(files):
             if not f.endswith('.ply'):
                 continue
-            rel = os.path.relpath(os.path.join(root, f), args.eval_dir)
+            rel = os.path.relpath(os.path.join(root, f), eval_dir)
             target = os.path.join(pred, rel)
             os.makedirs(os.path.dirname(target), exist_ok=True)
             subprocess.run([os.path.join(bin_dir, 'segment_teeth'), os.path.join(root, f), '-o', target, '--json',
                             target[:-4] + '.json', '--quiet'] + sets, env=env, stdout=subprocess.DEVNULL,
                            stderr=subprocess.DEVNULL)
-    subprocess.run([os.path.join(bin_dir, 'evaluate_segmentation'), '--gt-dir', args.eval_dir, '--pred-dir', pred,
-                    '--json', out], check=True, stdout=subprocess.DEVNULL)
+    positions = [] if eval_dir == args.eval_dir else ['--positions-dir', os.path.join(args.eval_dir, '..', 'real')]
+    subprocess.run([os.path.join(bin_dir, 'evaluate_segmentation'), '--gt-dir', eval_dir, '--pred-dir', pred,
+                    '--json', out] + positions, check=True, stdout=subprocess.DEVNULL)
     with open(out) as f:
         files = json.load(f)['files']
     rows = {}
@@ -169,12 +182,17 @@ def main():
     ap.add_argument('--jobs', type=int, default=2, help='configurations evaluated at a time (default 2)')
     ap.add_argument('--eval-dir', default=os.environ.get('DENTAL_SEGMENTATION_EVAL_DIR',
                                                          os.path.join(TOP, '..', 'shared', 'data', 'eval')))
+    ap.add_argument('--copies', action='append', default=[],
+                    help='a folder of perturbed copies of the evaluation folder (scripts/perturb_scans.py); repeatable')
     ap.add_argument('--build-dir', default=os.path.join(TOP, 'build'))
     ap.add_argument('--out', default=None, help='where the per-configuration scores go (default: a temporary folder)')
     args = ap.parse_args()
     if not os.path.isdir(args.eval_dir):
         print('fold_out: no evaluation folder at %s (set DENTAL_SEGMENTATION_EVAL_DIR); nothing to do' % args.eval_dir)
         return 0
+    for c in args.copies:
+        if not os.path.isdir(c):
+            raise SystemExit('fold_out: --copies %s is not a folder' % c)
     configs = [[]]
     for g in args.grid:
         name, values = g.split('=', 1)
@@ -188,18 +206,34 @@ def main():
     with ThreadPoolExecutor(max_workers=max(1, args.jobs)) as pool:
         results = list(pool.map(lambda ic: runner(ic[1], args, os.path.join(out_dir, 'config%d.json' % ic[0])),
                                 enumerate(configs)))
+        # copies[k][i]: configuration i on the k-th folder of copies
+        copies = [list(pool.map(lambda ic: runner(ic[1], args, os.path.join(out_dir, 'copy%d_config%d.json' % (k, ic[0])),
+                                                  d), enumerate(configs))) for k, d in enumerate(args.copies)]
     scans = sorted(results[0])
+    for k, d in enumerate(args.copies):
+        if sorted(copies[k][0]) != scans:
+            raise SystemExit('fold_out: the copies in %s are not those of %s (other scans)' % (d, args.eval_dir))
+
+    def rows_of(i, names):
+        """configuration i's rows on the scans `names`, and on their copies"""
+        return [results[i][s] for s in names] + [c[i][s] for c in copies for s in names]
+
     folds = sorted(set(fold_of(s) for s in scans))
     held_out, chosen = [], {}
     for f in folds:
         train = [s for s in scans if fold_of(s) != f]
         # the best on the other folds; ties keep the earlier configuration (the defaults first)
-        best = min(range(len(configs)), key=lambda i: (objective([results[i][s] for s in train], args.whole), i))
+        best = min(range(len(configs)), key=lambda i: (objective(rows_of(i, train), args.whole), i))
         chosen[f] = best
         held_out += [results[best][s] for s in scans if fold_of(s) == f]
-    best_all = min(range(len(configs)), key=lambda i: (objective([results[i][s] for s in scans], args.whole), i))
+    best_all = min(range(len(configs)), key=lambda i: (objective(rows_of(i, scans), args.whole), i))
     print(table('fold-out (chosen on the other folds)', held_out, args.whole))
     print(table('all scans, defaults', [results[0][s] for s in scans], args.whole))
+    for k, d in enumerate(args.copies):
+        print(table('copies %s: fold-out' % os.path.basename(os.path.normpath(d))[:14],
+                    [copies[k][chosen[fold_of(s)]][s] for s in scans], args.whole))
+        print(table('copies %s: defaults' % os.path.basename(os.path.normpath(d))[:14],
+                    [copies[k][0][s] for s in scans], args.whole))
     if best_all != 0:
         print(table('all scans, best on all: ' + describe(configs[best_all])[:20], [results[best_all][s] for s in scans],
                     args.whole))
@@ -214,6 +248,8 @@ def main():
         print('\nall scans, each configuration:')
         for i, c in enumerate(configs):
             print('  ' + table(describe(c)[:34], [results[i][s] for s in scans], args.whole))
+            for k in range(len(copies)):
+                print('  ' + table('  on copies %d' % (k + 1), [copies[k][i][s] for s in scans], args.whole))
     return 0
 
 
