@@ -1,5 +1,5 @@
-// The same scan in another pose, mirrored, twice, or with its faces in another order gets the same
-// labels: on a generated jaw and on real scans (when present). Agreement is counted on the FDI
+// The same scan in another pose, mirrored, twice, with its faces in another order, or moved by a
+// few micrometres gets the same labels: on a generated jaw and on real scans (when present). Agreement is counted on the FDI
 // number of each face's tooth (0 for gingiva), which does not depend on the pose; a mirrored jaw's
 // FDI numbers are mirrored (quadrants 1 <-> 2, 3 <-> 4).
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
@@ -64,6 +64,21 @@ Mesh moved(const Mesh& mesh, const Transformation& t, bool mirror)
   return m;
 }
 
+// `mesh` with every vertex moved by a uniform offset in [-amplitude, amplitude] along each axis
+Mesh with_noise(const Mesh& mesh, double amplitude, std::uint32_t seed)
+{
+  Mesh m = mesh;
+  std::mt19937 random(seed);
+  std::uniform_real_distribution<double> offset(-amplitude, amplitude);
+  for(auto v : m.vertices())
+  {
+    const CGAL::Epick::Point_3 p = m.point(v);
+    const double dx = offset(random), dy = offset(random), dz = offset(random);
+    m.point(v) = CGAL::Epick::Point_3(p.x() + dx, p.y() + dy, p.z() + dz);
+  }
+  return m;
+}
+
 double agreement(const std::vector<int>& a, const std::vector<int>& b, bool mirror)
 {
   std::size_t same = 0;
@@ -103,6 +118,26 @@ TEST(Invariance, GeneratedJawUnderRigidMotionsAndMirror)
   const double x = agreement(base, fdi_per_face(DS::Segmentation<Mesh>(moved(g.mesh, far, false))), false);
   std::cout << "1e6 mm away: " << x << " of the faces agree\n";
   EXPECT_GE(x, 0.995);
+}
+
+// 5 micrometres, far below a scanner's accuracy: the same teeth, the same FDI numbers (the real
+// scans' figures under such noise are in the manual's section on stability)
+TEST(Invariance, GeneratedJawUnderMicrometreNoise)
+{
+  const DS::Synthetic_jaw g =
+      test_helpers::posed_jaw(DS::Jaw::UPPER, DS::Scan_style::INTRAORAL, 423, {}, 0., 12000);
+  const DS::Segmentation<Mesh> exact(g.mesh);
+  const std::vector<int> base = fdi_per_face(exact);
+  double worst = 1;
+  for(std::uint32_t seed = 1; seed <= 8; ++seed)
+  {
+    const DS::Segmentation<Mesh> noisy(with_noise(g.mesh, 0.005, seed));
+    EXPECT_EQ(noisy.teeth().size(), exact.teeth().size()) << "noise seed " << seed;
+    const double x = agreement(base, fdi_per_face(noisy), false);
+    worst = (std::min)(worst, x);
+    EXPECT_GE(x, 0.995) << "noise seed " << seed;
+  }
+  std::cout << "8 draws of 5 um noise: at worst " << worst << " of the faces agree\n";
 }
 
 TEST(Invariance, TwoRunsGiveIdenticalFiles)
