@@ -8,7 +8,9 @@
 # EVAL_DIR defaults to $DENTAL_SEGMENTATION_EVAL_DIR, then ../shared/data/eval; BUILD_DIR to
 # build; OUT_DIR (the predictions, and scores.json) to BUILD_DIR/evaluation. The scans are never
 # copied into the repository. SEGMENT_TEETH_OPTIONS adds options to segment_teeth, e.g.
-# SEGMENT_TEETH_OPTIONS="--refinement-band 0" for the isoloops alone.
+# SEGMENT_TEETH_OPTIONS="--refinement-band 0" for the isoloops alone. The FDI numbers are scored
+# where the originals' tooth positions are found: EVAL_DIR/../real, or
+# $DENTAL_SEGMENTATION_POSITIONS_DIR (for copies made elsewhere by scripts/perturb_scans.py).
 set -eu
 here=$(cd "$(dirname "$0")/.." && pwd)
 eval_dir=${1:-${DENTAL_SEGMENTATION_EVAL_DIR:-$here/../shared/data/eval}}
@@ -37,4 +39,5 @@ for scan in $(cd "$eval_dir" && find . -name '*.ply' | sort); do
   fi
 done
 echo "segmented in $(( $(date +%s) - start )) s; $failed failure(s)"
-"$bin/evaluate_segmentation" --gt-dir "$eval_dir" --pred-dir "$out" --json "$out/scores.json"
+"$bin/evaluate_segmentation" --gt-dir "$eval_dir" --pred-dir "$out" --json "$out/scores.json" \
+  ${DENTAL_SEGMENTATION_POSITIONS_DIR:+--positions-dir "$DENTAL_SEGMENTATION_POSITIONS_DIR"}

@@ -22,7 +22,7 @@ Then score the copies as the originals, for example (steps 1-2, and the whole me
   scripts/perturb_scans.py ../shared/data/eval /tmp/eval_noise --noise 0.005 --seed 2
   build/examples/Dental_segmentation/evaluate_segmentation --seeds --gt-dir /tmp/eval_noise \\
       --positions-dir ../shared/data/real
-  scripts/evaluate_real_scans.sh /tmp/eval_noise
+  DENTAL_SEGMENTATION_POSITIONS_DIR=../shared/data/real scripts/evaluate_real_scans.sh /tmp/eval_noise
 
 OUT_DIR must lie outside the repository: the scans' licences do not allow copies in it. Needs only
 Python 3's standard library.
