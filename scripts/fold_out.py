@@ -64,14 +64,17 @@ def describe(config):
     return ' '.join('%s=%s' % kv for kv in config) or 'defaults'
 
 
+def positions_of(args, eval_dir):
+    """evaluate_segmentation's options for the tooth positions of the scans in `eval_dir`: a folder
+    of copies has the originals' (evaluate_segmentation finds those of the evaluation folder itself)"""
+    return [] if eval_dir == args.eval_dir else ['--positions-dir', os.path.join(args.eval_dir, '..', 'real')]
+
+
 def run_seeds(config, args, out, eval_dir=None):
     """Steps 1-2 on every scan; returns {scan: row}."""
     eval_dir = eval_dir or args.eval_dir
     cmd = [os.path.join(args.build_dir, 'examples/Dental_segmentation/evaluate_segmentation'), '--seeds',
-           '--gt-dir', eval_dir, '--json', out]
-    if eval_dir != args.eval_dir:
-        # the copies' tooth positions are those of the originals
-        cmd += ['--positions-dir', os.path.join(args.eval_dir, '..', 'real')]
+           '--gt-dir', eval_dir, '--json', out] + positions_of(args, eval_dir)
     env = dict(os.environ)
     for name, value in config:
         if name.startswith('env:'):
@@ -117,9 +120,8 @@ def run_whole(config, args, out, eval_dir=None):
             subprocess.run([os.path.join(bin_dir, 'segment_teeth'), os.path.join(root, f), '-o', target, '--json',
                             target[:-4] + '.json', '--quiet'] + sets, env=env, stdout=subprocess.DEVNULL,
                            stderr=subprocess.DEVNULL)
-    positions = [] if eval_dir == args.eval_dir else ['--positions-dir', os.path.join(args.eval_dir, '..', 'real')]
     subprocess.run([os.path.join(bin_dir, 'evaluate_segmentation'), '--gt-dir', eval_dir, '--pred-dir', pred,
-                    '--json', out] + positions, check=True, stdout=subprocess.DEVNULL)
+                    '--json', out] + positions_of(args, eval_dir), check=True, stdout=subprocess.DEVNULL)
     with open(out) as f:
         files = json.load(f)['files']
     rows = {}

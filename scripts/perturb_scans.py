@@ -77,26 +77,20 @@ def read_ply(path):
     offset = body + vsize * nv
     if not fprops or fprops[0][0] != 'list' or fprops[0][-1] not in ('vertex_indices', 'vertex_index'):
         raise ValueError('faces must start with their vertex list')
-    count_fmt, index_fmt = '<' + TYPES[fprops[0][1]], TYPES[fprops[0][2]]
     rest = fprops[1:]
     if any(p[0] == 'list' for p in rest):
         raise ValueError('faces may hold one list only')
     label_at = [p[-1] for p in rest].index('label') if any(p[-1] == 'label' for p in rest) else -1
-    rest_fmt = '<' + ''.join(TYPES[p[0]] for p in rest)
-    rest_size = struct.calcsize(rest_fmt)
-    csize = struct.calcsize(count_fmt)
+    # a triangle's whole record: its vertex count (3), its three indices, its other properties
+    record = struct.Struct('<' + TYPES[fprops[0][1]] + 3 * TYPES[fprops[0][2]] + ''.join(TYPES[p[0]] for p in rest))
     faces, labels = [], []
     for _ in range(nf):
-        (n,) = struct.unpack_from(count_fmt, data, offset)
-        offset += csize
-        if n != 3:
-            raise ValueError('a face with %d vertices (triangles only)' % n)
-        f = struct.unpack_from('<3' + index_fmt, data, offset)
-        offset += struct.calcsize('<3' + index_fmt)
-        r = struct.unpack_from(rest_fmt, data, offset)
-        offset += rest_size
-        faces.append(f)
-        labels.append(r[label_at] if label_at >= 0 else None)
+        r = record.unpack_from(data, offset)
+        offset += record.size
+        if r[0] != 3:
+            raise ValueError('a face with %d vertices (triangles only)' % r[0])
+        faces.append(r[1:4])
+        labels.append(r[4 + label_at] if label_at >= 0 else None)
     if any(i < 0 or i >= nv for f in faces for i in f):
         raise ValueError('a face refers to a vertex that is not there')
     coordinate = vprops[0][0]

@@ -1,7 +1,7 @@
 // The same scan in another pose, mirrored, twice, with its faces in another order, or moved by a
-// few micrometres gets the same labels: on a generated jaw and on real scans (when present). Agreement is counted on the FDI
-// number of each face's tooth (0 for gingiva), which does not depend on the pose; a mirrored jaw's
-// FDI numbers are mirrored (quadrants 1 <-> 2, 3 <-> 4).
+// few micrometres gets the same labels: on a generated jaw and on real scans (when present).
+// Agreement is counted on the FDI number of each face's tooth (0 for gingiva), which does not
+// depend on the pose; a mirrored jaw's FDI numbers are mirrored (quadrants 1 <-> 2, 3 <-> 4).
 #include <CGAL/Dental_segmentation/IO/labeled_mesh.h>
 #include <CGAL/Dental_segmentation/segment_teeth.h>
 #include "test_helpers.h"
