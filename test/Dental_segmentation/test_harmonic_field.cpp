@@ -9,7 +9,10 @@
 
 #include <CGAL/boost/graph/helpers.h>
 
+#include <Eigen/SparseCholesky>
+
 #include <algorithm>
+#include <cmath>
 #include <limits>
 
 namespace DS = CGAL::Dental_segmentation;
@@ -376,6 +379,94 @@ TEST(HarmonicField, ReleasedFactorizationSolvesTheSame)
   for(std::size_t i = 0; i < f.size(); ++i)
     ASSERT_NEAR(f[i], g[i], 1e-9);
 #endif
+}
+
+// the multigrid solver of the largest systems (internal/aggregation_multigrid.h), on the small
+// jaw's hard-constrained system with the default weights (whose concave edges weigh a hundredth
+// of the others) and a hierarchy of several levels: the direct factor's solution to a relative
+// residual of 1e-8, in a few tens of iterations, the same bits at every solve
+TEST(HarmonicField, MultigridSolvesAsTheDirectFactor)
+{
+  const Mesh& m = test_helpers::small_jaw().mesh;
+  const std::vector<double> w = DS::Concavity_aware_cotangent_weights<>().edge_weights(m, get(CGAL::vertex_point, m));
+  // the constraints as constrain_crowns() sets them
+  std::vector<double> value(m.number_of_vertices(), std::numeric_limits<double>::quiet_NaN());
+  for(Vertex v : vertices(m))
+    if(is_border(v, m))
+      value[v] = 0.5;
+    else if(m.point(v).z() > 15.5)
+      value[v] = m.point(v).x() < 0 ? 1. : 0.;
+  std::vector<int> row(m.number_of_vertices(), -1);
+  int n = 0;
+  for(Vertex v : vertices(m))
+    if(std::isnan(value[v]) && m.is_isolated(v) == false)
+      row[v] = n++;
+  std::vector<Eigen::Triplet<double> > t;
+  std::vector<double> diagonal(m.number_of_vertices(), 0.);
+  Eigen::VectorXd b = Eigen::VectorXd::Zero(n);
+  std::size_t k = 0;
+  for(auto e : edges(m))
+  {
+    const Vertex i = source(halfedge(e, m), m), j = target(halfedge(e, m), m);
+    const double wij = w[k++];
+    diagonal[i] += wij;
+    diagonal[j] += wij;
+    for(auto [a, c] : {std::make_pair(i, j), std::make_pair(j, i)})
+      if(row[a] >= 0)
+      {
+        if(row[c] >= 0)
+          t.emplace_back(row[a], row[c], -wij);
+        else
+          b[row[a]] += wij * value[c];
+      }
+  }
+  for(Vertex v : vertices(m))
+    if(row[v] >= 0)
+      t.emplace_back(row[v], row[v], diagonal[v]);
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  const Eigen::VectorXd direct = Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> >(A).solve(b);
+  DS::internal::Aggregation_multigrid mg(300);
+  ASSERT_TRUE(mg.compute(A));
+  EXPECT_GE(mg.level_sizes().size(), 3u) << "a hierarchy of several levels";
+  Eigen::VectorXd x, again;
+  ASSERT_TRUE(mg.solve(b, x));
+  EXPECT_LT(mg.iterations(), 60);
+  EXPECT_LE((A * x - b).norm(), 1e-8 * b.norm());
+  EXPECT_LT((x - direct).lpNorm<Eigen::Infinity>(), 1e-6);
+  ASSERT_TRUE(mg.solve(b, again));
+  EXPECT_TRUE(x == again);
+  // not positive definite: said, not solved
+  Eigen::SparseMatrix<double> negative = -A;
+  EXPECT_FALSE(DS::internal::Aggregation_multigrid(300).compute(negative));
+}
+
+// Harmonic_field with the solver that iterates from the first unknown on: the direct solver's
+// field within the iterations' tolerance, with every constraint met exactly
+TEST(HarmonicField, MultigridFieldSolverGivesTheDirectField)
+{
+  const Mesh& m = test_helpers::small_jaw().mesh;
+  auto solve = [&](auto solver_tag) {
+    typedef decltype(solver_tag) Solver;
+    DS::Harmonic_field<Mesh, DS::Concavity_aware_cotangent_weights<>, Solver> h(m);
+    constrain_crowns(h, m);
+    std::vector<double> f(m.number_of_vertices());
+    h.update(CGAL::make_property_map(f));
+    return f;
+  };
+  const auto a = solve(DS::Simplicial_LDLT_field_solver());
+  const auto b = solve(DS::internal::Field_solver<1>());
+  double worst = 0;
+  for(std::size_t i = 0; i < a.size(); ++i)
+    worst = (std::max)(worst, std::abs(a[i] - b[i]));
+  EXPECT_LT(worst, 1e-6);
+  for(Vertex v : vertices(m))
+  {
+    if(is_border(v, m))
+    {
+      EXPECT_EQ(b[v], 0.5);
+    }
+  }
 }
 
 TEST(HarmonicField, RejectsNonFiniteCoordinates)

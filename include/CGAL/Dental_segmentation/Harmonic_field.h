@@ -17,6 +17,7 @@
 #include <CGAL/Dental_segmentation/Concavity_aware_cotangent_weights.h>
 #include <CGAL/Dental_segmentation/Error.h>
 #include <CGAL/Dental_segmentation/named_parameters.h>
+#include <CGAL/Dental_segmentation/internal/aggregation_multigrid.h>
 #include <CGAL/Dental_segmentation/internal/parallel.h>
 
 #include <CGAL/Eigen_solver_traits.h>
@@ -100,20 +101,29 @@ public:
   }
 };
 
-// the default solver: a model of CGAL's `SparseLinearAlgebraWithFactorTraits_d` with the solver
-// above (as `CGAL::Eigen_solver_traits` with `Eigen::SimplicialLDLT`), and factor_and_free()
-class Default_field_solver
+// the solvers of the package: models of CGAL's `SparseLinearAlgebraWithFactorTraits_d` with the
+// solver above (as `CGAL::Eigen_solver_traits` with `Eigen::SimplicialLDLT`), and
+// factor_and_free(). A system of `MultigridFrom` unknowns or more is solved instead by conjugate
+// gradients preconditioned with smoothed-aggregation multigrid (internal/aggregation_multigrid.h):
+// "factor" builds the hierarchy, which keeps the matrix (a fifth of the factor's memory at 1.6M
+// faces), and each solve iterates to a relative residual of 1e-8.
+template <std::size_t MultigridFrom>
+class Field_solver
 {
 public:
   typedef Simplicial_LDLT_freeing Solver;
   typedef double NT;
   typedef CGAL::Eigen_vector<double> Vector;
   typedef CGAL::Eigen_sparse_matrix<double> Matrix;
+  static constexpr std::size_t multigrid_from = MultigridFrom;
 
   Solver& solver() { return *m_solver; }
   bool factor(const Matrix& A, NT& D)
   {
     D = 1;
+    if(use_multigrid(A.eigen_object()))
+      return build_multigrid(Eigen::SparseMatrix<double>(A.eigen_object()));
+    m_multigrid.reset();
     m_solver->compute(A.eigen_object());
     m_factored = m_solver->info() == Eigen::Success;
     return m_factored;
@@ -121,6 +131,13 @@ public:
   // factors `A` and frees it (it is empty on return)
   bool factor_and_free(Eigen::SparseMatrix<double>& A)
   {
+    if(use_multigrid(A))
+    {
+      Eigen::SparseMatrix<double> a;
+      a.swap(A);
+      return build_multigrid(std::move(a));
+    }
+    m_multigrid.reset();
     m_solver->compute_and_free(A);
     m_factored = m_solver->info() == Eigen::Success;
     return m_factored;
@@ -128,6 +145,22 @@ public:
   bool linear_solver(const Vector& B, Vector& X)
   {
     CGAL_precondition(m_factored);
+    if(m_multigrid)
+    {
+      Eigen::VectorXd x;
+      if(m_multigrid->solve(B.eigen_object(), x))
+      {
+        X = x;
+        return true;
+      }
+      // (not converged: a system that the multigrid does not suit, such as the soft form's 2-ring
+      // one, is factored after all)
+      Eigen::SparseMatrix<double> a = m_multigrid->matrix();
+      m_multigrid.reset();
+      m_solver->compute_and_free(a);
+      if(m_solver->info() != Eigen::Success)
+        return false;
+    }
     X = m_solver->solve(B);
     return m_solver->info() == Eigen::Success;
   }
@@ -135,19 +168,62 @@ public:
   {
     return factor(A, D) && linear_solver(B, X);
   }
+  // whether the last factorisation was the multigrid hierarchy, and its conjugate gradients'
+  // iterations at the last solve (0 otherwise)
+  bool multigrid() const { return m_multigrid != nullptr; }
+  int iterations() const { return m_multigrid ? m_multigrid->iterations() : 0; }
+  // whether the multigrid's products by the system's matrix run on several threads (the same
+  // solution either way)
+  void set_parallel(bool parallel) { m_parallel = parallel; }
 
 private:
+  static bool use_multigrid(const Eigen::SparseMatrix<double>& A) { return std::size_t(A.rows()) >= MultigridFrom; }
+  bool build_multigrid(Eigen::SparseMatrix<double> A)
+  {
+    m_solver = std::make_shared<Solver>(); // (a factor made before is freed)
+    m_multigrid = std::make_shared<Aggregation_multigrid>();
+    m_multigrid->set_parallel(m_parallel);
+    m_factored = m_multigrid->compute(std::move(A));
+    return m_factored;
+  }
   std::shared_ptr<Solver> m_solver = std::make_shared<Solver>();
+  std::shared_ptr<Aggregation_multigrid> m_multigrid;
+  bool m_parallel = false;
   bool m_factored = false;
+};
+
+// the systems from which the default solver iterates instead of factoring: at 160k unknowns (a
+// 400k-face scan) both take 0.39 s, at 640k (1.6M faces) the factor 3.6-3.9 s and the multigrid
+// 2.2-2.3 s (2026-12-25)
+constexpr std::size_t multigrid_unknowns = 200000;
+typedef Field_solver<multigrid_unknowns> Default_field_solver;
+template <typename T>
+struct Is_field_solver : std::false_type
+{
+};
+template <std::size_t M>
+struct Is_field_solver<Field_solver<M> > : std::true_type
+{
 };
 } // namespace internal
 /// \endcond
 
 /// \ingroup PkgDentalSegmentationHarmonicField
-/// The default solver of `Harmonic_field`: Eigen's `SimplicialLDLT` (AMD ordering), a model of
-/// CGAL's `SparseLinearAlgebraWithFactorTraits_d` as `CGAL::Eigen_solver_traits` is. `Harmonic_field`
+/// Eigen's `SimplicialLDLT` (AMD ordering) for every system, a model of CGAL's
+/// `SparseLinearAlgebraWithFactorTraits_d` as `CGAL::Eigen_solver_traits` is. `Harmonic_field`
 /// frees its system's matrix once it is permuted, before the factor is made.
-typedef internal::Default_field_solver Simplicial_LDLT_field_solver;
+typedef internal::Field_solver<std::size_t(-1)> Simplicial_LDLT_field_solver;
+
+/// \ingroup PkgDentalSegmentationHarmonicField
+/// The default solver of `Harmonic_field`: as `Simplicial_LDLT_field_solver` for a system of
+/// fewer than 200,000 unknowns (a scan of up to about 500k faces); a larger one is solved by
+/// conjugate gradients preconditioned with smoothed-aggregation algebraic multigrid (Vanek,
+/// Mandel and Brezina 1996) to a residual of 1e-8 of the right-hand side's (and factored after
+/// all when that does not converge in 1000 iterations), the same solution bit for bit at every run
+/// and with any number of threads: the fill of a direct factor grows faster than the mesh, a
+/// multigrid cycle's work as the mesh. On the real 100k-face scan subdivided to 1.6M faces (640k
+/// unknowns) the field takes 2.1 s instead of 3.7 s, with the same labels.
+typedef internal::Default_field_solver Default_field_solver;
 
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD) || defined(DOXYGEN_RUNNING)
 /// \ingroup PkgDentalSegmentationHarmonicField
@@ -163,12 +239,12 @@ typedef CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<CGAL::Eigen_sparse
 /// SuiteSparse CHOLMOD's simplicial LDL' factorisation, modified in place when the *set* of
 /// constrained vertices changes (row deletion and addition, rank-2 updates) instead of factored
 /// again: a new or removed constraint costs about a tenth of a millisecond more than a solve. For
-/// the `HARD` constraint form (with the others it factors as `Simplicial_LDLT_field_solver`
-/// does). The first factorisation is `SimplicialLDLT`'s (faster, and enough when nothing is
-/// corrected); the first change of the constrained set, `Harmonic_field::prepare_updates()`, or an
-/// `update()` after `Harmonic_field::release_factorization()`, builds CHOLMOD's factor, which
-/// later changes modify; after `Harmonic_field::maximum_updates`
-/// modifications it is factored again. Available with CHOLMOD, as `Cholmod_field_solver`;
+/// the `HARD` constraint form (with the others it solves as `Default_field_solver` does). The
+/// first factorisation is `Default_field_solver`'s (`SimplicialLDLT`'s, faster, and enough when
+/// nothing is corrected; the multigrid's for the largest systems); the first change of the
+/// constrained set, `Harmonic_field::prepare_updates()`, or an `update()` after
+/// `Harmonic_field::release_factorization()`, builds CHOLMOD's factor, which later changes modify;
+/// after `Harmonic_field::maximum_updates` modifications it is factored again. Available with CHOLMOD, as `Cholmod_field_solver`;
 /// `Segmentation`'s default then.
 struct Cholmod_updatable_field_solver
 {
@@ -178,11 +254,11 @@ struct Cholmod_updatable_field_solver
 /// \ingroup PkgDentalSegmentationHarmonicField
 /// The solver `Segmentation` uses by default: `Cholmod_updatable_field_solver` when the package is
 /// built with CHOLMOD (corrections change its factor in place, once it is built), else
-/// `Simplicial_LDLT_field_solver`.
+/// `Default_field_solver`.
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
 typedef Cholmod_updatable_field_solver Default_segmentation_field_solver;
 #else
-typedef Simplicial_LDLT_field_solver Default_segmentation_field_solver;
+typedef Default_field_solver Default_segmentation_field_solver;
 #endif
 
 /// \cond SKIP_IN_MANUAL
@@ -222,9 +298,9 @@ using Factoring_solver = typename std::conditional<Is_updatable_solver<SolverTra
   \tparam TriangleMesh a model of `FaceListGraph` and `HalfedgeListGraph`
   \tparam WeightTraits a model of `HarmonicFieldWeights`
   \tparam SolverTraits a model of `SparseLinearAlgebraWithFactorTraits_d` whose matrix is
-          `CGAL::Eigen_sparse_matrix<double>`; the default is `Simplicial_LDLT_field_solver`
-          (Eigen's `SimplicialLDLT`, as `CGAL::Eigen_solver_traits` gives it, freeing the matrix
-          before the factor is made)
+          `CGAL::Eigen_sparse_matrix<double>`; the default is `Default_field_solver` (Eigen's
+          `SimplicialLDLT`, as `CGAL::Eigen_solver_traits` gives it, freeing the matrix before the
+          factor is made; multigrid conjugate gradients from 200,000 unknowns)
   \tparam VertexPointMap a readable vertex point map
 */
 template <typename TriangleMesh,
@@ -443,10 +519,12 @@ public:
       A.makeCompressed();
     }
     m_solver = Solver();
+    if constexpr(internal::Is_field_solver<Solver>::value)
+      m_solver.set_parallel(m_parallel);
     // with the default solver the matrix is not copied and is freed once permuted, before the
     // factor is made (held beside it, matrix and copy were a sixth of the peak memory at 1.6M
     // faces): the factor alone solves. Another solver keeps its copy (it may refer to it).
-    constexpr bool default_solver = std::is_same<Solver, internal::Default_field_solver>::value;
+    constexpr bool default_solver = internal::Is_field_solver<Solver>::value;
     bool factored = true;
     if constexpr(default_solver)
     {
@@ -520,8 +598,9 @@ public:
   }
   /// @}
 
-  /// whether `update()` assembles the right-hand side of the system (its rows) on several threads
-  /// (with TBB; without it, on one). The field is the same either way. Default `false`;
+  /// whether `update()` assembles the right-hand side of the system (its rows), and
+  /// `Default_field_solver`'s multigrid multiplies by the system's matrix (each row summed on its
+  /// own), on several threads (with TBB; without it, on one). The field is the same either way. Default `false`;
   /// `segment_teeth()` sets it unless it runs with `CGAL::Sequential_tag`. The vertex field map
   /// is written on one thread.
   void set_parallel(bool parallel) { m_parallel = parallel; }

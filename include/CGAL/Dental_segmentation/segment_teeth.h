@@ -1264,7 +1264,7 @@ private:
       \cgalParamDescription{an object whose type is the sparse solver (a model of
         `SparseLinearAlgebraWithFactorTraits_d`)}
       \cgalParamType{a model of `SparseLinearAlgebraWithFactorTraits_d`}
-      \cgalParamDefault{`Simplicial_LDLT_field_solver`}
+      \cgalParamDefault{`Default_field_solver`}
     \cgalParamNEnd
     \cgalParamNBegin{isoline_count}
       \cgalParamDescription{the number of levels sampled in (0.5, 1), 2 to 1000}
@@ -1361,7 +1361,7 @@ Segmentation<TriangleMesh,
              typename CGAL::internal_np::Lookup_named_param_def<internal_np::weight_traits_t, NamedParameters,
                                                                 Concavity_aware_cotangent_weights<> >::type,
              typename CGAL::internal_np::Lookup_named_param_def<internal_np::solver_traits_t, NamedParameters,
-                                                                Simplicial_LDLT_field_solver>::type>
+                                                                Default_field_solver>::type>
 segment_teeth(const TriangleMesh& mesh, FaceLabelMap face_label_map,
               const NamedParameters& np = parameters::default_values())
 {
@@ -1369,7 +1369,7 @@ segment_teeth(const TriangleMesh& mesh, FaceLabelMap face_label_map,
                typename CGAL::internal_np::Lookup_named_param_def<internal_np::weight_traits_t, NamedParameters,
                                                                   Concavity_aware_cotangent_weights<> >::type,
                typename CGAL::internal_np::Lookup_named_param_def<internal_np::solver_traits_t, NamedParameters,
-                                                                  Simplicial_LDLT_field_solver>::type>
+                                                                  Default_field_solver>::type>
       s(mesh, np);
   s.face_labels(face_label_map);
   return s;
