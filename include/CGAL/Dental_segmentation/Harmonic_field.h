@@ -222,7 +222,10 @@ typedef internal::Field_solver<std::size_t(-1)> Simplicial_LDLT_field_solver;
 /// all when that does not converge in 1000 iterations), the same solution bit for bit at every run
 /// and with any number of threads: the fill of a direct factor grows faster than the mesh, a
 /// multigrid cycle's work as the mesh. On the real 100k-face scan subdivided to 1.6M faces (640k
-/// unknowns) the field takes 2.1 s instead of 3.7 s, with the same labels.
+/// unknowns) the field takes 2.1 s instead of 3.7 s, with the same labels. A change of the
+/// constraint values alone keeps the hierarchy but iterates again (1.2 s there, against 0.08 s
+/// for a solve with the factor): for many value changes on such a mesh,
+/// `Simplicial_LDLT_field_solver` is the faster choice.
 typedef internal::Default_field_solver Default_field_solver;
 
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD) || defined(DOXYGEN_RUNNING)
