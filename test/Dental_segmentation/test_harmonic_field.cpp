@@ -312,22 +312,25 @@ void constrain_crowns(Field& h, const Mesh& m)
     else if(m.point(v).z() > 15.5)
       h.add_constraint(v, m.point(v).x() < 0 ? 1. : 0.);
 }
+
+// the small jaw's field with the constraints above, solved with `Solver`
+template <typename Solver>
+std::vector<double> crown_field(const Mesh& m)
+{
+  DS::Harmonic_field<Mesh, DS::Concavity_aware_cotangent_weights<>, Solver> h(m);
+  constrain_crowns(h, m);
+  std::vector<double> f(m.number_of_vertices());
+  h.update(CGAL::make_property_map(f));
+  return f;
+}
 } // namespace
 
 TEST(HarmonicField, CholmodAgreesWithSimplicialLDLT)
 {
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
   const Mesh& m = test_helpers::small_jaw().mesh;
-  auto solve = [&](auto solver_tag) {
-    typedef decltype(solver_tag) Solver;
-    DS::Harmonic_field<Mesh, DS::Concavity_aware_cotangent_weights<>, Solver> h(m);
-    constrain_crowns(h, m);
-    std::vector<double> f(m.number_of_vertices());
-    h.update(CGAL::make_property_map(f));
-    return f;
-  };
-  const auto a = solve(DS::Simplicial_LDLT_field_solver());
-  const auto b = solve(DS::Cholmod_field_solver());
+  const auto a = crown_field<DS::Simplicial_LDLT_field_solver>(m);
+  const auto b = crown_field<DS::Cholmod_field_solver>(m);
   for(std::size_t i = 0; i < a.size(); ++i)
     ASSERT_NEAR(a[i], b[i], 1e-8);
 #else
@@ -446,16 +449,8 @@ TEST(HarmonicField, MultigridSolvesAsTheDirectFactor)
 TEST(HarmonicField, MultigridFieldSolverGivesTheDirectField)
 {
   const Mesh& m = test_helpers::small_jaw().mesh;
-  auto solve = [&](auto solver_tag) {
-    typedef decltype(solver_tag) Solver;
-    DS::Harmonic_field<Mesh, DS::Concavity_aware_cotangent_weights<>, Solver> h(m);
-    constrain_crowns(h, m);
-    std::vector<double> f(m.number_of_vertices());
-    h.update(CGAL::make_property_map(f));
-    return f;
-  };
-  const auto a = solve(DS::Simplicial_LDLT_field_solver());
-  const auto b = solve(DS::internal::Field_solver<1>());
+  const auto a = crown_field<DS::Simplicial_LDLT_field_solver>(m);
+  const auto b = crown_field<DS::internal::Field_solver<1> >(m);
   double worst = 0;
   for(std::size_t i = 0; i < a.size(); ++i)
     worst = (std::max)(worst, std::abs(a[i] - b[i]));
