@@ -105,8 +105,9 @@ public:
 // solver above (as `CGAL::Eigen_solver_traits` with `Eigen::SimplicialLDLT`), and
 // factor_and_free(). A system of `MultigridFrom` unknowns or more is solved instead by conjugate
 // gradients preconditioned with smoothed-aggregation multigrid (internal/aggregation_multigrid.h):
-// "factor" builds the hierarchy, which keeps the matrix (a fifth of the factor's memory at 1.6M
-// faces), and each solve iterates to a relative residual of 1e-8.
+// "factor" builds the hierarchy, which keeps the matrix (with the coarser levels some 0.15 GB by
+// their entries at 1.6M faces, against 0.35 GB of factor), and each solve iterates to a relative
+// residual of 1e-8.
 template <std::size_t MultigridFrom>
 class Field_solver
 {
@@ -115,7 +116,6 @@ public:
   typedef double NT;
   typedef CGAL::Eigen_vector<double> Vector;
   typedef CGAL::Eigen_sparse_matrix<double> Matrix;
-  static constexpr std::size_t multigrid_from = MultigridFrom;
 
   Solver& solver() { return *m_solver; }
   bool factor(const Matrix& A, NT& D)
@@ -168,10 +168,6 @@ public:
   {
     return factor(A, D) && linear_solver(B, X);
   }
-  // whether the last factorisation was the multigrid hierarchy, and its conjugate gradients'
-  // iterations at the last solve (0 otherwise)
-  bool multigrid() const { return m_multigrid != nullptr; }
-  int iterations() const { return m_multigrid ? m_multigrid->iterations() : 0; }
   // whether the multigrid's products by the system's matrix run on several threads (the same
   // solution either way)
   void set_parallel(bool parallel) { m_parallel = parallel; }
@@ -193,8 +189,8 @@ private:
 };
 
 // the systems from which the default solver iterates instead of factoring: at 160k unknowns (a
-// 400k-face scan) both take 0.39 s, at 640k (1.6M faces) the factor 3.6-3.9 s and the multigrid
-// 2.2-2.3 s (2026-12-25)
+// 400k-face scan) both take 0.39 s, at 640k (1.6M faces) the factor 3.5-3.9 s and the multigrid
+// 2.1 s (2026-12-25)
 constexpr std::size_t multigrid_unknowns = 200000;
 typedef Field_solver<multigrid_unknowns> Default_field_solver;
 template <typename T>
@@ -247,8 +243,8 @@ typedef CGAL::Eigen_solver_traits<Eigen::CholmodSupernodalLLT<CGAL::Eigen_sparse
 /// nothing is corrected; the multigrid's for the largest systems); the first change of the
 /// constrained set, `Harmonic_field::prepare_updates()`, or an `update()` after
 /// `Harmonic_field::release_factorization()`, builds CHOLMOD's factor, which later changes modify;
-/// after `Harmonic_field::maximum_updates` modifications it is factored again. Available with CHOLMOD, as `Cholmod_field_solver`;
-/// `Segmentation`'s default then.
+/// after `Harmonic_field::maximum_updates` modifications it is factored again. Available with
+/// CHOLMOD, as `Cholmod_field_solver`; `Segmentation`'s default then.
 struct Cholmod_updatable_field_solver
 {
 };
@@ -521,13 +517,13 @@ public:
       }
       A.makeCompressed();
     }
-    m_solver = Solver();
-    if constexpr(internal::Is_field_solver<Solver>::value)
-      m_solver.set_parallel(m_parallel);
-    // with the default solver the matrix is not copied and is freed once permuted, before the
+    // with the package's solvers the matrix is not copied and is freed once permuted, before the
     // factor is made (held beside it, matrix and copy were a sixth of the peak memory at 1.6M
     // faces): the factor alone solves. Another solver keeps its copy (it may refer to it).
     constexpr bool default_solver = internal::Is_field_solver<Solver>::value;
+    m_solver = Solver();
+    if constexpr(default_solver)
+      m_solver.set_parallel(m_parallel);
     bool factored = true;
     if constexpr(default_solver)
     {
@@ -603,8 +599,8 @@ public:
 
   /// whether `update()` assembles the right-hand side of the system (its rows), and
   /// `Default_field_solver`'s multigrid multiplies by the system's matrix (each row summed on its
-  /// own), on several threads (with TBB; without it, on one). The field is the same either way. Default `false`;
-  /// `segment_teeth()` sets it unless it runs with `CGAL::Sequential_tag`. The vertex field map
+  /// own), on several threads (with TBB; without it, on one). The field is the same either way.
+  /// Default `false`; `segment_teeth()` sets it unless it runs with `CGAL::Sequential_tag`. The vertex field map
   /// is written on one thread.
   void set_parallel(bool parallel) { m_parallel = parallel; }
   /// see `set_parallel()`

@@ -294,7 +294,7 @@ private:
     c.b.noalias() = l.R * l.r;
     cycle(k + 1, c.b, c.x);
     x.noalias() += l.P * c.x;
-    sweep(l, b, x, false);
+    backward_sweep(l, b, x);
   }
 
   // y = A x for the symmetric A, each entry of y summed along its column (its row) on its own:
@@ -326,15 +326,12 @@ private:
     }
   }
 
-  // a Gauss-Seidel sweep in increasing (forward) or decreasing order (A symmetric: column i
-  // holds row i)
-  static void sweep(const Level& l, const Vector& b, Vector& x, bool forward)
+  // a Gauss-Seidel sweep in decreasing order (A symmetric: column i holds row i)
+  static void backward_sweep(const Level& l, const Vector& b, Vector& x)
   {
     const Matrix& A = l.A;
-    const Eigen::Index n = A.rows();
-    for(Eigen::Index s = 0; s < n; ++s)
+    for(Eigen::Index i = A.rows() - 1; i >= 0; --i)
     {
-      const Eigen::Index i = forward ? s : n - 1 - s;
       double sum = b[i];
       for(Matrix::InnerIterator it(A, i); it; ++it)
         if(it.row() != i)
