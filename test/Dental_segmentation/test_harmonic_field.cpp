@@ -384,6 +384,75 @@ TEST(HarmonicField, ReleasedFactorizationSolvesTheSame)
 #endif
 }
 
+// an elimination order given beforehand: fill_reducing_vertex_order() of the mesh without the
+// constrained vertices is the order the factorisation computes (the same field to the last bit);
+// any other order that lists every unknown is used (the natural one: the same field up to
+// rounding, and the factor eliminates in that order); one that misses an unknown, or none, leaves
+// the factorisation to AMD; an index that is no vertex's is refused
+TEST(HarmonicField, EliminationOrderGivenBeforehand)
+{
+  const Mesh& m = test_helpers::small_jaw().mesh;
+  const auto amd = crown_field<DS::Simplicial_LDLT_field_solver>(m);
+  std::vector<Vertex> constrained;
+  {
+    DS::Harmonic_field<Mesh> probe(m);
+    constrain_crowns(probe, m);
+    for(Vertex v : vertices(m))
+      if(is_border(v, m) || m.point(v).z() > 15.5)
+        constrained.push_back(v);
+  }
+  ASSERT_GT(constrained.size(), 10u);
+  const std::vector<int> order = DS::fill_reducing_vertex_order(m, constrained);
+  EXPECT_EQ(order.size(), m.number_of_vertices() - constrained.size());
+  auto field_with = [&](const std::vector<int>& o) {
+    DS::Harmonic_field<Mesh> h(m);
+    h.set_elimination_order(o);
+    constrain_crowns(h, m);
+    std::vector<double> f(m.number_of_vertices());
+    h.update(CGAL::make_property_map(f));
+    return f;
+  };
+  EXPECT_EQ(field_with(order), amd);
+  std::vector<int> natural;
+  for(Vertex v : vertices(m))
+    natural.push_back(int(std::size_t(v)));
+  const auto f = field_with(natural);
+  for(std::size_t i = 0; i < f.size(); ++i)
+    ASSERT_NEAR(f[i], amd[i], 1e-9);
+  std::vector<int> missing(order.begin() + 1, order.end());
+  EXPECT_EQ(field_with(missing), amd);
+  EXPECT_EQ(field_with(std::vector<int>()), amd);
+  DS::Harmonic_field<Mesh> h(m);
+  EXPECT_THROW(h.set_elimination_order({0, int(m.number_of_vertices())}), DS::Parameter_error);
+  EXPECT_THROW(h.set_elimination_order({-1}), DS::Parameter_error);
+
+  // the solver's factor eliminates in the order it is given, and without one as Eigen's
+  // SimplicialLDLT does (its permutation and factor, bit for bit)
+  Eigen::SparseMatrix<double> A(4, 4);
+  std::vector<Eigen::Triplet<double> > t = {{0, 0, 4.}, {1, 1, 5.}, {2, 2, 6.}, {3, 3, 7.}, {1, 0, -1.}, {0, 1, -1.},
+                                            {3, 1, -2.}, {1, 3, -2.}, {3, 2, -1.}, {2, 3, -1.}};
+  A.setFromTriplets(t.begin(), t.end());
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> > eigen(A);
+  DS::internal::Simplicial_LDLT_freeing own;
+  Eigen::SparseMatrix<double> a = A;
+  own.compute_and_free(a);
+  EXPECT_EQ(a.nonZeros(), 0);
+  EXPECT_TRUE(own.permutationPinv().indices() == eigen.permutationPinv().indices());
+  const Eigen::SparseMatrix<double> own_l = own.matrixL().nestedExpression(), eigen_l = eigen.matrixL().nestedExpression();
+  EXPECT_TRUE(Eigen::MatrixXd(own_l) == Eigen::MatrixXd(eigen_l));
+  EXPECT_TRUE(own.vectorD() == eigen.vectorD());
+#if !EIGEN_VERSION_AT_LEAST(3, 4, 90) // (a later Eigen: AMD's order always, see Harmonic_field.h)
+  const std::vector<int> given = {2, 0, 3, 1};
+  a = A;
+  own.compute_and_free(a, given);
+  ASSERT_EQ(own.info(), Eigen::Success);
+  for(int k = 0; k < 4; ++k)
+    EXPECT_EQ(own.permutationPinv().indices()[k], given[std::size_t(k)]);
+  const Eigen::VectorXd b = Eigen::VectorXd::LinSpaced(4, 1., 4.);
+  EXPECT_LT((A * own.solve(b) - b).norm(), 1e-12);
+#endif
+}
+
 // the multigrid solver of the largest systems (internal/aggregation_multigrid.h), on the small
 // jaw's hard-constrained system with the default weights (whose concave edges weigh a hundredth
 // of the others) and a hierarchy of several levels: the direct factor's solution to a relative

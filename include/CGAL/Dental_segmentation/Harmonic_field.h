@@ -27,6 +27,7 @@
 #include <CGAL/boost/graph/properties.h>
 #include <CGAL/Dynamic_property_map.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
+#include <CGAL/use.h>
 
 #include <Eigen/Sparse>
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)
@@ -35,8 +36,10 @@
 #endif
 #include <boost/pending/disjoint_sets.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <memory>
+#include <string>
 #include <type_traits>
 #include <vector>
 
@@ -65,27 +68,36 @@ enum class Constraint_form
 namespace internal {
 // Eigen's SimplicialLDLT (lower triangle, AMD ordering) that can also factor a matrix it may
 // free: compute_and_free() orders and permutes the matrix as compute() does (the same factor, bit
-// for bit), then frees it before the factor is allocated, so that the two are never held at once
-// (at 1.6M faces: 67 MB of matrix beside 350 MB of factor)
+// for bit: AMD on the lower triangle's symmetric pattern, without the sum with its transpose that
+// compute() forms first, 2.5 ms of 16 at 40k unknowns), then frees it before the factor is
+// allocated, so that the two are never held at once (at 1.6M faces: 67 MB of matrix beside 350 MB
+// of factor). Given an elimination order of the unknowns (`order[k]`: the row eliminated k-th), it
+// uses that instead of AMD's.
 class Simplicial_LDLT_freeing : public Eigen::SimplicialLDLT<Eigen::SparseMatrix<double> >
 {
 public:
-  void compute_and_free(Eigen::SparseMatrix<double>& a)
+  void compute_and_free(Eigen::SparseMatrix<double>& a, const std::vector<int>& order = std::vector<int>())
   {
 #if EIGEN_VERSION_AT_LEAST(3, 4, 90)
     // (the protected steps below changed their signatures after Eigen 3.4: factored as compute()
-    // does, the matrix freed after)
+    // does, with AMD's order, the matrix freed after)
+    CGAL_USE(order);
     compute(a);
     a.resize(0, 0);
     a.data().squeeze();
 #else
     eigen_assert(a.rows() == a.cols());
     const Eigen::Index size = a.cols();
+    if(Eigen::Index(order.size()) == size)
     {
-      CholMatrixType C;
-      C = a.template selfadjointView<Eigen::Lower>();
+      m_Pinv.resize(size);
+      for(Eigen::Index k = 0; k < size; ++k)
+        m_Pinv.indices()[k] = StorageIndex(order[std::size_t(k)]);
+    }
+    else
+    {
       Eigen::AMDOrdering<StorageIndex> ordering;
-      ordering(C, m_Pinv);
+      ordering(a.template selfadjointView<Eigen::Lower>(), m_Pinv);
     }
     if(m_Pinv.size() > 0)
       m_P = m_Pinv.inverse();
@@ -113,6 +125,7 @@ class Field_solver
 {
 public:
   typedef Simplicial_LDLT_freeing Solver;
+  static constexpr std::size_t multigrid_from = MultigridFrom; // systems of this many unknowns or more iterate
   typedef double NT;
   typedef CGAL::Eigen_vector<double> Vector;
   typedef CGAL::Eigen_sparse_matrix<double> Matrix;
@@ -128,8 +141,9 @@ public:
     m_factored = m_solver->info() == Eigen::Success;
     return m_factored;
   }
-  // factors `A` and frees it (it is empty on return)
-  bool factor_and_free(Eigen::SparseMatrix<double>& A)
+  // factors `A` and frees it (it is empty on return); `order`, when not empty, is the order in
+  // which the factor eliminates the unknowns (not used by the multigrid)
+  bool factor_and_free(Eigen::SparseMatrix<double>& A, const std::vector<int>& order = std::vector<int>())
   {
     if(use_multigrid(A))
     {
@@ -138,7 +152,7 @@ public:
       return build_multigrid(std::move(a));
     }
     m_multigrid.reset();
-    m_solver->compute_and_free(A);
+    m_solver->compute_and_free(A, order);
     m_factored = m_solver->info() == Eigen::Success;
     return m_factored;
   }
@@ -528,7 +542,7 @@ public:
     if constexpr(default_solver)
     {
       if(m > 0)
-        factored = m_solver.factor_and_free(A);
+        factored = m_solver.factor_and_free(A, elimination_order_of_unknowns());
     }
     else
     {
@@ -620,6 +634,28 @@ public:
 #endif
     m_factored = false;
   }
+  /*!
+    sets the order in which the factorisations of `Default_field_solver` and
+    `Simplicial_LDLT_field_solver` eliminate the unknowns, instead of AMD's order of each system:
+    `order` lists vertex indices (0-based, in the order of `vertices(mesh)`), typically
+    `fill_reducing_vertex_order()`'s of the mesh without the vertices that will be constrained,
+    which needs only the mesh and those vertices, and so can be computed beside the field's
+    construction. A factorisation eliminates its unknowns in the order in which they appear in
+    `order` (vertices that are not unknowns are skipped) when `order` lists every unknown, and
+    orders them with AMD otherwise (after a change of the constraints that freed a vertex it does
+    not list). An empty `order` (the default) always goes back to AMD. Other solvers, the
+    multigrid and `Cholmod_updatable_field_solver`'s updatable factor order their systems
+    themselves.
+    \throws Parameter_error when an index is not that of a vertex.
+  */
+  void set_elimination_order(std::vector<int> order)
+  {
+    for(int v : order)
+      if(v < 0 || std::size_t(v) >= m_vertices.size())
+        throw Parameter_error("Harmonic_field::set_elimination_order(): " + std::to_string(v) +
+                              " is not the index of a vertex");
+    m_order = std::move(order);
+  }
   /// the number of vertices in components without a constraint (at the last `precompute()`).
   std::size_t number_of_unconstrained_vertices() const { return m_number_of_unconstrained; }
   /// the number of unknowns of the factored system.
@@ -673,19 +709,67 @@ private:
   }
   typedef internal::Factoring_solver<SolverTraits> Solver;
 
-  // the Laplacian restricted to the vertices with an index in `row` (-1: left out), size m
+  // the rows of the unknowns in the order set by set_elimination_order() (row eliminated k-th at
+  // k), or nothing (AMD's order) when none is set or it does not list every unknown
+  std::vector<int> elimination_order_of_unknowns() const
+  {
+    std::vector<int> order;
+    if(m_order.size() < m_unknowns.size())
+      return order;
+    order.reserve(m_unknowns.size());
+    std::vector<char> placed(m_unknowns.size(), 0);
+    for(int v : m_order)
+    {
+      const long r = m_row[std::size_t(v)];
+      if(r >= 0 && !placed[std::size_t(r)])
+      {
+        placed[std::size_t(r)] = 1;
+        order.push_back(int(r));
+      }
+    }
+    if(order.size() < m_unknowns.size())
+      order.clear();
+    return order;
+  }
+
+  // the Laplacian restricted to the vertices with an index in `row` (-1: left out), size m; the
+  // indices increase with the vertices' (0, 1, ... m-1 in vertex order), so that each column's
+  // entries stay in order and are copied as they are
   Eigen::SparseMatrix<double> restricted_laplacian(const std::vector<long>& row, std::size_t m) const
   {
-    std::vector<Eigen::Triplet<double> > lt;
+    typedef Eigen::SparseMatrix<double>::StorageIndex Index;
+    Eigen::SparseMatrix<double> restricted(static_cast<long>(m), static_cast<long>(m));
+    std::size_t entries = 0;
     for(int col = 0; col < m_L.outerSize(); ++col)
+      if(row[std::size_t(col)] >= 0)
+        for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, col); it; ++it)
+          if(row[std::size_t(it.row())] >= 0)
+            ++entries;
+    restricted.resizeNonZeros(Eigen::Index(entries));
+    Index* outer = restricted.outerIndexPtr();
+    Index* inner = restricted.innerIndexPtr();
+    double* value = restricted.valuePtr();
+    std::size_t k = 0;
+    CGAL_assertion_code(long last = -1;)
+    for(int col = 0; col < m_L.outerSize(); ++col)
+    {
+      const long c = row[std::size_t(col)];
+      if(c < 0)
+        continue;
+      CGAL_assertion(c == last + 1);
+      CGAL_assertion_code(last = c;)
+      outer[c] = Index(k);
       for(Eigen::SparseMatrix<double>::InnerIterator it(m_L, col); it; ++it)
       {
-        const long r = row[std::size_t(it.row())], c = row[std::size_t(it.col())];
-        if(r >= 0 && c >= 0)
-          lt.emplace_back(int(r), int(c), it.value());
+        const long r = row[std::size_t(it.row())];
+        if(r >= 0)
+        {
+          inner[k] = Index(r);
+          value[k++] = it.value();
+        }
       }
-    Eigen::SparseMatrix<double> restricted(static_cast<long>(m), static_cast<long>(m));
-    restricted.setFromTriplets(lt.begin(), lt.end());
+    }
+    outer[m] = Index(k);
     return restricted;
   }
 
@@ -771,6 +855,7 @@ private:
   std::vector<std::size_t> m_constrained;
   std::vector<long> m_row;
   std::vector<std::size_t> m_unknowns;
+  std::vector<int> m_order; // set_elimination_order()'s
   std::size_t m_number_of_unconstrained = 0;
   typename Solver::Matrix m_A;
   Solver m_solver;
@@ -787,6 +872,79 @@ private:
   bool m_factored = false;
   std::size_t m_factorizations = 0;
 };
+
+/*!
+  \ingroup PkgDentalSegmentationHarmonicField
+  \brief a fill-reducing elimination order of the vertices of `mesh`: Eigen's approximate minimum
+  degree (AMD) order of the graph of its edges, without the vertices of `left_out` (a range of
+  vertex descriptors: typically those that stay constrained), as vertex indices in the order of
+  `vertices(mesh)`.
+
+  For `Harmonic_field::set_elimination_order()`, with the vertices that will be constrained left
+  out: it is then the order that the factorisation would compute (the same bits), but it needs
+  only the mesh and those vertices, so it can run while the field's Laplacian is assembled
+  (AMD is a third of the first factorisation's time on a 100k-face scan's system).
+*/
+template <typename TriangleMesh, typename VertexRange = std::vector<typename boost::graph_traits<TriangleMesh>::vertex_descriptor> >
+std::vector<int> fill_reducing_vertex_order(const TriangleMesh& mesh, const VertexRange& left_out = VertexRange())
+{
+  typedef typename boost::graph_traits<TriangleMesh>::vertex_descriptor vertex_descriptor;
+  auto index = get(CGAL::dynamic_vertex_property_t<int>(), mesh);
+  int n = 0;
+  for(vertex_descriptor v : vertices(mesh))
+    put(index, v, n++);
+  // each vertex's place in the graph (-1: left out)
+  std::vector<int> node(std::size_t(n), 0);
+  for(vertex_descriptor v : left_out)
+    node[std::size_t(get(index, v))] = -1;
+  std::vector<int> vertex;
+  for(int i = 0; i < n; ++i)
+    if(node[std::size_t(i)] >= 0)
+    {
+      node[std::size_t(i)] = int(vertex.size());
+      vertex.push_back(i);
+    }
+  const int m = int(vertex.size());
+  // the graph's lower triangle and diagonal, as a pattern, column by column (each node and its
+  // neighbours after it, in order)
+  Eigen::SparseMatrix<double> g(m, m);
+  {
+    std::vector<int> outer(std::size_t(m) + 1, 0), inner;
+    inner.reserve(std::size_t(m) + std::size_t(num_edges(mesh)));
+    std::vector<vertex_descriptor> descriptor(static_cast<std::size_t>(n));
+    for(vertex_descriptor v : vertices(mesh))
+      descriptor[std::size_t(get(index, v))] = v;
+    for(int k = 0; k < m; ++k)
+    {
+      outer[std::size_t(k)] = int(inner.size());
+      inner.push_back(k);
+      const std::size_t first = inner.size();
+      const auto around = halfedge(descriptor[std::size_t(vertex[std::size_t(k)])], mesh);
+      if(around == boost::graph_traits<TriangleMesh>::null_halfedge())
+        continue; // an isolated vertex
+      for(auto h : halfedges_around_target(around, mesh))
+      {
+        const int a = node[std::size_t(get(index, source(h, mesh)))];
+        if(a > k)
+          inner.push_back(a);
+      }
+      std::sort(inner.begin() + std::ptrdiff_t(first), inner.end());
+      inner.erase(std::unique(inner.begin() + std::ptrdiff_t(first), inner.end()), inner.end());
+    }
+    outer[std::size_t(m)] = int(inner.size());
+    g.resizeNonZeros(Eigen::Index(inner.size()));
+    std::copy(outer.begin(), outer.end(), g.outerIndexPtr());
+    std::copy(inner.begin(), inner.end(), g.innerIndexPtr());
+    std::fill(g.valuePtr(), g.valuePtr() + inner.size(), 1.);
+  }
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> p;
+  Eigen::AMDOrdering<int> amd;
+  amd(g.selfadjointView<Eigen::Lower>(), p);
+  std::vector<int> order(static_cast<std::size_t>(m));
+  for(int k = 0; k < m; ++k)
+    order[std::size_t(k)] = vertex[std::size_t(p.indices()[k])];
+  return order;
+}
 
 /*!
   \ingroup PkgDentalSegmentationHarmonicField

@@ -289,16 +289,25 @@ public:
       m_state->gingiva_seeds.push_back(std::size_t(v));
     // the field's Laplacian (it counts in the factorisation's time) and the gingiva far from every
     // tooth's seeds need only the cut's mesh and the seeds: at the same time when parallel
-    // (the Laplacian's errors first)
+    // (the Laplacian's errors first). When the system will be factored, the order in which the
+    // factor eliminates its unknowns (AMD's of the kept vertices that are not constrained) needs
+    // only the mesh and the constraints too: computed after the far gingiva, beside the Laplacian,
+    // instead of in the factorisation (the same order)
     timer.reset();
+    std::vector<int> order;
     internal::parallel_invoke(
         overlap,
         [&] {
           m_state->field.reset(
               new Field(m_state->cut.mesh, internal::Segmentation_weights<WeightTraits, NamedParameters>::get(np)));
         },
-        [&] { find_distant_gingiva(); });
+        [&] {
+          find_distant_gingiva();
+          if(order_beside_the_field())
+            order = fill_reducing_vertex_order(m_state->cut.mesh, constrained_vertices());
+        });
     m_state->field->set_parallel(m_state->options.parallel);
+    m_state->field->set_elimination_order(std::move(order));
     apply_constraints();
     // when parallel, what the boundaries need of the mesh alone is prepared while the field is
     // factored (on one core: the other was idle), and counts in the factorisation's time; on a
@@ -1108,6 +1117,31 @@ private:
     m_state->records.erase(std::remove_if(m_state->records.begin(), m_state->records.end(),
                                           [](const Tooth_record& r) { return r.seeds.empty(); }),
                            m_state->records.end());
+  }
+
+  // whether the field's solver factors its system with a given elimination order (the package's
+  // solvers, below the size from which the default one iterates)
+  bool order_beside_the_field() const
+  {
+    typedef internal::Factoring_solver<SolverTraits> Factoring;
+    if constexpr(internal::Is_field_solver<Factoring>::value)
+      return m_state->cut.mesh.number_of_vertices() < Factoring::multigrid_from;
+    else
+      return false;
+  }
+
+  // the kept vertices that apply_constraints() constrains
+  std::vector<Kept_mesh::Vertex_index> constrained_vertices() const
+  {
+    std::vector<Kept_mesh::Vertex_index> c;
+    for(std::size_t s : m_state->gingiva_seeds)
+      c.push_back(kept_index(s));
+    for(std::size_t s : m_state->distant_gingiva)
+      c.push_back(kept_index(s));
+    for(const auto& r : m_state->records)
+      for(std::size_t s : r.seeds)
+        c.push_back(kept_index(s));
+    return c;
   }
 
   // the gingiva far from the teeth: the kept vertices farther than gingiva_distance from every
