@@ -288,24 +288,26 @@ public:
     for(auto v : m_state->cut.constraint_vertices())
       m_state->gingiva_seeds.push_back(std::size_t(v));
     // the field's Laplacian (it counts in the factorisation's time) and the gingiva far from every
-    // tooth's seeds need only the cut's mesh and the seeds: at the same time when parallel
-    // (the Laplacian's errors first). When the system will be factored, the order in which the
-    // factor eliminates its unknowns (AMD's of the kept vertices that are not constrained) needs
-    // only the mesh and the constraints too: computed after the far gingiva, beside the Laplacian,
-    // instead of in the factorisation (the same order)
+    // tooth's seeds need only the cut's mesh and the seeds. When the system will be factored, the
+    // order in which the factor eliminates its unknowns (AMD's of the kept vertices that are not
+    // constrained) needs only the mesh and the constraints too: the far gingiva first (on both
+    // cores when parallel), then the order beside the Laplacian, instead of in the factorisation
+    // (the same order). Otherwise the Laplacian beside the far gingiva (its errors first).
     timer.reset();
+    const auto make_field = [&] {
+      m_state->field.reset(
+          new Field(m_state->cut.mesh, internal::Segmentation_weights<WeightTraits, NamedParameters>::get(np)));
+    };
     std::vector<int> order;
-    internal::parallel_invoke(
-        overlap,
-        [&] {
-          m_state->field.reset(
-              new Field(m_state->cut.mesh, internal::Segmentation_weights<WeightTraits, NamedParameters>::get(np)));
-        },
-        [&] {
-          find_distant_gingiva();
-          if(order_beside_the_field())
-            order = fill_reducing_vertex_order(m_state->cut.mesh, constrained_vertices());
-        });
+    if(order_beside_the_field())
+    {
+      find_distant_gingiva(overlap);
+      internal::parallel_invoke(overlap, make_field, [&] {
+        order = fill_reducing_vertex_order(m_state->cut.mesh, constrained_vertices());
+      });
+    }
+    else
+      internal::parallel_invoke(overlap, make_field, [&] { find_distant_gingiva(); });
     m_state->field->set_parallel(m_state->options.parallel);
     m_state->field->set_elimination_order(std::move(order));
     apply_constraints();
@@ -1145,18 +1147,35 @@ private:
   }
 
   // the gingiva far from the teeth: the kept vertices farther than gingiva_distance from every
-  // tooth's seeds (none when it is 0)
-  void find_distant_gingiva()
+  // tooth's seeds (none when it is 0). When `parallel`, the distances from the first half of the
+  // teeth and from the second are searched at the same time and the smaller kept: the same
+  // numbers (each is the smallest sum along a path, and rounding keeps the order of sums)
+  void find_distant_gingiva(bool parallel = false)
   {
     State& st = *m_state;
     st.distant_gingiva.clear();
     if(st.gingiva_distance == 0.)
       return;
-    std::vector<std::size_t> sources;
-    for(const auto& r : st.records)
-      sources.insert(sources.end(), r.seeds.begin(), r.seeds.end());
-    All_distances d(st.cut.mesh.number_of_vertices());
-    grow_distances(sources, st.gingiva_distance, [](Kept_mesh::Vertex_index) { return true; }, d);
+    const auto everywhere = [](Kept_mesh::Vertex_index) { return true; };
+    const auto seeds_of = [&](std::size_t first, std::size_t last) {
+      std::vector<std::size_t> sources;
+      for(std::size_t t = first; t < last; ++t)
+        sources.insert(sources.end(), st.records[t].seeds.begin(), st.records[t].seeds.end());
+      return sources;
+    };
+    const std::size_t n = st.cut.mesh.number_of_vertices(), half = st.records.size() / 2;
+    All_distances d(n);
+    if(parallel && half > 0)
+    {
+      All_distances other(n);
+      internal::parallel_invoke(
+          true, [&] { grow_distances(seeds_of(0, half), st.gingiva_distance, everywhere, d); },
+          [&] { grow_distances(seeds_of(half, st.records.size()), st.gingiva_distance, everywhere, other); });
+      for(std::size_t v = 0; v < n; ++v)
+        d.d[v] = (std::min)(d.d[v], other.d[v]);
+    }
+    else
+      grow_distances(seeds_of(0, st.records.size()), st.gingiva_distance, everywhere, d);
     for(std::size_t v = 0; v < d.d.size(); ++v)
       if(d.d[v] > st.gingiva_distance)
         st.distant_gingiva.push_back(v);
