@@ -533,6 +533,31 @@ TEST(HarmonicField, MultigridFieldSolverGivesTheDirectField)
   }
 }
 
+// when the multigrid's conjugate gradients fail (here they break down on an indefinite matrix,
+// whose diagonal is positive and whose coarsest level factors), the solver factors the matrix
+// after all, and solves with the factor
+TEST(HarmonicField, MultigridFallsBackToTheFactor)
+{
+  Eigen::SparseMatrix<double> A(2, 2);
+  std::vector<Eigen::Triplet<double> > t = {{0, 0, 1.}, {1, 1, 1.}, {0, 1, 2.}, {1, 0, 2.}}; // eigenvalues 3 and -1
+  A.setFromTriplets(t.begin(), t.end());
+  DS::internal::Aggregation_multigrid direct;
+  ASSERT_TRUE(direct.compute(A));
+  Eigen::VectorXd b(2), x;
+  b << 1., 0.;
+  EXPECT_FALSE(direct.solve(b, x)) << "the conjugate gradients do not solve an indefinite system";
+  DS::internal::Field_solver<1> solver; // (the multigrid from one unknown on)
+  const CGAL::Eigen_sparse_matrix<double> M(A);
+  CGAL::Eigen_vector<double> B(2), X(2);
+  B[0] = 1.;
+  B[1] = 0.;
+  double D = 0;
+  ASSERT_TRUE(solver.factor(M, D));
+  ASSERT_TRUE(solver.linear_solver(B, X));
+  EXPECT_NEAR(X[0], -1. / 3., 1e-12);
+  EXPECT_NEAR(X[1], 2. / 3., 1e-12);
+}
+
 TEST(HarmonicField, RejectsNonFiniteCoordinates)
 {
   Mesh m = equilateral_strip(2, 4);
