@@ -390,6 +390,31 @@ TEST(ToothDetection, ArchModelLabelsMadeUpArches)
   EXPECT_EQ(I::fit_arch_model(profile_of(arch(lower, lower_cusps)), o).jaw, DS::Jaw::UPPER);
 }
 
+// a minimum's prominence is topographic: each side is read up to a deeper point or 6 mm. In a wide
+// interstice whose floor has a bump, the shallower dip is only as prominent as the bump (it cost
+// a tooth its place, `Upper012C`'s 17, when it counted the crowns 6 mm away)
+TEST(ToothDetection, ArchCandidatesHaveTopographicProminence)
+{
+  namespace I = DS::internal;
+  I::Arch_profile p;
+  p.spacing = 0.5;
+  std::vector<double> d(12, 2.0);
+  for(double x : {1.5, 1.0, 0.5, 0.1, 0.4, 0.6, 0.55, 0.5, 0.8, 1.2, 1.5})
+    d.push_back(x);
+  d.insert(d.end(), 12, 1.5);
+  p.contact = p.height = d;
+  const std::vector<I::Arch_candidate> c = I::arch_model::find_candidates(p, I::Arch_model_options());
+  std::vector<std::pair<long, double> > minima;
+  for(const I::Arch_candidate& k : c)
+    if(k.kind == I::Arch_candidate_kind::MINIMUM)
+      minima.emplace_back(k.bin, k.prominence);
+  ASSERT_EQ(minima.size(), 2u);
+  EXPECT_EQ(minima[0].first, 15);
+  EXPECT_NEAR(minima[0].second, 1.5 - 0.1, 1e-12); // the valley's floor: to the lower side's top
+  EXPECT_EQ(minima[1].first, 19);
+  EXPECT_NEAR(minima[1].second, 0.6 - 0.5, 1e-12); // the dip beside it: to the bump between them
+}
+
 // crowding: the six anterior teeth of a lower arch stand at 65 % of their widths along the arch
 // (some 12 mm of crowding), two of their contacts weak (0.3 mm). The model finds all 14 teeth and
 // says how crowded; without the crowding term (its prior made narrow) it takes the narrow teeth

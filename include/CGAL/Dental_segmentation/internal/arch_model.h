@@ -114,7 +114,7 @@ struct Arch_candidate
 {
   long bin = 0;
   Arch_candidate_kind kind = Arch_candidate_kind::MINIMUM;
-  double prominence = 0;  // mm, minima: lower than the highest point within 6 mm on both sides
+  double prominence = 0;  // mm, minima: lower than the highest point on both sides before a deeper one, within 6 mm
   double concavity = 0;   // mm, the mean of the profile 1 mm before and after, minus its value
   double chosen_cost = 0; // -log P(interstice), when it bounds two segments
   double kept_cost = 0;   // -log P(no interstice), when it lies inside a tooth or tissue
@@ -257,13 +257,23 @@ inline std::vector<Arch_candidate> find_candidates(const Arch_profile& p, const 
   auto valid = [&](long b) { return b >= 0 && b < n && !std::isnan(D[b]); };
   const long W = std::lround(6. / p.spacing), r = std::max(1L, std::lround(1. / p.spacing));
   auto prominence = [&](long b) {
-    double left = -std::numeric_limits<double>::infinity(), right = left;
-    for(long k = std::max(0L, b - W); k <= b; ++k)
+    // on each side, the highest point before a deeper sample or 6 mm (topographic prominence:
+    // a dip beside a deeper one, in the same valley, is as prominent as the rise between them)
+    double left = D[b], right = D[b];
+    for(long k = b - 1; k >= std::max(0L, b - W); --k)
       if(valid(k))
+      {
+        if(D[k] < D[b])
+          break;
         left = std::max(left, D[k]);
-    for(long k = b; k <= std::min(n - 1, b + W); ++k)
+      }
+    for(long k = b + 1; k <= std::min(n - 1, b + W); ++k)
       if(valid(k))
+      {
+        if(D[k] < D[b])
+          break;
         right = std::max(right, D[k]);
+      }
     return std::min(left, right) - D[b];
   };
   auto concavity = [&](long b) {
