@@ -324,26 +324,7 @@ public:
     m_state->times.factor = timer.time(); // with the Laplacian
     report("field factorisation", m_state->times.factor);
     solve_and_extract(true);
-    // a detected tooth left without a face (its seeds inside another tooth's region: one tooth
-    // detected twice) is left out, and the field is factored and solved again
-    std::vector<std::size_t> faces_of(m_state->records.size() + 1, 0);
-    for(int l : m_state->face_labels)
-      ++faces_of[std::size_t(l)];
-    if(std::find(faces_of.begin() + 1, faces_of.end(), std::size_t(0)) != faces_of.end())
-    {
-      std::vector<Tooth_record> kept;
-      for(std::size_t t = 0; t < m_state->records.size(); ++t)
-        if(faces_of[t + 1] > 0)
-          kept.push_back(m_state->records[t]);
-        else if(m_state->verbose)
-          std::cerr << "segment_teeth: tooth " << m_state->records[t].fdi
-                    << " left out: no face of its own (its seeds are inside another tooth's region)\n";
-      if(kept.empty())
-        throw Input_error("segment_teeth(): no tooth found (no seed patch has a face of its own)");
-      alternate_values(kept);
-      m_state->records = std::move(kept);
-      solve_again();
-    }
+    leave_out_teeth_without_faces();
     // the result checked against the arch model: splits, merges, regions without a crown; then
     // the field is factored and solved again
     if(parameters::choose_parameter(parameters::get_parameter(np, internal_np::review_teeth), true))
@@ -353,7 +334,10 @@ public:
       m_state->times.review = timer.time();
       report("review", m_state->times.review);
       if(changed)
+      {
         solve_again();
+        leave_out_teeth_without_faces();
+      }
     }
     check_plausibility();
     m_state->times.total = total.time();
@@ -1101,6 +1085,34 @@ private:
     return true;
   }
 
+  // a detected tooth left without a face of its own (its seeds inside another tooth's region: one
+  // tooth detected twice; or, after the check against the model, a seed patch of one vertex whose
+  // neighbours went back to the gingiva) is left out, and the field is factored and solved again,
+  // until every tooth has a face
+  void leave_out_teeth_without_faces()
+  {
+    while(true)
+    {
+      std::vector<std::size_t> faces_of(m_state->records.size() + 1, 0);
+      for(int l : m_state->face_labels)
+        ++faces_of[std::size_t(l)];
+      if(std::find(faces_of.begin() + 1, faces_of.end(), std::size_t(0)) == faces_of.end())
+        return;
+      std::vector<Tooth_record> kept;
+      for(std::size_t t = 0; t < m_state->records.size(); ++t)
+        if(faces_of[t + 1] > 0)
+          kept.push_back(m_state->records[t]);
+        else if(m_state->verbose)
+          std::cerr << "segment_teeth: tooth " << m_state->records[t].fdi
+                    << " left out: no face of its own (its seeds inside another tooth's region, or alone)\n";
+      if(kept.empty())
+        throw Input_error("segment_teeth(): no tooth found (no seed patch has a face of its own)");
+      alternate_values(kept);
+      m_state->records = std::move(kept);
+      solve_again();
+    }
+  }
+
   // after the teeth changed at construction: the gum far from them again, and the field factored
   // (counted in the factorisation's time), solved and its boundaries extracted again
   void solve_again()
@@ -1286,8 +1298,9 @@ private:
   levels in (0.5, 1). A tooth whose seeds share every region with another tooth's is its seed
   patch alone (confidence 0), and a tooth left without a face of its own (a seed patch of one
   vertex on a coarse mesh) takes the gingiva faces around its seeds (confidence 0); a detected tooth still without a face
-  (its seeds inside another tooth's region) or whose seeds the gingiva cut removed is left out,
-  the others' values alternate again and the field is solved again. Faces cut away with the
+  (its seeds inside another tooth's region; also after the check against the model) or whose
+  seeds the gingiva cut removed is left out, the others' values alternate again and the field is
+  solved again. Faces cut away with the
   gingiva are gingiva; an input face split by
   the cut takes the label of most of its kept area.
 
