@@ -911,15 +911,16 @@ std::vector<int> fill_reducing_vertex_order(const TriangleMesh& mesh, const Vert
   {
     std::vector<int> outer(std::size_t(m) + 1, 0), inner;
     inner.reserve(std::size_t(m) + std::size_t(num_edges(mesh)));
-    std::vector<vertex_descriptor> descriptor(static_cast<std::size_t>(n));
+    // (the nodes are numbered in the order of vertices(mesh))
     for(vertex_descriptor v : vertices(mesh))
-      descriptor[std::size_t(get(index, v))] = v;
-    for(int k = 0; k < m; ++k)
     {
+      const int k = node[std::size_t(get(index, v))];
+      if(k < 0)
+        continue;
       outer[std::size_t(k)] = int(inner.size());
       inner.push_back(k);
       const std::size_t first = inner.size();
-      const auto around = halfedge(descriptor[std::size_t(vertex[std::size_t(k)])], mesh);
+      const auto around = halfedge(v, mesh);
       if(around == boost::graph_traits<TriangleMesh>::null_halfedge())
         continue; // an isolated vertex
       for(auto h : halfedges_around_target(around, mesh))

@@ -301,7 +301,7 @@ public:
     std::vector<int> order;
     if(order_beside_the_field())
     {
-      find_distant_gingiva(overlap);
+      find_distant_gingiva(m_state->options.parallel);
       internal::parallel_invoke(overlap, make_field, [&] {
         order = fill_reducing_vertex_order(m_state->cut.mesh, constrained_vertices());
       });
@@ -1119,7 +1119,7 @@ private:
   {
     CGAL::Real_timer timer;
     timer.start();
-    find_distant_gingiva();
+    find_distant_gingiva(m_state->options.parallel);
     apply_constraints();
     m_state->field->precompute();
     m_state->times.factor += timer.time();
@@ -1144,17 +1144,25 @@ private:
       return false;
   }
 
+  // f(kept vertex, value) for each constraint of the field: the 0.5 set (the cut's loop and rim,
+  // the user's gingiva seeds, the gum far from the teeth) and each tooth's seeds at its value
+  template <typename F>
+  void for_each_constraint(const F& f) const
+  {
+    for(std::size_t s : m_state->gingiva_seeds)
+      f(kept_index(s), 0.5);
+    for(std::size_t s : m_state->distant_gingiva)
+      f(kept_index(s), 0.5);
+    for(const auto& r : m_state->records)
+      for(std::size_t s : r.seeds)
+        f(kept_index(s), r.value);
+  }
+
   // the kept vertices that apply_constraints() constrains
   std::vector<Kept_mesh::Vertex_index> constrained_vertices() const
   {
     std::vector<Kept_mesh::Vertex_index> c;
-    for(std::size_t s : m_state->gingiva_seeds)
-      c.push_back(kept_index(s));
-    for(std::size_t s : m_state->distant_gingiva)
-      c.push_back(kept_index(s));
-    for(const auto& r : m_state->records)
-      for(std::size_t s : r.seeds)
-        c.push_back(kept_index(s));
+    for_each_constraint([&](Kept_mesh::Vertex_index v, double) { c.push_back(v); });
     return c;
   }
 
@@ -1202,13 +1210,7 @@ private:
     m_state->constraints_changed = false;
     Field& f = *m_state->field;
     f.clear_constraints();
-    for(std::size_t s : m_state->gingiva_seeds)
-      f.add_constraint(kept_index(s), 0.5);
-    for(std::size_t s : m_state->distant_gingiva)
-      f.add_constraint(kept_index(s), 0.5);
-    for(const auto& r : m_state->records)
-      for(std::size_t s : r.seeds)
-        f.add_constraint(kept_index(s), r.value);
+    for_each_constraint([&](Kept_mesh::Vertex_index v, double value) { f.add_constraint(v, value); });
   }
 
   // each tooth's seeds (kept vertices) and constraint value, in arch order

@@ -256,26 +256,21 @@ inline std::vector<Arch_candidate> find_candidates(const Arch_profile& p, const 
   auto crown = [&](long b) { return b >= 0 && b < n && !std::isnan(p.height[b]) && p.height[b] >= -o.crown_depth; };
   auto valid = [&](long b) { return b >= 0 && b < n && !std::isnan(D[b]); };
   const long W = std::lround(6. / p.spacing), r = std::max(1L, std::lround(1. / p.spacing));
-  auto prominence = [&](long b) {
-    // on each side, the highest point before a deeper sample or 6 mm (topographic prominence:
-    // a dip beside a deeper one, in the same valley, is as prominent as the rise between them)
-    double left = D[b], right = D[b];
-    for(long k = b - 1; k >= std::max(0L, b - W); --k)
+  // on one side of b (step -1 or +1), the highest point before a deeper sample or 6 mm
+  auto highest_before_deeper = [&](long b, long step) {
+    double top = D[b];
+    for(long k = b + step; k >= 0 && k < n && std::abs(k - b) <= W; k += step)
       if(valid(k))
       {
         if(D[k] < D[b])
           break;
-        left = std::max(left, D[k]);
+        top = std::max(top, D[k]);
       }
-    for(long k = b + 1; k <= std::min(n - 1, b + W); ++k)
-      if(valid(k))
-      {
-        if(D[k] < D[b])
-          break;
-        right = std::max(right, D[k]);
-      }
-    return std::min(left, right) - D[b];
+    return top;
   };
+  // topographic prominence: a dip beside a deeper one, in the same valley, is as prominent as the
+  // rise between them
+  auto prominence = [&](long b) { return std::min(highest_before_deeper(b, -1), highest_before_deeper(b, 1)) - D[b]; };
   auto concavity = [&](long b) {
     return valid(b - r) && valid(b + r) && valid(b) ? 0.5 * (D[b - r] + D[b + r]) - D[b] : 0.;
   };
