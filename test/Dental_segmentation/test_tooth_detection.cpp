@@ -278,12 +278,14 @@ TEST(ToothDetection, ArchModelTermsAreParameters)
 namespace {
 
 // a depth graph made of crowns: each a bump `top` high, `width` mm wide, with a contact `dip` mm
-// below its neighbours' tops at its end, and `cusps` feature points spread over it; a stretch of
-// top below -4 mm is a gap
+// below its neighbours' tops at its end, and `cusps` feature points spread over it at its top
+// (and `deep` more, 3.5 mm below it: the gum behind an incisor); a stretch of top below -4 mm is
+// a gap
 struct Profile_crown
 {
   double width, top, dip;
   int cusps;
+  int deep = 0;
 };
 
 DS::internal::Arch_profile profile_of(const std::vector<Profile_crown>& crowns)
@@ -303,7 +305,15 @@ DS::internal::Arch_profile profile_of(const std::vector<Profile_crown>& crowns)
       h.push_back(c.top - c.dip * std::pow(std::abs(2. * x - 1.), 6.));
     }
     for(int f = 0; f < c.cusps; ++f)
+    {
       p.feature_s.push_back(s0 + c.width * (double(f) + 0.5) / double(c.cusps));
+      p.feature_height.push_back(c.top);
+    }
+    for(int f = 0; f < c.deep; ++f)
+    {
+      p.feature_s.push_back(s0 + c.width * (double(f) + 0.5) / double(c.deep));
+      p.feature_height.push_back(c.top - 3.5);
+    }
     s0 += c.width;
   }
   for(int k = 0; k < 8; ++k)
@@ -413,6 +423,39 @@ TEST(ToothDetection, ArchCandidatesHaveTopographicProminence)
   EXPECT_NEAR(minima[0].second, 1.5 - 0.1, 1e-12); // the valley's floor: to the lower side's top
   EXPECT_EQ(minima[1].first, 19);
   EXPECT_NEAR(minima[1].second, 0.6 - 0.5, 1e-12); // the dip beside it: to the bump between them
+}
+
+// an incisor has one crown top: feature points on the gum behind it, 3.5 mm below its incisal edge
+// (the palatal gum and papilla of upper incisors), are not its cusps. An upper arch whose four
+// incisors each carry two such points is labelled as without them, at the same cost; counted as
+// cusps (the term off), they cost the upper labelling more than the lower one, whose narrower
+// incisors share them out: the jaw is less sure (on `Upper014C` with 5 um of noise, the lower jaw)
+TEST(ToothDetection, ArchModelCountsOneTopPerIncisor)
+{
+  namespace I = DS::internal;
+  const double upper[] = {9.0, 10.0, 6.5, 7.0, 7.5, 6.5, 8.5, 8.5, 6.5, 7.5, 7.0, 6.5, 10.0, 9.0};
+  const int upper_cusps[] = {4, 4, 2, 2, 1, 1, 1, 1, 1, 1, 2, 2, 4, 4};
+  std::vector<Profile_crown> c, clean;
+  for(int k = 0; k < 14; ++k)
+  {
+    clean.push_back({upper[k], 0., 1.5, upper_cusps[k]});
+    c.push_back({upper[k], 0., 1.5, upper_cusps[k], k >= 5 && k <= 8 ? 2 : 0});
+  }
+  const std::vector<int> full{-7, -6, -5, -4, -3, -2, -1, 1, 2, 3, 4, 5, 6, 7};
+  I::Arch_model_options o;
+  const I::Arch_model_fit fit = I::fit_arch_model(profile_of(c), o);
+  EXPECT_EQ(positions(fit), full);
+  EXPECT_EQ(fit.jaw, DS::Jaw::UPPER);
+  EXPECT_NEAR(fit.cost, I::fit_arch_model(profile_of(clean), o).cost, 1e-9);
+  I::Arch_model_options off = o;
+  off.anterior_top_depth = 100.;
+  const I::Arch_model_fit counted = I::fit_arch_model(profile_of(c), off);
+  EXPECT_GT(counted.cost, fit.cost + 1.);
+  EXPECT_LT(counted.other_jaw_cost - counted.cost, fit.other_jaw_cost - fit.cost);
+  // a term out of range is refused
+  I::Arch_model_options bad = o;
+  bad.anterior_top_depth = 0.;
+  EXPECT_THROW(I::check_arch_model_options(bad), DS::Parameter_error);
 }
 
 // crowding: the six anterior teeth of a lower arch stand at 65 % of their widths along the arch

@@ -71,6 +71,8 @@ struct Arch_model_options
   double step_ceiling = 0.8;         // a step is an interstice at most this surely
   double step_maximum_slope = 1.0;   // mm per mm: a step is where the profile is flatter than this
   double cusp_detection = 0.85;      // the share of a crown's cusps (incisal edges) found as feature points
+  double anterior_top_depth = 3.0;   // mm: an incisor's or canine's one crown top is its feature points within this
+                                     //   depth of the segment's top; deeper ones (the gum behind it) are not its cusps
   double tissue_features = 0.3;      // the mean number of feature points on a stretch that is no tooth
   double tissue_cost = 0.5;          // a stretch before the first tooth or after the last that is no tooth
   double gap_width_spread = 2.0;     // mm: a gap between teeth is as wide as the missing teeth, give or take this
@@ -97,6 +99,7 @@ struct Arch_profile
   std::vector<double> contact;   // per sample, what interstices are minima of (NaN: no surface)
   std::vector<double> height;    // per sample, the spoke's highest point above the occlusal plane
   std::vector<double> feature_s; // arc lengths of the feature points
+  std::vector<double> feature_height; // their heights above the occlusal plane (empty: not known)
   double midline_prior = 0;      // arc length where the midline is expected: the middle of the crowns' extent
   double palate_coverage = -1;   // share of the plan area inside the arch covered by surface; < 0 unknown
   double palate_vault = 0;       // mm: how much deeper that surface lies in the middle than near the teeth
@@ -164,7 +167,7 @@ inline double* arch_model_term(Arch_model_options& o, const std::string& name)
       {"missing_cost", &o.missing_cost}, {"third_molar_cost", &o.third_molar_cost}, {"evidence_slope", &o.evidence_slope},
       {"evidence_half", &o.evidence_half}, {"step_slope", &o.step_slope}, {"step_half", &o.step_half},
       {"step_ceiling", &o.step_ceiling}, {"step_maximum_slope", &o.step_maximum_slope},
-      {"cusp_detection", &o.cusp_detection}, {"tissue_features", &o.tissue_features}, {"tissue_cost", &o.tissue_cost},
+      {"cusp_detection", &o.cusp_detection}, {"anterior_top_depth", &o.anterior_top_depth}, {"tissue_features", &o.tissue_features}, {"tissue_cost", &o.tissue_cost},
       {"gap_width_spread", &o.gap_width_spread}, {"maximum_gap_width", &o.maximum_gap_width},
       {"interstice_width", &o.interstice_width}, {"tooth_top", &o.tooth_top}, {"tooth_top_spread", &o.tooth_top_spread},
       {"gap_top", &o.gap_top}, {"gap_spread", &o.gap_spread}, {"midline_spread", &o.midline_spread},
@@ -182,7 +185,7 @@ inline void check_arch_model_options(const Arch_model_options& o)
 {
   const double positive[] = {o.width_measurement, o.scale_spread, o.crowding_spread, o.evidence_slope, o.step_slope, o.cusp_detection,
                              o.tissue_features, o.tooth_top_spread, o.gap_spread, o.gap_width_spread, o.midline_spread,
-                             o.maximum_tooth_width, o.maximum_gap_width, o.palate_vault};
+                             o.maximum_tooth_width, o.maximum_gap_width, o.palate_vault, o.anterior_top_depth};
   const double non_negative[] = {o.missing_cost, o.evidence_half, o.step_half, o.tissue_cost, o.palate_weight,
                                  o.interstice_width, o.step_maximum_slope};
   bool ok = o.step_ceiling > 0 && o.step_ceiling < 1 && o.displaced_share >= 0 && o.displaced_share < 1 &&
@@ -334,6 +337,7 @@ inline Labelling best_labelling(const Arch_profile& p, const std::vector<Arch_ca
     return result;
   // per slot: the expected width and cusps, the width's spread, the cost of the tooth's absence
   std::array<double, 16> mu, sigma, cusps;
+  std::array<bool, 16> anterior; // an incisor or a canine
   std::array<double, 17> cumulative_missing, cumulative_width; // [k]: of slots 0..k-1
   cumulative_missing[0] = cumulative_width[0] = 0;
   for(int k = 0; k < 16; ++k)
@@ -343,6 +347,7 @@ inline Labelling best_labelling(const Arch_profile& p, const std::vector<Arch_ca
     mu[k] = w.mean;
     sigma[k] = w.sd;
     cusps[k] = o.cusp_detection * typical_cusps(jaw, q);
+    anterior[k] = q <= 3;
     cumulative_missing[k + 1] = cumulative_missing[k] + (q == 8 ? -o.third_molar_cost : o.missing_cost);
     cumulative_width[k + 1] = cumulative_width[k] + mu[k];
   }
@@ -379,13 +384,23 @@ inline Labelling best_labelling(const Arch_profile& p, const std::vector<Arch_ca
   auto skipped_width = [&](int a, int b) { return b > a + 1 ? cumulative_width[b] - cumulative_width[a + 1] : 0.; };
   auto midline_cost = [&](double s) { const double z = (s - p.midline_prior) / o.midline_spread; return 0.5 * z * z; };
   auto at = [&](std::size_t k) { return p.spacing * double(c[k].bin); };
-  std::vector<long> feature_bins;
-  for(double s : p.feature_s)
-    feature_bins.push_back(std::lround(s / p.spacing));
+  // the feature points' bins, in order, with their heights
+  std::vector<std::pair<long, double> > feature_bins;
+  for(std::size_t f = 0; f < p.feature_s.size(); ++f)
+    feature_bins.push_back({std::lround(p.feature_s[f] / p.spacing), f < p.feature_height.size() ? p.feature_height[f] : 0.});
   std::sort(feature_bins.begin(), feature_bins.end());
+  auto first_at = [&](long a) {
+    return std::lower_bound(feature_bins.begin(), feature_bins.end(), std::make_pair(a, -inf));
+  };
   auto features_in = [&](long a, long b) { // in [a, b]
-    return std::size_t(std::upper_bound(feature_bins.begin(), feature_bins.end(), b) -
-                       std::lower_bound(feature_bins.begin(), feature_bins.end(), a));
+    return std::size_t(first_at(b + 1) - first_at(a));
+  };
+  // those in [a, b] at least as high as `lowest`
+  auto features_above = [&](long a, long b, double lowest) {
+    std::size_t count = 0;
+    for(auto f = first_at(a), end = first_at(b + 1); f != end; ++f)
+      count += f->second >= lowest ? 1 : 0;
+    return count;
   };
   auto is_evidence = [&](std::size_t k) {
     return c[k].kind == Arch_candidate_kind::MINIMUM || c[k].kind == Arch_candidate_kind::STEP;
@@ -494,13 +509,16 @@ inline Labelling best_labelling(const Arch_profile& p, const std::vector<Arch_ca
       const double width = at(j) - at(i);
       if(width > o.maximum_tooth_width)
         break;
+      const double top = top_of(c[i].bin, c[j].bin);
       const std::size_t f = features_in(c[i].bin, c[j].bin);
-      const double common = kept(i, j) + (j + 1 < n ? chosen(j) : 0.) + excess(-o.tooth_top - top_of(c[i].bin, c[j].bin), o.tooth_top_spread);
+      // an incisor or a canine has one crown top: its feature points far below the top are not cusps
+      const std::size_t f_anterior = p.feature_height.empty() ? f : features_above(c[i].bin, c[j].bin, top - o.anterior_top_depth);
+      const double common = kept(i, j) + (j + 1 < n ? chosen(j) : 0.) + excess(-o.tooth_top - top, o.tooth_top_spread);
       for(int k = 0; k < 16; ++k)
       {
         if(!std::isfinite(arrival[i][k]))
           continue;
-        const double v = arrival[i][k] + common + width_cost(width, k) + poisson_cost(f, cusps[k]);
+        const double v = arrival[i][k] + common + width_cost(width, k) + poisson_cost(anterior[k] ? f_anterior : f, cusps[k]);
         if(v < cost[j][k + 1])
         {
           cost[j][k + 1] = v;

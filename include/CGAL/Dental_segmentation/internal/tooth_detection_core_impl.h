@@ -1238,7 +1238,10 @@ inline Dental_arch fit_arch(const Prepared_surface& s, const Occlusal_frame& fra
   profile.height = H;
   for(const auto& f : features)
     if(ac.valid[f.vertex])
+    {
       profile.feature_s.push_back(ac.s[f.vertex]);
+      profile.feature_height.push_back(f.height);
+    }
   profile.midline_prior = 0.5 * arch.spacing * double(b_lo + b_hi);
   profile.palate_coverage = arch.palate_coverage;
   profile.palate_vault = arch.palate_vault;
