@@ -10,10 +10,12 @@
 #include <CGAL/Polygon_mesh_processing/IO/polygon_mesh_io.h>
 #include <CGAL/Polygon_mesh_processing/measure.h>
 #include <CGAL/Polygon_mesh_processing/polygon_soup_to_polygon_mesh.h>
+#include <CGAL/Polygon_mesh_processing/repair.h>
 
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -421,6 +423,79 @@ TEST(SegmentTeeth, CorrectionsWithUpdate)
   EXPECT_THROW(s.add_seed(v, int(K) + 2), DS::Parameter_error);
   EXPECT_THROW(s.add_seed(v, -1), DS::Parameter_error);
   EXPECT_THROW(s.remove_seeds(v, -1.), DS::Parameter_error);
+}
+
+// a crown that the scan's rim cuts (a plaster cast trimmed right behind its last molars, a scan
+// that ends on a crown): a generated lower jaw cut across its last molar, through the crown's
+// middle. Steps 1-2 take no feature point within feature_rim_margin of the rim, so the half
+// crown has no seeds and stays in the gingiva. A new tooth clicked on the rim at the crown's top
+// takes the half crown: the crown cap around the click reaches over the rim, and the rim near
+// the new tooth is no longer held at the gum's 0.5 (it was: the region was the click's few
+// faces, 0.2 and 0.6 mm^2 on the first real plaster cast's two rim-cut molars)
+TEST(SegmentTeeth, NewToothOnACrownCutByTheRim)
+{
+  const DS::Synthetic_jaw g = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 314);
+  ASSERT_GE(g.teeth.size(), 14u);
+  const DS::Synthetic_tooth& last = g.teeth.back();
+  const DS::Synthetic_tooth& previous = g.teeth[g.teeth.size() - 2];
+  const CGAL::Epick::Vector_3 up = g.occlusal_up;
+  CGAL::Epick::Vector_3 along = last.crown_tip - previous.crown_tip;
+  along = along - (along * up) * up;
+  along = along / std::sqrt(along.squared_length());
+  // the faces mesial of the plane across the arch through the last molar's crown tip
+  std::vector<Point> points(g.mesh.points().begin(), g.mesh.points().end());
+  std::vector<std::array<std::size_t, 3> > triangles;
+  std::vector<int> truth;
+  for(auto f : g.mesh.faces())
+  {
+    std::array<std::size_t, 3> t;
+    CGAL::Epick::Vector_3 c(0, 0, 0);
+    int k = 0;
+    for(auto v : CGAL::vertices_around_face(g.mesh.halfedge(f), g.mesh))
+    {
+      t[std::size_t(k++)] = std::size_t(v);
+      c = c + (g.mesh.point(v) - CGAL::ORIGIN) / 3.;
+    }
+    if((c - (last.crown_tip - CGAL::ORIGIN)) * along < 0.)
+    {
+      triangles.push_back(t);
+      truth.push_back(g.face_labels[std::size_t(f)]);
+    }
+  }
+  Mesh cut;
+  CGAL::Polygon_mesh_processing::polygon_soup_to_polygon_mesh(points, triangles, cut);
+  CGAL::Polygon_mesh_processing::remove_isolated_vertices(cut);
+  ASSERT_EQ(cut.number_of_faces(), truth.size());
+  DS::Segmentation<Mesh> s(cut);
+  const std::size_t K = s.teeth().size();
+  // no region holds the half crown
+  for(const auto& t : s.teeth())
+    EXPECT_LT(iou(cut, s.face_labels(), t.label, truth, last.label), 0.5) << "tooth " << t.fdi;
+  // the click: the highest vertex of the rim on the half crown
+  Mesh::Vertex_index click;
+  double highest = -std::numeric_limits<double>::infinity();
+  for(auto h : cut.halfedges())
+  {
+    if(!cut.is_border(h) || truth[std::size_t(cut.face(cut.opposite(h)))] != last.label)
+      continue;
+    const Mesh::Vertex_index v = cut.target(h);
+    const double height = (cut.point(v) - CGAL::ORIGIN) * up;
+    if(height > highest)
+    {
+      highest = height;
+      click = v;
+    }
+  }
+  ASSERT_TRUE(click != Mesh::null_vertex());
+  s.add_seed(click, int(K) + 1);
+  s.update();
+  ASSERT_EQ(s.teeth().size(), K + 1);
+  const double taken = iou(cut, s.face_labels(), int(K) + 1, truth, last.label);
+  RecordProperty("new_tooth_iou", std::to_string(taken)); // (--gtest_output=xml:FILE)
+  EXPECT_GE(taken, 0.9); // 0.97 measured; 0.27 when the rim was held at 0.5 everywhere
+  // the other teeth keep their regions
+  for(std::size_t t = 0; t + 1 < s.teeth().size(); ++t)
+    EXPECT_GE(iou(cut, s.face_labels(), s.teeth()[t].label, truth, s.teeth()[t].label), 0.8) << "tooth " << s.teeth()[t].fdi;
 }
 
 // merging two neighbouring teeth in the middle of the arch: one region, their union; the teeth

@@ -439,8 +439,13 @@ public:
     top around `v` as well, as a detected tooth's: the vertices connected to `v` within
     `seed_radius` (2.5 mm, along the mesh) through vertices no lower than `seed_depth` (1.5 mm)
     below it in the occlusal frame, in the gingiva's region and not on a gingiva constraint (the
-    cut loop, the rim, a gingiva seed). With the ring alone, the new region stays near the
-    click. A new tooth also frees the gingiva taken as far from every tooth
+    cut loop, a gingiva seed). With the ring alone, the new region stays near the
+    click. The scan's rim is held at 0.5 as the gum's edge, but the rim in a new tooth's crown
+    cap becomes its seeds, and a new tooth clicked on the rim (`v` or a vertex of its ring on it)
+    leaves the rim within the widest crown's width (11 mm) of `v` along the mesh free, so that
+    a crown that the rim cuts (a plaster cast trimmed right behind its last molars) is taken
+    whole: click where the rim crosses the crown's top. A new tooth also
+    frees the gingiva taken as far from every tooth
     (`gingiva_distance`, found once at construction) within that distance of it, so that its
     whole crown can be its region (with CHOLMOD, more than 2000 changed constraints make the
     next `update()` factor again).
@@ -464,7 +469,7 @@ public:
       patch.push_back(std::size_t(u));
     const bool new_tooth_label = label == K + 1;
     if(new_tooth_label)
-      add_crown_cap(k, patch);
+      add_crown_cap(k, patch, true);
     // the patch leaves any other tooth's seeds
     std::sort(patch.begin(), patch.end());
     patch.erase(std::unique(patch.begin(), patch.end()), patch.end());
@@ -487,6 +492,13 @@ public:
         auto& g = m_state->distant_gingiva;
         g.erase(std::remove_if(g.begin(), g.end(), [&](std::size_t s) { return d.d.count(s) > 0; }), g.end());
       }
+      // a new tooth whose crown the scan's rim cuts (a plaster cast trimmed behind its last
+      // molars, a scan ending on a crown): the rim is held at 0.5 as the gum's edge, but not on
+      // the crown the user points at. The rim in its crown cap becomes its seeds (below), and,
+      // clicked on the rim, the rim within a crown's width of the click is freed, so that the
+      // region can reach the cut
+      if(new_tooth_label)
+        free_rim_near(k, patch);
       if(new_tooth_label)
         m_state->records.push_back(new_tooth(k));
       auto& s = m_state->records[std::size_t(label - 1)].seeds;
@@ -892,7 +904,7 @@ private:
   // the vertices connected to k within cap_radius (along the mesh's edges) through vertices no
   // lower than cap_depth below it, in the occlusal frame, and in the gingiva's region, when most of
   // k's faces are there (so that it takes nothing of the teeth around a tooth the detection missed)
-  void add_crown_cap(std::size_t k, std::vector<std::size_t>& patch) const
+  void add_crown_cap(std::size_t k, std::vector<std::size_t>& patch, bool over_rim = false) const
   {
     const Kept_mesh& km = m_state->cut.mesh;
     const std::vector<int>& labels = m_state->kept_labels;
@@ -905,8 +917,12 @@ private:
                                        [](const auto& a, const auto& b) { return a.second < b.second; });
     if(most == around.end() || most->first != 0)
       return; // a tooth's region: the ring alone splits it
-    // nor over the gingiva's constraints (the cut loop, the rim, the user's gingiva seeds)
-    const std::unordered_set<std::size_t> gingiva(m_state->gingiva_seeds.begin(), m_state->gingiva_seeds.end());
+    // nor over the gingiva's constraints (the cut loop, the rim unless `over_rim`, the user's
+    // gingiva seeds)
+    std::unordered_set<std::size_t> gingiva(m_state->gingiva_seeds.begin(), m_state->gingiva_seeds.end());
+    if(over_rim)
+      for(auto u : m_state->cut.rim_vertices)
+        gingiva.erase(std::size_t(u));
     const auto in_region = [&](Kept_mesh::Vertex_index u) {
       if(gingiva.count(std::size_t(u)))
         return false;
@@ -917,6 +933,39 @@ private:
     };
     const std::vector<std::size_t> cap = crown_cap(k, in_region);
     patch.insert(patch.end(), cap.begin(), cap.end());
+  }
+
+  // the rim vertices (of the scan's border, not the cut's loop) of a new tooth's `patch` around
+  // its click k leave the 0.5 set (they are its seeds). When the click is on the rim (k or a
+  // vertex of its ring), so do the rim vertices within the widest crown's width (the lower first
+  // molar's, 11 mm in the arch model's table) of k along the mesh, which are left free: a crown
+  // that the rim cuts. Not otherwise: near a crown that the rim does not cut, the rim is the
+  // gum's edge, and a free rim let the new region run along it (`027_L`'s last molar on the 62
+  // real scans)
+  void free_rim_near(std::size_t k, const std::vector<std::size_t>& patch)
+  {
+    const auto& rim = m_state->cut.rim_vertices;
+    if(rim.empty())
+      return;
+    const Kept_mesh& km = m_state->cut.mesh;
+    std::vector<char> is_rim(km.number_of_vertices(), 0), freed(km.number_of_vertices(), 0);
+    for(auto u : rim)
+      is_rim[std::size_t(u)] = 1;
+    for(std::size_t s : patch)
+      freed[s] = is_rim[s];
+    bool on_rim = is_rim[k] != 0;
+    for(auto u : CGAL::vertices_around_target(km.halfedge(kept_index(k)), km))
+      on_rim = on_rim || is_rim[std::size_t(u)] != 0;
+    if(on_rim)
+    {
+      const double reach = (std::max)(internal::typical_crown_width(Jaw::LOWER, 6), internal::typical_crown_width(Jaw::UPPER, 6));
+      Reached_distances d;
+      grow_distances(std::vector<std::size_t>(1, k), reach, [](Kept_mesh::Vertex_index) { return true; }, d);
+      for(const auto& e : d.d)
+        freed[e.first] = freed[e.first] || is_rim[e.first];
+    }
+    auto& g = m_state->gingiva_seeds;
+    g.erase(std::remove_if(g.begin(), g.end(), [&](std::size_t s) { return freed[s] != 0; }), g.end());
   }
 
   // the crown cap around the kept vertex k, as a detected tooth's seed patch: the vertices
