@@ -431,7 +431,8 @@ TEST(SegmentTeeth, CorrectionsWithUpdate)
 // crown has no seeds and stays in the gingiva. A new tooth clicked on the rim at the crown's top
 // takes the half crown: the crown cap around the click reaches over the rim, and the rim near
 // the new tooth is no longer held at the gum's 0.5 (it was: the region was the click's few
-// faces, 0.2 and 0.6 mm^2 on the first real plaster cast's two rim-cut molars)
+// faces, 0.2 and 0.6 mm^2 on the first real plaster cast's two rim-cut molars). Beyond the arch's
+// last tooth, the new tooth is numbered as the next position outwards
 TEST(SegmentTeeth, NewToothOnACrownCutByTheRim)
 {
   const DS::Synthetic_jaw g = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 314);
@@ -493,6 +494,9 @@ TEST(SegmentTeeth, NewToothOnACrownCutByTheRim)
   const double taken = iou(cut, s.face_labels(), int(K) + 1, truth, last.label);
   RecordProperty("new_tooth_iou", std::to_string(taken)); // (--gtest_output=xml:FILE)
   EXPECT_GE(taken, 0.9); // 0.97 measured; 0.27 when the rim was held at 0.5 everywhere
+  // beyond the arch's last tooth, the next position outwards: the molar's own number
+  EXPECT_EQ(s.teeth().back().fdi, last.fdi);
+  EXPECT_EQ(s.teeth().back().tooth_class, DS::Tooth_class::MOLAR);
   // the other teeth keep their regions
   for(std::size_t t = 0; t + 1 < s.teeth().size(); ++t)
     EXPECT_GE(iou(cut, s.face_labels(), s.teeth()[t].label, truth, s.teeth()[t].label), 0.8) << "tooth " << s.teeth()[t].fdi;

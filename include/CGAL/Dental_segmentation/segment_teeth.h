@@ -53,7 +53,7 @@ namespace Dental_segmentation {
 struct Segmented_tooth
 {
   int label = 0;                 ///< its face label, 1..K in arch order, teeth added by corrections after them (0 is the gingiva)
-  int fdi = 0;                   ///< its FDI number (11-48), 0 for a tooth added by a correction
+  int fdi = 0;                   ///< its FDI number (11-48); for a tooth added by a correction 0, or beyond the arch's outermost tooth the next position outwards
   Tooth_class tooth_class = Tooth_class::MOLAR; ///< its class, from the numbering
   double value = 1;              ///< its constraint value in the field (0 or 1)
   std::vector<Epick::Point_3> seed_points; ///< the positions of its constrained vertices
@@ -434,7 +434,10 @@ public:
   /*!
     constrains the scan's vertex `v` and its neighbours (one ring on the kept mesh) to belong to
     tooth `label` (1 to the number of teeth), to the gingiva (`label` 0, the value 0.5), or to a
-    new tooth (`label` = the number of teeth + 1, valued opposite to the nearest tooth). A new
+    new tooth (`label` = the number of teeth + 1, valued opposite to the nearest tooth; its FDI
+    number 0, or beyond the outermost tooth at an end of the arch the next position outwards in
+    that tooth's quadrant, when that tooth's neighbour is the position before it and the number
+    is free). A new
     tooth clicked where the gingiva's region is (a tooth the method missed) gets as seeds the crown
     top around `v` as well, as a detected tooth's: the vertices connected to `v` within
     `seed_radius` (2.5 mm, along the mesh) through vertices no lower than `seed_depth` (1.5 mm)
@@ -842,7 +845,66 @@ private:
           r.value = 1. - t.value;
         }
       }
+    number(r, number_beyond_the_arch(p));
     return r;
+  }
+
+  // the FDI number of a new tooth at p beyond the outermost tooth at either end of the arch (a
+  // last molar that the method missed, or that the scan's rim cuts): the next position outwards
+  // in that tooth's quadrant, when its neighbour along the arch is the position before it there
+  // and no tooth has that number; otherwise 0 (between two teeth the number is the user's to say)
+  int number_beyond_the_arch(const Epick::Point_3& p) const
+  {
+    const State& st = *m_state;
+    const Dental_arch& arch = st.detection.arch;
+    const Occlusal_frame& frame = st.detection.frame;
+    const auto& km = st.cut.mesh;
+    if(arch.curve.size() < 2)
+      return 0;
+    // each numbered tooth's seeds' extent along the arch
+    struct Extent
+    {
+      double lo, hi, mid;
+      int fdi;
+    };
+    std::vector<Extent> teeth;
+    for(const Tooth_record& t : st.records)
+    {
+      if(!is_fdi_number(t.fdi) || t.seeds.empty())
+        continue;
+      Extent e{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 0., t.fdi};
+      for(std::size_t s : t.seeds)
+      {
+        const double a = internal::arc_position(arch, frame, km.point(kept_index(s)));
+        e.lo = (std::min)(e.lo, a);
+        e.hi = (std::max)(e.hi, a);
+        e.mid += a / double(t.seeds.size());
+      }
+      teeth.push_back(e);
+    }
+    if(teeth.size() < 2)
+      return 0;
+    std::sort(teeth.begin(), teeth.end(), [](const Extent& a, const Extent& b) { return a.mid < b.mid; });
+    const double s = internal::arc_position(arch, frame, p);
+    const Extent *end = nullptr, *neighbour = nullptr;
+    if(s > teeth.back().hi)
+    {
+      end = &teeth.back();
+      neighbour = &teeth[teeth.size() - 2];
+    }
+    else if(s < teeth.front().lo)
+    {
+      end = &teeth.front();
+      neighbour = &teeth[1];
+    }
+    if(end == nullptr || end->fdi / 10 != neighbour->fdi / 10 || neighbour->fdi % 10 != end->fdi % 10 - 1 ||
+       end->fdi % 10 >= 8)
+      return 0;
+    const int fdi = end->fdi + 1;
+    for(const Tooth_record& t : st.records)
+      if(t.fdi == fdi)
+        return 0;
+    return fdi;
   }
 
   // distances from kept vertices, by vertex index: all of them (a vector) or the few reached (a map)
