@@ -501,9 +501,10 @@ public:
       // clicked on the rim, the rim within a crown's width of the click is freed, so that the
       // region can reach the cut
       if(new_tooth_label)
+      {
         free_rim_near(k, patch);
-      if(new_tooth_label)
         m_state->records.push_back(new_tooth(k));
+      }
       auto& s = m_state->records[std::size_t(label - 1)].seeds;
       s.insert(s.end(), patch.begin(), patch.end());
     }
