@@ -415,7 +415,7 @@ PYBIND11_MODULE(_dental_segmentation, m)
 
   py::class_<DS::Segmented_tooth>(m, "Tooth", "One tooth of a segmentation.")
       .def_readonly("label", &DS::Segmented_tooth::label, "its face label, 1..K in arch order (0 is the gingiva)")
-      .def_readonly("fdi", &DS::Segmented_tooth::fdi, "its FDI number (11-48); for a tooth added by a correction 0, or beyond the arch's outermost tooth the next position outwards")
+      .def_readonly("fdi", &DS::Segmented_tooth::fdi, "its FDI number (11-48); for a tooth added by a correction the number its place along the arch implies (beyond the outermost tooth the next position; between two teeth the free one, or a neighbour's, that side's numbers moving outwards), else 0")
       .def_property_readonly("tooth_class", [](const DS::Segmented_tooth& t) { return DS::to_string(t.tooth_class); },
                              "incisor, canine, premolar or molar")
       .def_readonly("area", &DS::Segmented_tooth::area, "the area of its faces, mm2")

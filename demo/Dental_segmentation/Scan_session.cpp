@@ -332,8 +332,10 @@ struct Scan_session::Impl
     propose_fdi_numbers();
   }
 
-  // a tooth added by a correction: the FDI number of the gap between its two nearest numbered
-  // teeth, when they are of one jaw and leave exactly one number free between them along the arch
+  // a tooth added by a correction that the library left at 0 (it numbers one between two teeth
+  // that leave one number free along the arch's seeds, see Segmentation::add_seed()): the FDI
+  // number of the gap between its two nearest numbered teeth by distance, when they are of one jaw
+  // and leave exactly one number free between them
   void propose_fdi_numbers()
   {
     // position along the arch: the patient's right positive (quadrants 1, 4), left negative

@@ -330,8 +330,9 @@ int main(int argc, char** argv)
   std::printf("new tooth %d: IoU %.3f with the generator's tooth; %.1f ms from the menu to the labels drawn (library %.1f ms, drawing %.1f ms)\n",
               new_label, back, w.last_correction_ms(), w.last_update_ms(), w.last_draw_ms());
   CHECK(back >= 0.9, "the new tooth's IoU is %.3f", back);
-  CHECK(s.teeth().back().proposed_fdi == tooth.fdi, "the new tooth is proposed FDI %d, it was %d",
-        s.teeth().back().proposed_fdi, tooth.fdi);
+  // numbered by the library (its neighbours leave its number free), so no number is proposed
+  CHECK(s.teeth().back().fdi == tooth.fdi && s.teeth().back().proposed_fdi == 0,
+        "the new tooth is FDI %d (proposed %d), it was %d", s.teeth().back().fdi, s.teeth().back().proposed_fdi, tooth.fdi);
   w.viewer()->grabFramebuffer().save(out + "/demo_new_tooth.png");
 
   // undo: the removal is back; redo: the tooth

@@ -108,7 +108,7 @@ def test_a_tooth_removed_and_brought_back(jaw):
     s.add_seed(centre, k)  # a new tooth: K + 1 of the K - 1 left
     s.update()
     assert len(s.teeth) == k
-    assert s.teeth[-1].fdi == 0
+    assert s.teeth[-1].fdi == t4.fdi  # numbered: its neighbours leave its number free
     assert iou(s.face_labels, k, before, t4.label) >= 0.9
     assert "update" in s.times
     # a stroke of gingiva points over a crown is one correction

@@ -381,6 +381,98 @@ TEST(RealScans, OneClickBringsBackAMissedTooth)
   EXPECT_GE(3 * back, clicks);
 }
 
+// a new tooth clicked on each tooth the method misses (at the crown's highest point, as above,
+// whatever its faces are labelled) is numbered: beyond the arch's end the next position, between
+// two teeth the free one, between two consecutively numbered teeth the neighbour's, one side's
+// numbers moving outwards (internal::number_new_tooth()). Scored against the tooth positions the
+// wei546 originals keep: the found teeth numbered right, before and after the click
+TEST(RealScans, ANewToothIsNumbered)
+{
+  const auto files = eval_files();
+  if(files.empty())
+    GTEST_SKIP() << "no real scans: set DENTAL_SEGMENTATION_EVAL_DIR; skipped";
+  const fs::path originals = fs::path(std::getenv("DENTAL_SEGMENTATION_EVAL_DIR")) / ".." / "real";
+  if(!fs::is_directory(originals))
+    GTEST_SKIP() << "no tooth positions (" << originals.string() << "); skipped";
+  std::size_t clicks = 0, right_before = 0, found_before = 0, right_after = 0, found_after = 0, clicked_right = 0,
+              clicked_found = 0;
+  for(const auto& f : files)
+  {
+    if(f.string().find("wei546") == std::string::npos)
+      continue;
+    SCOPED_TRACE(f.string());
+    DS::IO::Scan<Mesh> scan;
+    DS::IO::read_scan(f.string(), scan);
+    const std::map<int, int> fdi = tooth_positions::fdi_of_labels(
+        scan.input.face_labels, tooth_positions::original_file(scan.input.comments, originals.string()),
+        tooth_positions::jaw_from_name(f.string()));
+    if(fdi.empty())
+      continue;
+    const DS::Segmentation<Mesh> s(scan.mesh);
+    const std::vector<int> labels = scan.labels_on_input_faces(CGAL::make_property_map(s.face_labels()));
+    const DS::Segmentation_scores sc = DS::evaluate_segmentation(scan.input, scan.input.face_labels, labels);
+    // the found teeth numbered right (a tooth's FDI number by its label)
+    const auto numbered_right = [&](const DS::Segmentation<Mesh>& x, const DS::Segmentation_scores& scores,
+                                    std::size_t& found, int only) {
+      std::size_t right = 0;
+      for(const DS::Tooth_score& t : scores.teeth)
+      {
+        const auto truth = fdi.find(t.ground_truth_label);
+        if(!t.found || truth == fdi.end() || (only > 0 && t.ground_truth_label != only))
+          continue;
+        ++found;
+        for(const DS::Segmented_tooth& u : x.teeth())
+          if(u.label == t.predicted_label && u.fdi == truth->second)
+            ++right;
+      }
+      return right;
+    };
+    const auto& frame = s.detection().frame;
+    for(const DS::Tooth_score& t : sc.teeth)
+    {
+      if(t.found || fdi.count(t.ground_truth_label) == 0)
+        continue;
+      double top = -std::numeric_limits<double>::infinity();
+      CGAL::Epick::Point_3 click(0, 0, 0);
+      for(std::size_t i = 0; i < scan.input.triangles.size(); ++i)
+        if(scan.input.face_labels[i] == t.ground_truth_label)
+          for(std::size_t c : scan.input.triangles[i])
+          {
+            const auto& q = scan.input.points[c];
+            const CGAL::Epick::Point_3 p(q[0], q[1], q[2]);
+            if(frame.height(p) > top)
+            {
+              top = frame.height(p);
+              click = p;
+            }
+          }
+      DS::Segmentation<Mesh> c(scan.mesh);
+      try
+      {
+        c.add_seed(c.nearest_vertex(click), int(c.teeth().size()) + 1);
+      }
+      catch(const DS::Parameter_error&)
+      {
+        continue; // cut away with the gingiva
+      }
+      c.update();
+      ++clicks;
+      right_before += numbered_right(s, sc, found_before, 0);
+      const std::vector<int> after = scan.labels_on_input_faces(CGAL::make_property_map(c.face_labels()));
+      const DS::Segmentation_scores sa = DS::evaluate_segmentation(scan.input, scan.input.face_labels, after);
+      right_after += numbered_right(c, sa, found_after, 0);
+      clicked_right += numbered_right(c, sa, clicked_found, t.ground_truth_label);
+    }
+  }
+  std::cout << clicks << " clicks on missed teeth with known positions: found teeth numbered right " << right_before
+            << " of " << found_before << " before, " << right_after << " of " << found_after << " after; the clicked "
+            << "tooth found " << clicked_found << " times, numbered right " << clicked_right << "\n";
+  EXPECT_GE(clicks, 5u);
+  EXPECT_EQ(clicked_right, clicked_found);
+  EXPECT_GE(right_after, right_before + 2);
+  EXPECT_GE(double(right_after), 0.98 * double(found_after));
+}
+
 // corrections on real scans (the largest, and one of each dataset; every scan with
 // DENTAL_SEGMENTATION_CORRECTIONS_ON_ALL_SCANS set, about 35 s): twenty of the kinds the
 // benchmark times (a gingiva seed on a tooth, a tooth's seed somewhere, a new tooth, a removal, a

@@ -378,7 +378,9 @@ TEST(SegmentTeeth, CorrectionsWithUpdate)
   s.add_seed(v, added);
   s.update();
   ASSERT_EQ(s.teeth().size(), K);
-  EXPECT_EQ(s.teeth().back().fdi, 0);
+  // numbered: its neighbours leave its number free
+  EXPECT_EQ(s.teeth().back().fdi, t4.fdi);
+  EXPECT_EQ(s.teeth().back().tooth_class, t4.tooth_class);
   EXPECT_EQ(s.teeth().back().value, t4.value);
   EXPECT_GE(iou(g.mesh, s.face_labels(), added, before, t4.label), 0.9); // 1 measured
 #if defined(CGAL_DENTAL_SEGMENTATION_USE_CHOLMOD)

@@ -53,7 +53,7 @@ namespace Dental_segmentation {
 struct Segmented_tooth
 {
   int label = 0;                 ///< its face label, 1..K in arch order, teeth added by corrections after them (0 is the gingiva)
-  int fdi = 0;                   ///< its FDI number (11-48); for a tooth added by a correction 0, or beyond the arch's outermost tooth the next position outwards
+  int fdi = 0;                   ///< its FDI number (11-48); for a tooth added by a correction the number its place along the arch implies (see `Segmentation::add_seed()`), else 0
   Tooth_class tooth_class = Tooth_class::MOLAR; ///< its class, from the numbering
   double value = 1;              ///< its constraint value in the field (0 or 1)
   std::vector<Epick::Point_3> seed_points; ///< the positions of its constrained vertices
@@ -434,10 +434,14 @@ public:
   /*!
     constrains the scan's vertex `v` and its neighbours (one ring on the kept mesh) to belong to
     tooth `label` (1 to the number of teeth), to the gingiva (`label` 0, the value 0.5), or to a
-    new tooth (`label` = the number of teeth + 1, valued opposite to the nearest tooth; its FDI
-    number 0, or beyond the outermost tooth at an end of the arch the next position outwards in
-    that tooth's quadrant, when that tooth's neighbour is the position before it and the number
-    is free). A new
+    new tooth (`label` = the number of teeth + 1, valued opposite to the nearest tooth). A new
+    tooth is numbered by its place along the arch among the teeth's seeds: beyond the outermost
+    tooth at an end of the arch, the next position outwards in that tooth's quadrant (when that
+    tooth's neighbour is the position before it and the number is free); between two teeth that
+    leave one number free, that number; between two consecutively numbered teeth, the number of
+    one of them, whose side's teeth then move one place outwards up to the first free place (a
+    missing tooth's, or a third molar's: the side whose teeth's widths fit their new positions
+    better, as the check against the model numbers its own new teeth); otherwise 0. A new
     tooth clicked where the gingiva's region is (a tooth the method missed) gets as seeds the crown
     top around `v` as well, as a detected tooth's: the vertices connected to `v` within
     `seed_radius` (2.5 mm, along the mesh) through vertices no lower than `seed_depth` (1.5 mm)
@@ -504,6 +508,7 @@ public:
       {
         free_rim_near(k, patch);
         m_state->records.push_back(new_tooth(k));
+        number_the_new_tooth(m_state->cut.mesh.point(kept_index(k)));
       }
       auto& s = m_state->records[std::size_t(label - 1)].seeds;
       s.insert(s.end(), patch.begin(), patch.end());
@@ -846,66 +851,128 @@ private:
           r.value = 1. - t.value;
         }
       }
-    number(r, number_beyond_the_arch(p));
     return r;
   }
 
-  // the FDI number of a new tooth at p beyond the outermost tooth at either end of the arch (a
-  // last molar that the method missed, or that the scan's rim cuts): the next position outwards
-  // in that tooth's quadrant, when its neighbour along the arch is the position before it there
-  // and no tooth has that number; otherwise 0 (between two teeth the number is the user's to say)
-  int number_beyond_the_arch(const Epick::Point_3& p) const
+  // the FDI number of the user's new tooth, the last record, clicked at p (internal/tooth_review.h
+  // numbers the review's the same way):
+  //  - beyond the outermost tooth at either end of the arch (a last molar that the method missed,
+  //    or that the scan's rim cuts): the next position outwards in that tooth's quadrant, when its
+  //    neighbour along the arch is the position before it there and no tooth has that number;
+  //  - between two teeth that leave one position free between them: that position;
+  //  - between two consecutively numbered teeth: one side's numbers are off by one, and the teeth
+  //    of that side up to the first free place move one place outwards, the new tooth taking the
+  //    neighbour's (`internal::number_new_tooth()`, the side whose widths fit better);
+  //  - otherwise 0 (the number is the user's to say).
+  // The teeth's order and extents are those of their seeds along the arch; their widths, for the
+  // choice of a side, those of their regions in the last solve (the new tooth has none yet)
+  void number_the_new_tooth(const Epick::Point_3& p)
   {
-    const State& st = *m_state;
+    State& st = *m_state;
     const Dental_arch& arch = st.detection.arch;
     const Occlusal_frame& frame = st.detection.frame;
     const auto& km = st.cut.mesh;
-    if(arch.curve.size() < 2)
-      return 0;
+    if(arch.curve.size() < 2 || st.records.empty())
+      return;
+    const std::size_t added = st.records.size() - 1;
+    const double inf = std::numeric_limits<double>::infinity();
     // each numbered tooth's seeds' extent along the arch
     struct Extent
     {
       double lo, hi, mid;
       int fdi;
+      std::size_t record;
     };
     std::vector<Extent> teeth;
-    for(const Tooth_record& t : st.records)
+    for(std::size_t t = 0; t < added; ++t)
     {
-      if(!is_fdi_number(t.fdi) || t.seeds.empty())
+      const Tooth_record& r = st.records[t];
+      if(!is_fdi_number(r.fdi) || r.seeds.empty())
         continue;
-      Extent e{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 0., t.fdi};
-      for(std::size_t s : t.seeds)
+      Extent e{inf, -inf, 0., r.fdi, t};
+      for(std::size_t s : r.seeds)
       {
         const double a = internal::arc_position(arch, frame, km.point(kept_index(s)));
         e.lo = (std::min)(e.lo, a);
         e.hi = (std::max)(e.hi, a);
-        e.mid += a / double(t.seeds.size());
+        e.mid += a / double(r.seeds.size());
       }
       teeth.push_back(e);
     }
     if(teeth.size() < 2)
-      return 0;
+      return;
     std::sort(teeth.begin(), teeth.end(), [](const Extent& a, const Extent& b) { return a.mid < b.mid; });
     const double s = internal::arc_position(arch, frame, p);
-    const Extent *end = nullptr, *neighbour = nullptr;
-    if(s > teeth.back().hi)
+    const auto taken = [&](int fdi) {
+      return std::any_of(st.records.begin(), st.records.end(), [&](const Tooth_record& r) { return r.fdi == fdi; });
+    };
+    Tooth_record& r = st.records[added];
+    // beyond an end of the arch
+    if(s > teeth.back().hi || s < teeth.front().lo)
     {
-      end = &teeth.back();
-      neighbour = &teeth[teeth.size() - 2];
+      const bool last = s > teeth.back().hi;
+      const Extent& end = last ? teeth.back() : teeth.front();
+      const Extent& neighbour = last ? teeth[teeth.size() - 2] : teeth[1];
+      if(end.fdi / 10 == neighbour.fdi / 10 && neighbour.fdi % 10 == end.fdi % 10 - 1 && end.fdi % 10 < 8 &&
+         !taken(end.fdi + 1))
+        number(r, end.fdi + 1);
+      return;
     }
-    else if(s < teeth.front().lo)
+    // between two teeth: those whose seeds' middles are on either side of the click
+    std::size_t after = 0;
+    while(after < teeth.size() && teeth[after].mid < s)
+      ++after;
+    if(after == 0 || after == teeth.size())
+      return; // (on the outermost tooth's seeds: not beyond it, and no tooth on its other side)
+    const Extent &u = teeth[after - 1], &w = teeth[after];
+    const int between = internal::gap_position(u.fdi, w.fdi);
+    if(between != 0)
     {
-      end = &teeth.front();
-      neighbour = &teeth[1];
+      if(!taken(between))
+        number(r, between);
+      return;
     }
-    if(end == nullptr || end->fdi / 10 != neighbour->fdi / 10 || neighbour->fdi % 10 != end->fdi % 10 - 1 ||
-       end->fdi % 10 >= 8)
-      return 0;
-    const int fdi = end->fdi + 1;
-    for(const Tooth_record& t : st.records)
-      if(t.fdi == fdi)
-        return 0;
-    return fdi;
+    // consecutive numbers: the teeth in arch order with the new one between the two, their regions'
+    // extents along the arch from the last solve's boundaries
+    std::vector<int> fdi;
+    std::vector<double> begin, end;
+    const double unknown = std::numeric_limits<double>::quiet_NaN();
+    std::vector<std::size_t> record_of;
+    for(std::size_t i = 0; i <= teeth.size(); ++i)
+    {
+      if(i == after)
+      {
+        fdi.push_back(0);
+        begin.push_back(unknown);
+        end.push_back(unknown);
+        record_of.push_back(added);
+      }
+      if(i == teeth.size())
+        break;
+      const std::size_t t = teeth[i].record;
+      double lo = unknown, hi = unknown;
+      if(t < st.teeth.size())
+        for(const auto& loop : st.teeth[t].isoloops.loops)
+        {
+          std::size_t hint = std::size_t(-1);
+          for(const Epick::Point_3& q : loop)
+          {
+            const double a = internal::arc_position(arch, frame, q, &hint);
+            lo = std::isnan(lo) ? a : (std::min)(lo, a);
+            hi = std::isnan(hi) ? a : (std::max)(hi, a);
+          }
+        }
+      fdi.push_back(teeth[i].fdi);
+      begin.push_back(lo);
+      end.push_back(hi);
+      record_of.push_back(t);
+    }
+    if(!internal::number_new_tooth(fdi, after, begin, end, arch.jaw, arch.tooth_scale, arch.anterior_crowding,
+                                   st.review_options.width_measurement))
+      return;
+    for(std::size_t i = 0; i < fdi.size(); ++i)
+      if(st.records[record_of[i]].fdi != fdi[i])
+        number(st.records[record_of[i]], fdi[i]);
   }
 
   // distances from kept vertices, by vertex index: all of them (a vector) or the few reached (a map)
