@@ -337,6 +337,11 @@ public:
     std::lock_guard<std::mutex> lock(m_lock);
     m_s->set_seeds(seeds);
   }
+  void set_fdi_number(int label, int fdi)
+  {
+    std::lock_guard<std::mutex> lock(m_lock);
+    m_s->set_fdi_number(label, fdi);
+  }
   void merge_teeth(int keep, int other)
   {
     std::lock_guard<std::mutex> lock(m_lock);
@@ -468,6 +473,10 @@ PYBIND11_MODULE(_dental_segmentation, m)
       .def("merge_teeth", &Py_segmentation::merge_teeth, py::arg("keep"), py::arg("other"),
            "merges tooth `other` into tooth `keep` (labels 1..K); the teeth beyond `other` take the opposite field "
            "value, so that neighbours still differ; call update() (`other` is dropped then)")
+      .def("set_fdi_number", &Py_segmentation::set_fdi_number, py::arg("label"), py::arg("fdi"),
+           "numbers tooth `label` (1..K) `fdi` (11-48), as the user says it is; the teeth next to it along the arch move "
+           "on as far as they must to stay distinct and in order (an FDI number of the other jaw first moves every "
+           "tooth to the other jaw, the patient's sides swapped); at once, no update() needed")
       .def("update", &Py_segmentation::update, "recomputes the labels after corrections (the GIL is released)")
       .def("_teeth3ds_json", &Py_segmentation::teeth3ds_json, py::arg("id_patient") = "", py::arg("path") = "")
       .def("write_labeled_ply", &Py_segmentation::write_labeled_ply, py::arg("path"),

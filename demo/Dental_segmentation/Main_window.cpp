@@ -2,6 +2,8 @@
 // SPDX-License-Identifier: GPL-3.0-or-later
 #include "Main_window.h"
 
+#include <CGAL/Dental_segmentation/tooth_numbering.h>
+
 #include <QAction>
 #include <QApplication>
 #include <QDockWidget>
@@ -688,6 +690,40 @@ QMenu* Main_window::correction_menu(const Pick& pick, const std::vector<Point>& 
         mg.other = here->label;
         add(menu, "merge it into " + tooth_name(teeth[std::size_t(n - 1)]), QString("merge_into_%1").arg(n), mg);
       }
+    // its number (the teeth beyond it follow as far as they must): the 16 of its jaw in the
+    // patient's order, right to left, and those of the other jaw (the jaw was wrong)
+    int upper_votes = 0, numbered = 0;
+    for(const Tooth_info& t : teeth)
+      if(t.fdi > 0)
+      {
+        ++numbered;
+        upper_votes += t.fdi / 10 <= 2 ? 1 : 0;
+      }
+    const bool upper = here->fdi > 0 ? here->fdi / 10 <= 2 : 2 * upper_votes > numbered;
+    QMenu* number = menu->addMenu("number it");
+    number->setObjectName("number_it");
+    QMenu* other_jaw = nullptr;
+    for(int jaw = 0; jaw < 2; ++jaw)
+    {
+      const bool up = jaw == 0 ? upper : !upper;
+      QMenu* into = number;
+      if(jaw == 1)
+      {
+        number->addSeparator();
+        other_jaw = number->addMenu(up ? "upper jaw" : "lower jaw");
+        other_jaw->setObjectName("number_other_jaw");
+        into = other_jaw;
+      }
+      for(int k = 0; k < 16; ++k)
+      {
+        const int fdi = CGAL::Dental_segmentation::fdi_number(up ? CGAL::Dental_segmentation::Jaw::UPPER : CGAL::Dental_segmentation::Jaw::LOWER, k < 8, k < 8 ? 8 - k : k - 7);
+        Correction nb;
+        nb.kind = Correction::NUMBER;
+        nb.label = here->label;
+        nb.fdi = fdi;
+        add(into, QString::number(fdi) + (fdi == here->fdi ? " (now)" : ""), QString("number_%1").arg(fdi), nb);
+      }
+    }
   }
   return menu;
 }

@@ -87,6 +87,7 @@ std::string Correction::describe() const
   case NEW_TOOTH: o << "new tooth" << where; break;
   case REMOVE_TOOTH: o << "remove tooth " << label; break;
   case MERGE: o << "merge tooth " << other << " into tooth " << label; break;
+  case NUMBER: o << "number tooth " << label << " " << fdi; break;
   }
   return o.str();
 }
@@ -201,6 +202,11 @@ struct Scan_session::Impl
       if(c.label == c.other)
         throw std::runtime_error("merge: a tooth with itself");
       break;
+    case Correction::NUMBER:
+      check_tooth(seg, c.label, "number");
+      if(!DS::is_fdi_number(c.fdi))
+        throw std::runtime_error("number: " + std::to_string(c.fdi) + " is not an FDI number");
+      break;
     }
     try
     {
@@ -230,6 +236,11 @@ struct Scan_session::Impl
       }
       case Correction::MERGE:
         seg.merge_teeth(c.label, c.other);
+        break;
+      case Correction::NUMBER:
+        // the teeth beyond it move on as far as they must; no constraint changes, so the
+        // update() below only keeps the history's seeds in step
+        seg.set_fdi_number(c.label, c.fdi);
         break;
       }
       seg.update();

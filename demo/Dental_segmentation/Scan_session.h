@@ -29,7 +29,7 @@ struct Cancelled : std::runtime_error
 struct Tooth_info
 {
   int label = 0;             // 1..K: in arch order, but for teeth added by corrections (after them)
-  int fdi = 0;               // 0 for a tooth added by a correction
+  int fdi = 0;               // 0 for a tooth added by a correction that the library could not number
   /// for a tooth added by a correction: the FDI number of the gap it fills, when its two nearest
   /// numbered teeth are of the same jaw and leave exactly one free number between them; else 0
   int proposed_fdi = 0;
@@ -43,10 +43,11 @@ struct Tooth_info
 /// one correction, as the user gave it (points on the surface, labels of the result it was given on)
 struct Correction
 {
-  enum Kind { GINGIVA, TOOTH, NEW_TOOTH, REMOVE_TOOTH, MERGE };
+  enum Kind { GINGIVA, TOOTH, NEW_TOOTH, REMOVE_TOOTH, MERGE, NUMBER };
   Kind kind = GINGIVA;
-  int label = 0;              // TOOTH: the tooth; REMOVE_TOOTH: the tooth; MERGE: the tooth that stays
+  int label = 0;              // TOOTH, REMOVE_TOOTH, NUMBER: the tooth; MERGE: the tooth that stays
   int other = 0;              // MERGE: the tooth merged into `label`
+  int fdi = 0;                // NUMBER: the tooth's FDI number (Segmentation::set_fdi_number())
   std::vector<Point> points;  // a click (one point) or a stroke (several); unused by REMOVE_TOOTH, MERGE
   std::string describe() const;
 };

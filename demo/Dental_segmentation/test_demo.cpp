@@ -502,6 +502,42 @@ int main(int argc, char** argv)
     CHECK(s.labels_on_file_faces() == before, "undo does not bring the two teeth back");
   }
 
+  // "number it": the third tooth one place towards the midline; the teeth beyond it follow, no
+  // label changes; undo: the numbers of before
+  {
+    const std::vector<int> before = s.labels_on_file_faces();
+    std::vector<int> numbers;
+    for(const Tooth_info& t : s.teeth())
+      numbers.push_back(t.fdi);
+    const Tooth_info third = s.teeth()[2];
+    const int wanted = third.fdi - 1;
+    const QPointF p = w.viewer()->project(third.anchor);
+    CHECK(click_and_choose(w, QPoint(int(std::lround(p.x())), int(std::lround(p.y()))), QString("number_%1").arg(wanted)),
+          "number it");
+    CHECK(wait_idle(w), "number it");
+    std::vector<int> after;
+    for(const Tooth_info& t : s.teeth())
+      after.push_back(t.fdi);
+    std::printf("tooth 3 numbered %d (was %d): the numbers now", wanted, third.fdi);
+    for(int f : after)
+      std::printf(" %d", f);
+    std::printf("\n");
+    CHECK(s.teeth()[2].fdi == wanted, "tooth 3 is %d after numbering it %d", s.teeth()[2].fdi, wanted);
+    std::vector<int> distinct;
+    for(int f : after)
+      if(f > 0)
+        distinct.push_back(f);
+    std::sort(distinct.begin(), distinct.end());
+    CHECK(std::adjacent_find(distinct.begin(), distinct.end()) == distinct.end(), "two teeth have one number");
+    CHECK(s.labels_on_file_faces() == before, "numbering a tooth changed the labels");
+    w.undo();
+    CHECK(wait_idle(w), "undo the number");
+    std::vector<int> undone;
+    for(const Tooth_info& t : s.teeth())
+      undone.push_back(t.fdi);
+    CHECK(undone == numbers, "undo does not bring the numbers back");
+  }
+
   // the new tooth (the last label, out of arch order): its menu offers to merge it into its
   // neighbours along the arch, the teeth numbered 33 and 31 (not labels 13 and 15)
   {

@@ -35,11 +35,13 @@
 #include <cstdlib>
 #include <nlohmann/json.hpp>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <fstream>
 #include <iostream>
+#include <map>
 #include <memory>
 #include <thread>
 
@@ -60,8 +62,10 @@ struct Failure
   std::string why;
 };
 
-// the corrections of a seeds file, applied in order
-void apply_seeds_file(const std::string& file, Segmentation& s)
+// the corrections of a seeds file, applied in order: the seeds ({"point", "label"}), then update(),
+// then the numbers ({"label", "fdi"}: that tooth is that number; {"point", "fdi"}: the tooth whose
+// region holds the point, most of the faces around its nearest vertex)
+void apply_seeds_file(const std::string& file, Segmentation& s, const Mesh& mesh)
 {
   std::ifstream in(file);
   if(!in)
@@ -76,15 +80,39 @@ void apply_seeds_file(const std::string& file, Segmentation& s)
     throw Failure{BAD_SEEDS, file + ": not JSON (" + e.what() + ")"};
   }
   if(!j.is_array())
-    throw Failure{BAD_SEEDS, file + ": expected an array of {\"point\": [x, y, z], \"label\": n}"};
+    throw Failure{BAD_SEEDS, file + ": expected an array of {\"point\": [x, y, z], \"label\": n} or {\"point\": [x, y, z], \"fdi\": n}"};
+  struct Number
+  {
+    bool by_label;
+    int label;
+    CGAL::Epick::Point_3 point;
+    int fdi;
+    std::string where;
+  };
+  std::vector<Number> numbers;
   std::size_t k = 0;
   for(const auto& e : j)
   {
     const std::string where = file + ": entry " + std::to_string(k++);
-    if(!e.is_object() || !e.contains("point") || !e.contains("label") || !e["point"].is_array() ||
-       e["point"].size() != 3 || !e["label"].is_number_integer())
-      throw Failure{BAD_SEEDS, where + ": needs \"point\": [x, y, z] and an integer \"label\""};
-    const CGAL::Epick::Point_3 p(e["point"][0].get<double>(), e["point"][1].get<double>(), e["point"][2].get<double>());
+    const bool object = e.is_object();
+    const bool label = object && e.contains("label") && e["label"].is_number_integer();
+    const bool fdi = object && e.contains("fdi") && e["fdi"].is_number_integer();
+    const bool point = object && e.contains("point") && e["point"].is_array() && e["point"].size() == 3 &&
+                       std::all_of(e["point"].begin(), e["point"].end(), [](const nlohmann::json& x) { return x.is_number(); });
+    const bool known = object && std::all_of(e.items().begin(), e.items().end(), [](const auto& x) {
+                         return x.key() == "point" || x.key() == "label" || x.key() == "fdi";
+                       });
+    if(!known || (fdi ? label == point : !(label && point)))
+      throw Failure{BAD_SEEDS, where + ": needs \"point\": [x, y, z] and an integer \"label\" (a seed), or an integer "
+                                       "\"fdi\" and either \"label\" or \"point\" (the tooth's number)"};
+    const CGAL::Epick::Point_3 p = point ? CGAL::Epick::Point_3(e["point"][0].get<double>(), e["point"][1].get<double>(),
+                                                                e["point"][2].get<double>())
+                                         : CGAL::ORIGIN;
+    if(fdi)
+    {
+      numbers.push_back({label, label ? e["label"].get<int>() : 0, p, e["fdi"].get<int>(), where});
+      continue;
+    }
     try
     {
       s.add_seed(s.nearest_vertex(p), e["label"].get<int>());
@@ -95,6 +123,35 @@ void apply_seeds_file(const std::string& file, Segmentation& s)
     }
   }
   s.update();
+  for(const Number& n : numbers)
+  {
+    int tooth = n.label;
+    if(!n.by_label)
+    {
+      const Mesh::Vertex_index v = s.nearest_vertex(n.point);
+      std::map<int, int> votes;
+      for(Mesh::Face_index f : CGAL::faces_around_target(mesh.halfedge(v), mesh))
+        if(f != Mesh::null_face() && std::size_t(f) < s.face_labels().size())
+          ++votes[s.face_labels()[std::size_t(f)]];
+      int most = 0;
+      for(const auto& x : votes)
+        if(x.second > most)
+        {
+          most = x.second;
+          tooth = x.first;
+        }
+      if(tooth <= 0)
+        throw Failure{BAD_SEEDS, n.where + ": the point is on the gingiva, not on a tooth to number"};
+    }
+    try
+    {
+      s.set_fdi_number(tooth, n.fdi);
+    }
+    catch(const DS::Parameter_error& x)
+    {
+      throw Failure{BAD_SEEDS, n.where + ": " + x.what()};
+    }
+  }
 }
 
 // the scan with the field as a vertex property and a blue (0) - white (0.5) - red (1) colour;
@@ -257,7 +314,7 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
     for(const std::string& w : s->warnings())
       result.warnings.push_back(w);
     if(!out.seeds.empty())
-      apply_seeds_file(out.seeds, *s);
+      apply_seeds_file(out.seeds, *s, scan.mesh);
 
     CGAL::Real_timer output_timer;
     output_timer.start();
@@ -407,7 +464,7 @@ int main(int argc, char** argv)
   app.add_option("--field", single.field, "the harmonic field as a vertex property and colours (PLY)");
   app.add_option("--field-lines", single.field_lines, "draw into the field's PLY its isolines (0.1, ..., 0.9 but 0.5) or the chosen isoloops")
       ->check(CLI::IsMember({"isolines", "isoloops"}));
-  app.add_option("--seeds", single.seeds, "corrections: [{\"point\": [x, y, z], \"label\": n}, ...] (0 = gingiva, K + 1 = a new tooth)");
+  app.add_option("--seeds", single.seeds, "corrections: [{\"point\": [x, y, z], \"label\": n}, ...] (0 = gingiva, K + 1 = a new tooth), and {\"label\": k, \"fdi\": n} or {\"point\": [x, y, z], \"fdi\": n}: that tooth is n (after the seeds; the teeth beyond it move on as far as they must)");
   app.add_option("--jaw", r.jaw, "a hint: upper or lower")->check(CLI::IsMember({"upper", "lower"}));
   app.add_option("--up", r.up, "a hint for the occlusal direction (from the gum to the biting surfaces)")->expected(3);
   app.add_option("--refinement-band", r.refinement_band,

@@ -91,7 +91,7 @@ int run(const Mesh& mesh)
   const std::size_t without = s.teeth().size();
   // ... and give it back as a new tooth (label K: one past the teeth left)
   s.add_seed(tip, int(s.teeth().size()) + 1);
-  s.update();
+  s.update();                                   // numbered: its neighbours leave its number free
   //! [the whole method and a correction]
   std::size_t back = 0, before = 0;
   const std::vector<int>& now = s.face_labels();
@@ -105,6 +105,7 @@ int run(const Mesh& mesh)
               "%zu faces\n", K, without, s.teeth().size(), back, before);
   failures += check(without + 1 == K && s.teeth().size() == K, "the correction drops the tooth and adds it back");
   failures += check(before > 0 && double(back) >= 0.9 * double(before), "the tooth given back has 90 % of its faces");
+  failures += check(s.teeth().back().fdi == third.fdi, "the tooth given back has its number");
   return failures == 0 ? 0 : 1;
 }
 

@@ -134,6 +134,22 @@ def test_two_teeth_merged(jaw):
         s.merge_teeth(2, 2)
 
 
+def test_set_fdi_number(jaw):
+    vertices, faces, _, fdi = jaw
+    s = ds.segment_teeth(vertices, faces)
+    assert [t.fdi for t in s.teeth] == fdi
+    k = next(i for i, f in enumerate(fdi) if f % 10 == 5)  # a second premolar, called a first one
+    s.set_fdi_number(k + 1, fdi[k] - 1)
+    after = [t.fdi for t in s.teeth]
+    assert after[k] == fdi[k] - 1
+    assert len(set(after)) == len(after)  # the teeth beyond it moved on
+    assert s.teeth[k].tooth_class == "premolar"
+    with pytest.raises(ds.ParameterError):
+        s.set_fdi_number(k + 1, 19)
+    with pytest.raises(ds.ParameterError):
+        s.set_fdi_number(len(s.teeth) + 1, 11)
+
+
 def test_undo_with_seeds(jaw):
     vertices, faces, _, _ = jaw
     s = ds.segment_teeth(vertices, faces)

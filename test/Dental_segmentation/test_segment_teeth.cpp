@@ -338,6 +338,59 @@ TEST(SegmentTeeth, IsoloopCutRunsAlongTheIsolines)
 // corrections: removing a tooth's seeds drops it, a seed for a new tooth brings it back, a
 // gingiva seed on a tooth's seeds shrinks it away; update() without a change of the constrained
 // set does not factor again
+// a user's number for a tooth: the teeth beyond it move on only as far as they must to stay in
+// order along the arch; a number of the other jaw moves every tooth to it, the sides swapped; the
+// numbers hold through update() and seeds(), and a bad number changes nothing
+TEST(SegmentTeeth, SetFdiNumber)
+{
+  const DS::Synthetic_jaw g = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 311);
+  DS::Segmentation<Mesh> s(g.mesh);
+  const auto numbers = [&]() {
+    std::vector<int> n;
+    for(const auto& t : s.teeth())
+      n.push_back(t.fdi);
+    return n;
+  };
+  typedef std::vector<int> N;
+  const N first = numbers();
+  ASSERT_EQ(first, (N{47, 46, 45, 44, 43, 42, 41, 31, 32, 33, 34, 35, 36, 37}));
+  const std::vector<int> labels = s.face_labels();
+  const DS::Segmentation<Mesh>::Seeds kept = s.seeds();
+  // the third tooth is 44: the teeth towards the midline and past it move on by one, up to 38
+  s.set_fdi_number(3, 44);
+  EXPECT_EQ(numbers(), (N{47, 46, 44, 43, 42, 41, 31, 32, 33, 34, 35, 36, 37, 38}));
+  EXPECT_EQ(s.teeth()[2].tooth_class, DS::Tooth_class::PREMOLAR);
+  EXPECT_EQ(s.teeth()[5].tooth_class, DS::Tooth_class::INCISOR);
+  EXPECT_EQ(s.face_labels(), labels);
+  // back to 45: the teeth beyond it are in order already and stay
+  s.set_fdi_number(3, 45);
+  EXPECT_EQ(numbers(), (N{47, 46, 45, 43, 42, 41, 31, 32, 33, 34, 35, 36, 37, 38}));
+  // no place left past the third molar: nothing changes
+  EXPECT_THROW(s.set_fdi_number(1, 38), DS::Parameter_error);
+  EXPECT_EQ(numbers(), (N{47, 46, 45, 43, 42, 41, 31, 32, 33, 34, 35, 36, 37, 38}));
+  EXPECT_THROW(s.set_fdi_number(0, 35), DS::Parameter_error);
+  EXPECT_THROW(s.set_fdi_number(15, 35), DS::Parameter_error);
+  EXPECT_THROW(s.set_fdi_number(1, 39), DS::Parameter_error);
+  EXPECT_THROW(s.set_fdi_number(1, 50), DS::Parameter_error);
+  // kept by update() (which changes no label), given back by set_seeds()
+  s.update();
+  EXPECT_EQ(numbers(), (N{47, 46, 45, 43, 42, 41, 31, 32, 33, 34, 35, 36, 37, 38}));
+  EXPECT_EQ(s.face_labels(), labels);
+  s.set_seeds(kept);
+  s.update();
+  EXPECT_EQ(numbers(), first);
+  // the jaw was wrong: the first tooth (47, the patient's right) is 27, as a detection that took
+  // the jaw for the other finds it (the sides swap with it): every tooth to the upper jaw, mirrored
+  s.set_fdi_number(1, 27);
+  EXPECT_EQ(numbers(), (N{27, 26, 25, 24, 23, 22, 21, 11, 12, 13, 14, 15, 16, 17}));
+  EXPECT_THROW(s.set_fdi_number(1, 17), DS::Parameter_error); // the other end: no place
+  // back; and to the upper jaw on the same side, as the number says
+  s.set_fdi_number(1, 47);
+  EXPECT_EQ(numbers(), first);
+  s.set_fdi_number(1, 17);
+  EXPECT_EQ(numbers(), (N{17, 16, 15, 14, 13, 12, 11, 21, 22, 23, 24, 25, 26, 27}));
+}
+
 TEST(SegmentTeeth, CorrectionsWithUpdate)
 {
   const DS::Synthetic_jaw g = posed_jaw(DS::Jaw::LOWER, DS::Scan_style::INTRAORAL, 311);

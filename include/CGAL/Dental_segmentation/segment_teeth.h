@@ -546,6 +546,130 @@ public:
   }
 
   /*!
+    numbers tooth `label` (1 to the number of teeth) `fdi`, a permanent tooth's FDI number (11-18,
+    21-28, 31-38 or 41-48), as a user who reads the scan says it is. The other teeth are numbered
+    again only as far as they must be for the numbers to stay distinct and in order along the arch
+    (the teeth in the order of their seeds along it):
+    - when `fdi` is of the other jaw than the teeth's numbers, the jaw was wrong: first every
+      numbered tooth takes its position in the other jaw on the patient's other side (the detection
+      finds the patient's left from the jaw, so with the jaw wrong the sides are swapped as well;
+      on the same side when the tooth's own number and `fdi` are of one side);
+    - then the teeth next to `label` along the arch that would stand at its new place or past it
+      move on, one place beyond each other, as beads on a string, until a tooth is already in order
+      (the arch model numbered a side one place off around a missed tooth: one correction numbers
+      the whole side); a tooth elsewhere that has the number is left without one (0).
+    Teeth without a number (0) are left out of the order and keep 0. Takes effect at once: `teeth()`
+    shows the numbers (the field and the labels do not depend on them), and `update()` and
+    `seeds()` keep them.
+    \throws Parameter_error when `label` is out of range, `fdi` is not such a number, or the teeth
+    moved would go past a third molar (nothing is changed then).
+  */
+  void set_fdi_number(int label, int fdi)
+  {
+    State& st = *m_state;
+    auto& records = st.records;
+    const int K = int(records.size());
+    if(label < 1 || label > K)
+      throw Parameter_error("Segmentation::set_fdi_number(): tooth " + std::to_string(label) + " is not one of the teeth 1 to " +
+                            std::to_string(K));
+    if(!is_fdi_number(fdi))
+      throw Parameter_error("Segmentation::set_fdi_number(): " + std::to_string(fdi) +
+                            " is not a permanent tooth's FDI number (11-18, 21-28, 31-38, 41-48)");
+    const std::size_t target = std::size_t(label - 1);
+    const auto upper = [](int f) { return f / 10 <= 2; };
+    const Jaw jaw = upper(fdi) ? Jaw::UPPER : Jaw::LOWER;
+    std::vector<int> number_of(records.size());
+    for(std::size_t t = 0; t < records.size(); ++t)
+      number_of[t] = is_fdi_number(records[t].fdi) ? records[t].fdi : 0;
+    // the jaw of the teeth's numbers: the tooth's own, else most numbered teeth's
+    int upper_votes = 0, numbered = 0;
+    for(int f : number_of)
+      if(f != 0)
+      {
+        ++numbered;
+        upper_votes += upper(f) ? 1 : 0;
+      }
+    const bool numbers_upper = number_of[target] != 0 ? upper(number_of[target])
+                                                      : numbered > 0 ? 2 * upper_votes > numbered : upper(fdi);
+    const auto right = [](int f) { return f / 10 == 1 || f / 10 == 4; };
+    if(numbers_upper != upper(fdi))
+    {
+      // the sides swap with the jaw, unless the tooth's own new number says they do not
+      const bool swap = number_of[target] == 0 || right(number_of[target]) != right(fdi);
+      for(int& f : number_of)
+        if(f != 0)
+          f = fdi_number(jaw, swap ? !right(f) : right(f), f % 10);
+    }
+    // the teeth in arch order, by their seeds' mean arc length (those without seeds stay out)
+    const Dental_arch& arch = st.detection.arch;
+    const Occlusal_frame& frame = st.detection.frame;
+    const auto& km = st.cut.mesh;
+    std::vector<std::pair<double, std::size_t> > order;
+    for(std::size_t t = 0; t < records.size(); ++t)
+    {
+      if(records[t].seeds.empty() || (number_of[t] == 0 && t != target))
+        continue;
+      double mid = 0;
+      for(std::size_t v : records[t].seeds)
+        mid += internal::arc_position(arch, frame, km.point(kept_index(v))) / double(records[t].seeds.size());
+      order.push_back({mid, t});
+    }
+    std::sort(order.begin(), order.end());
+    std::size_t at = order.size();
+    for(std::size_t i = 0; i < order.size(); ++i)
+      if(order[i].second == target)
+        at = i;
+    std::vector<int> slot(records.size(), -1);
+    for(std::size_t t = 0; t < records.size(); ++t)
+      if(number_of[t] != 0 && upper(number_of[t]) == upper(fdi))
+        slot[t] = internal::slot_of_fdi(number_of[t]);
+    // whether the slots increase along the arch: the numbered teeth's steps, but the target's
+    int steps = 0;
+    for(std::size_t i = 0; i + 1 < order.size(); ++i)
+    {
+      const std::size_t a = order[i].second, b = order[i + 1].second;
+      if(a != target && b != target && slot[a] >= 0 && slot[b] >= 0)
+        steps += slot[b] > slot[a] ? 1 : slot[b] < slot[a] ? -1 : 0;
+    }
+    const int increasing = steps > 0 ? 1 : steps < 0 ? -1 : 0;
+    slot[target] = internal::slot_of_fdi(fdi);
+    if(at < order.size() && increasing != 0)
+      for(int walk : {1, -1})
+      {
+        int previous = slot[target];
+        const int d = walk * increasing; // the slot's change from one tooth to the next this way
+        for(long i = long(at) + walk; i >= 0 && i < long(order.size()); i += walk)
+        {
+          const std::size_t t = order[std::size_t(i)].second;
+          if(slot[t] < 0)
+            continue;
+          if((slot[t] - previous) * d > 0)
+            break; // in order: so are the ones beyond
+          slot[t] = previous + d;
+          if(slot[t] < 0 || slot[t] > 15)
+            throw Parameter_error("Segmentation::set_fdi_number(): tooth " + std::to_string(label) + " as " +
+                                  std::to_string(fdi) + " leaves the teeth beyond it no place (past a third molar)");
+          previous = slot[t];
+        }
+      }
+    for(std::size_t t = 0; t < records.size(); ++t)
+    {
+      int f = slot[t] >= 0 ? internal::fdi_of_slot(slot[t], jaw) : number_of[t];
+      if(t != target && f == fdi)
+        f = 0;
+      if(f != records[t].fdi)
+      {
+        number(records[t], f);
+        if(t < st.teeth.size())
+        {
+          st.teeth[t].fdi = records[t].fdi;
+          st.teeth[t].tooth_class = records[t].tooth_class;
+        }
+      }
+    }
+  }
+
+  /*!
     merges tooth `other` into tooth `keep` (labels 1 to the number of teeth, as for `add_seed()`):
     `keep` takes `other`'s seeds, and `other`, left without seeds, is dropped at the next
     `update()`. Neighbouring teeth must have opposite values in the field (0 and 1), else the
