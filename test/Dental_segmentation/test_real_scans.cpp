@@ -473,6 +473,82 @@ TEST(RealScans, ANewToothIsNumbered)
   EXPECT_GE(double(right_after), 0.98 * double(found_after));
 }
 
+// a user's numbers: the wei546 scans (whose originals keep the tooth positions) segmented with the
+// wrong jaw as a hint, as issue 23 saw three lower jaws called upper on scans kept aside (all their
+// numbers wrong), then one set_fdi_number() on the first found tooth along the arch, its true
+// number: the jaw and the sides are put right for every tooth; then, while a found tooth's number
+// is wrong, one more on the first such tooth (at most three per scan)
+TEST(RealScans, OneNumberPutsTheWrongJawRight)
+{
+  const auto files = eval_files();
+  if(files.empty())
+    GTEST_SKIP() << "no real scans: set DENTAL_SEGMENTATION_EVAL_DIR; skipped";
+  const fs::path originals = fs::path(std::getenv("DENTAL_SEGMENTATION_EVAL_DIR")) / ".." / "real";
+  if(!fs::is_directory(originals))
+    GTEST_SKIP() << "no tooth positions (" << originals.string() << "); skipped";
+  std::size_t scans = 0, found = 0, right_before = 0, right_one = 0, right_after = 0, corrections = 0;
+  for(const auto& f : files)
+  {
+    if(f.string().find("wei546") == std::string::npos)
+      continue;
+    SCOPED_TRACE(f.string());
+    DS::IO::Scan<Mesh> scan;
+    DS::IO::read_scan(f.string(), scan);
+    const std::string jaw = tooth_positions::jaw_from_name(f.string());
+    const std::map<int, int> fdi = tooth_positions::fdi_of_labels(
+        scan.input.face_labels, tooth_positions::original_file(scan.input.comments, originals.string()), jaw);
+    if(fdi.empty() || jaw.empty())
+      continue;
+    DS::Segmentation<Mesh> s(scan.mesh, DS::parameters::jaw(jaw == "upper" ? DS::Jaw::LOWER : DS::Jaw::UPPER));
+    const std::vector<int> labels = scan.labels_on_input_faces(CGAL::make_property_map(s.face_labels()));
+    const DS::Segmentation_scores sc = DS::evaluate_segmentation(scan.input, scan.input.face_labels, labels);
+    // the found teeth, in label order (detected teeth are in arch order), with their true numbers
+    std::vector<std::pair<int, int> > truth; // (predicted label, true FDI)
+    for(const DS::Tooth_score& t : sc.teeth)
+      if(t.found && fdi.count(t.ground_truth_label))
+        truth.push_back({t.predicted_label, fdi.at(t.ground_truth_label)});
+    std::sort(truth.begin(), truth.end());
+    const auto right = [&]() {
+      std::size_t n = 0;
+      for(const auto& x : truth)
+        n += s.teeth()[std::size_t(x.first - 1)].fdi == x.second ? 1 : 0;
+      return n;
+    };
+    ++scans;
+    found += truth.size();
+    right_before += right();
+    for(int k = 0; k < 3; ++k)
+    {
+      const auto wrong = std::find_if(truth.begin(), truth.end(), [&](const std::pair<int, int>& x) {
+        return s.teeth()[std::size_t(x.first - 1)].fdi != x.second;
+      });
+      if(wrong == truth.end())
+        break;
+      try
+      {
+        s.set_fdi_number(wrong->first, wrong->second);
+      }
+      catch(const DS::Parameter_error&)
+      {
+        break;
+      }
+      ++corrections;
+      if(k == 0)
+        right_one += right();
+    }
+    right_after += right();
+  }
+  std::cout << scans << " wei546 scans segmented with the wrong jaw as a hint: " << found << " teeth found, numbered right "
+            << right_before << "; after one number " << right_one << " (of the scans that needed one), after at most three ("
+            << corrections << " in all) " << right_after << "\n";
+  // measured on the 62 scans: 42 scans, 566 teeth found, 0 numbered right; after one number 531
+  // (94 %), after at most three (56 in all) 545 (96 %)
+  EXPECT_GE(scans, 20u);
+  EXPECT_LE(double(right_before), 0.2 * double(found));
+  EXPECT_GE(double(right_one), 0.9 * double(found));
+  EXPECT_GE(double(right_after), 0.95 * double(found));
+}
+
 // corrections on real scans (the largest, and one of each dataset; every scan with
 // DENTAL_SEGMENTATION_CORRECTIONS_ON_ALL_SCANS set, about 35 s): twenty of the kinds the
 // benchmark times (a gingiva seed on a tooth, a tooth's seed somewhere, a new tooth, a removal, a
