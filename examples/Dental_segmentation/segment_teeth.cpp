@@ -313,8 +313,16 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
     }
     for(const std::string& w : s->warnings())
       result.warnings.push_back(w);
+    // the segmentation's own times (update() keeps only its own), and the corrections' in all
+    const auto first_times = s->times();
+    double corrections_ms = -1;
     if(!out.seeds.empty())
+    {
+      CGAL::Real_timer corrections_timer;
+      corrections_timer.start();
       apply_seeds_file(out.seeds, *s, scan.mesh);
+      corrections_ms = 1e3 * corrections_timer.time();
+    }
 
     CGAL::Real_timer output_timer;
     output_timer.start();
@@ -327,14 +335,18 @@ Batch_result segment_file(const std::string& in, const Outputs& out, const Run_o
     result.teeth = s->teeth().size();
     if(print)
     {
-      const auto& t = s->times();
+      const auto& t = first_times;
       const auto& cut = s->gingiva_cut();
       std::printf("%zu teeth (%s jaw); gingiva %s; %.0f ms in all (detection %.0f, cut %.0f, factor %.0f, solve %.0f, "
-                  "boundaries %.0f)\n",
+                  "boundaries %.0f)",
                   s->teeth().size(), DS::to_string(s->detection().arch.jaw).c_str(),
                   cut.clipped ? ("cut at " + std::to_string(int(std::lround(cut.cut_height))) + " mm").c_str()
                               : "not cut",
                   1e3 * t.total, 1e3 * t.detection, 1e3 * t.cut, 1e3 * t.factor, 1e3 * t.solve, 1e3 * t.boundaries);
+      if(corrections_ms >= 0)
+        std::printf("; then the corrections of %s, %.0f ms (their update() %.0f)", out.seeds.c_str(), corrections_ms,
+                    1e3 * s->times().total);
+      std::printf("\n");
       const DS::Occlusal_frame& frame = s->detection().frame;
       std::printf("occlusal frame: origin %.3f %.3f %.3f, up %.4f %.4f %.4f, axes %.4f %.4f %.4f and %.4f %.4f %.4f\n",
                   frame.origin.x(), frame.origin.y(), frame.origin.z(), frame.up.x(), frame.up.y(), frame.up.z(),
