@@ -389,6 +389,34 @@ TEST(SegmentTeeth, SetFdiNumber)
   EXPECT_EQ(numbers(), first);
   s.set_fdi_number(1, 17);
   EXPECT_EQ(numbers(), (N{17, 16, 15, 14, 13, 12, 11, 21, 22, 23, 24, 25, 26, 27}));
+  // a new tooth then is numbered in that jaw: tooth 4 (14) removed, the three before it numbered
+  // one place inwards (16, 15, 14: no number left free between 14 and 13), and clicked back
+  const DS::Segmented_tooth t4 = s.teeth()[3];
+  CGAL::Epick::Vector_3 sum(0, 0, 0);
+  for(const Point& p : t4.seed_points)
+    sum = sum + (p - CGAL::ORIGIN);
+  const Point c = CGAL::ORIGIN + sum / double(t4.seed_points.size());
+  double radius = 0;
+  for(const Point& p : t4.seed_points)
+    radius = (std::max)(radius, std::sqrt(CGAL::squared_distance(p, c)));
+  const Mesh::Vertex_index v = s.nearest_vertex(c);
+  s.remove_seeds(v, radius + 0.01);
+  s.update();
+  ASSERT_EQ(s.teeth().size(), 13u);
+  s.set_fdi_number(3, 14);
+  s.set_fdi_number(2, 15);
+  s.set_fdi_number(1, 16);
+  EXPECT_EQ(numbers(), (N{16, 15, 14, 13, 12, 11, 21, 22, 23, 24, 25, 26, 27}));
+  s.add_seed(v, 14);
+  s.update();
+  ASSERT_EQ(s.teeth().size(), 14u);
+  const N back = numbers();
+  EXPECT_NE(back.back(), 0);
+  for(int f : back)
+    EXPECT_TRUE(f / 10 == 1 || f / 10 == 2) << "tooth " << f << " not of the upper jaw";
+  N sorted = back;
+  std::sort(sorted.begin(), sorted.end());
+  EXPECT_TRUE(std::adjacent_find(sorted.begin(), sorted.end()) == sorted.end()) << "two teeth have one number";
 }
 
 TEST(SegmentTeeth, CorrectionsWithUpdate)

@@ -1091,7 +1091,9 @@ private:
       end.push_back(hi);
       record_of.push_back(t);
     }
-    if(!internal::number_new_tooth(fdi, after, begin, end, arch.jaw, arch.tooth_scale, arch.anterior_crowding,
+    // (in the jaw of the numbers, which set_fdi_number() may have put right since the detection)
+    const Jaw jaw = u.fdi / 10 <= 2 ? Jaw::UPPER : Jaw::LOWER;
+    if(!internal::number_new_tooth(fdi, after, begin, end, jaw, arch.tooth_scale, arch.anterior_crowding,
                                    st.review_options.width_measurement))
       return;
     for(std::size_t i = 0; i < fdi.size(); ++i)
