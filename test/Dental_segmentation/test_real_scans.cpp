@@ -42,6 +42,43 @@ std::vector<fs::path> eval_files()
   std::sort(files.begin(), files.end());
   return files;
 }
+
+// where a user clicks a tooth the method missed: the highest vertex, in the occlusal frame, of the
+// ground-truth tooth `label`'s faces
+CGAL::Epick::Point_3 crown_top(const DS::IO::Scan<Mesh>& scan, int label, const DS::Occlusal_frame& frame)
+{
+  double top = -std::numeric_limits<double>::infinity();
+  CGAL::Epick::Point_3 click(0, 0, 0);
+  for(std::size_t i = 0; i < scan.input.triangles.size(); ++i)
+    if(scan.input.face_labels[i] == label)
+      for(std::size_t c : scan.input.triangles[i])
+      {
+        const auto& q = scan.input.points[c];
+        const CGAL::Epick::Point_3 p(q[0], q[1], q[2]);
+        if(frame.height(p) > top)
+        {
+          top = frame.height(p);
+          click = p;
+        }
+      }
+  return click;
+}
+
+// a new tooth clicked at `click` on a fresh segmentation, then update(); false when the click's
+// vertex was cut away with the gingiva
+bool click_new_tooth(DS::Segmentation<Mesh>& c, const CGAL::Epick::Point_3& click)
+{
+  try
+  {
+    c.add_seed(c.nearest_vertex(click), int(c.teeth().size()) + 1);
+  }
+  catch(const DS::Parameter_error&)
+  {
+    return false;
+  }
+  c.update();
+  return true;
+}
 } // namespace
 
 TEST(RealScans, EveryScanLoadsWithAllFacesAndLabels)
@@ -335,38 +372,19 @@ TEST(RealScans, OneClickBringsBackAMissedTooth)
     {
       if(t.found)
         continue;
-      // the missed tooth's faces are mostly gingiva, and its highest vertex
+      // the missed tooth's faces are mostly gingiva
       std::size_t on_gingiva = 0, faces = 0;
-      double top = -std::numeric_limits<double>::infinity();
-      CGAL::Epick::Point_3 click(0, 0, 0);
       for(std::size_t i = 0; i < scan.input.triangles.size(); ++i)
         if(scan.input.face_labels[i] == t.ground_truth_label)
         {
           ++faces;
           on_gingiva += labels[i] == 0 ? 1 : 0;
-          for(std::size_t c : scan.input.triangles[i])
-          {
-            const auto& q = scan.input.points[c];
-            const CGAL::Epick::Point_3 p(q[0], q[1], q[2]);
-            if(frame.height(p) > top)
-            {
-              top = frame.height(p);
-              click = p;
-            }
-          }
         }
       if(2 * on_gingiva < faces)
         continue;
       DS::Segmentation<Mesh> c(scan.mesh);
-      try
-      {
-        c.add_seed(c.nearest_vertex(click), int(c.teeth().size()) + 1);
-      }
-      catch(const DS::Parameter_error&)
-      {
+      if(!click_new_tooth(c, crown_top(scan, t.ground_truth_label, frame)))
         continue; // cut away with the gingiva
-      }
-      c.update();
       ++clicks;
       const std::vector<int> after = scan.labels_on_input_faces(CGAL::make_property_map(c.face_labels()));
       const DS::Segmentation_scores sa = DS::evaluate_segmentation(scan.input, scan.input.face_labels, after);
@@ -432,30 +450,9 @@ TEST(RealScans, ANewToothIsNumbered)
     {
       if(t.found || fdi.count(t.ground_truth_label) == 0)
         continue;
-      double top = -std::numeric_limits<double>::infinity();
-      CGAL::Epick::Point_3 click(0, 0, 0);
-      for(std::size_t i = 0; i < scan.input.triangles.size(); ++i)
-        if(scan.input.face_labels[i] == t.ground_truth_label)
-          for(std::size_t c : scan.input.triangles[i])
-          {
-            const auto& q = scan.input.points[c];
-            const CGAL::Epick::Point_3 p(q[0], q[1], q[2]);
-            if(frame.height(p) > top)
-            {
-              top = frame.height(p);
-              click = p;
-            }
-          }
       DS::Segmentation<Mesh> c(scan.mesh);
-      try
-      {
-        c.add_seed(c.nearest_vertex(click), int(c.teeth().size()) + 1);
-      }
-      catch(const DS::Parameter_error&)
-      {
+      if(!click_new_tooth(c, crown_top(scan, t.ground_truth_label, frame)))
         continue; // cut away with the gingiva
-      }
-      c.update();
       ++clicks;
       right_before += numbered_right(s, sc, found_before, 0);
       const std::vector<int> after = scan.labels_on_input_faces(CGAL::make_property_map(c.face_labels()));
