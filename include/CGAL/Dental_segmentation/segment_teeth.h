@@ -601,19 +601,10 @@ public:
           f = fdi_number(jaw, swap ? !right(f) : right(f), f % 10);
     }
     // the teeth in arch order, by their seeds' mean arc length (those without seeds stay out)
-    const Dental_arch& arch = st.detection.arch;
-    const Occlusal_frame& frame = st.detection.frame;
-    const auto& km = st.cut.mesh;
     std::vector<std::pair<double, std::size_t> > order;
     for(std::size_t t = 0; t < records.size(); ++t)
-    {
-      if(records[t].seeds.empty() || (number_of[t] == 0 && t != target))
-        continue;
-      double mid = 0;
-      for(std::size_t v : records[t].seeds)
-        mid += internal::arc_position(arch, frame, km.point(kept_index(v))) / double(records[t].seeds.size());
-      order.push_back({mid, t});
-    }
+      if(!records[t].seeds.empty() && (number_of[t] != 0 || t == target))
+        order.push_back({seed_extent(records[t]).mid, t});
     std::sort(order.begin(), order.end());
     std::size_t at = order.size();
     for(std::size_t i = 0; i < order.size(); ++i)
@@ -978,6 +969,26 @@ private:
     return r;
   }
 
+  // a tooth's seeds along the arch: their least, greatest and mean arc length, mm (its seeds must
+  // not be empty)
+  struct Seed_extent
+  {
+    double lo, hi, mid;
+  };
+  Seed_extent seed_extent(const Tooth_record& r) const
+  {
+    const State& st = *m_state;
+    Seed_extent e{std::numeric_limits<double>::infinity(), -std::numeric_limits<double>::infinity(), 0.};
+    for(std::size_t v : r.seeds)
+    {
+      const double a = internal::arc_position(st.detection.arch, st.detection.frame, st.cut.mesh.point(kept_index(v)));
+      e.lo = (std::min)(e.lo, a);
+      e.hi = (std::max)(e.hi, a);
+      e.mid += a / double(r.seeds.size());
+    }
+    return e;
+  }
+
   // the FDI number of the user's new tooth, the last record, clicked at p (internal/tooth_review.h
   // numbers the review's the same way):
   //  - beyond the outermost tooth at either end of the arch (a last molar that the method missed,
@@ -995,15 +1006,12 @@ private:
     State& st = *m_state;
     const Dental_arch& arch = st.detection.arch;
     const Occlusal_frame& frame = st.detection.frame;
-    const auto& km = st.cut.mesh;
     if(arch.curve.size() < 2 || st.records.empty())
       return;
     const std::size_t added = st.records.size() - 1;
-    const double inf = std::numeric_limits<double>::infinity();
     // each numbered tooth's seeds' extent along the arch
-    struct Extent
+    struct Extent : Seed_extent
     {
-      double lo, hi, mid;
       int fdi;
       std::size_t record;
     };
@@ -1011,17 +1019,8 @@ private:
     for(std::size_t t = 0; t < added; ++t)
     {
       const Tooth_record& r = st.records[t];
-      if(!is_fdi_number(r.fdi) || r.seeds.empty())
-        continue;
-      Extent e{inf, -inf, 0., r.fdi, t};
-      for(std::size_t s : r.seeds)
-      {
-        const double a = internal::arc_position(arch, frame, km.point(kept_index(s)));
-        e.lo = (std::min)(e.lo, a);
-        e.hi = (std::max)(e.hi, a);
-        e.mid += a / double(r.seeds.size());
-      }
-      teeth.push_back(e);
+      if(is_fdi_number(r.fdi) && !r.seeds.empty())
+        teeth.push_back({seed_extent(r), r.fdi, t});
     }
     if(teeth.size() < 2)
       return;
